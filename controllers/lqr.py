@@ -1,0 +1,48 @@
+"""The exact LQR baseline as a policy."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lqbench.controllers.policy import Controller
+from lqbench.controllers.riccati import dlqr, riccati_recursion
+from lqbench.envs import LQProblem
+
+
+class LQR(Controller):
+    """Optimal full-state feedback ``u_k = -K_k x_k`` of an ``LQProblem``.
+
+    Infinite-horizon tasks use the stationary gain of the DARE (``dlqr``); finite-horizon tasks
+    the time-varying gains of the Riccati recursion from ``Qf``, indexed by the time carried in
+    ``predict``'s state. On a fully observed, unsaturated task this policy attains
+    ``optimal_cost(problem)`` exactly.
+
+    Args:
+        problem: The problem to control (must be observed through its state).
+        observe: Must be ``"state"``.
+        time_aware: Whether observations carry the trailing time feature.
+
+    Raises:
+        ValueError: If the env observes outputs (use the LQG policy there).
+    """
+
+    def __init__(self, problem: LQProblem, *, observe: str = "state", time_aware: bool = False):
+        if observe != "state":
+            raise ValueError(
+                f"LQR needs the full state; found observe={observe!r} (use LQG on outputs)"
+            )
+        super().__init__(problem, observe=observe, time_aware=time_aware)
+        pb = problem
+        if pb.infinite_horizon:
+            self.K, self.P = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+            self.gains = np.broadcast_to(self.K, (pb.horizon, pb.m, pb.n))
+        else:
+            self.gains, P = riccati_recursion(
+                pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, pb.horizon
+            )
+            self.K, self.P = self.gains[0], P[0]
+
+    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+        K = self.gains[np.clip(k, 0, self.problem.horizon - 1)]
+        return -np.einsum("bij,bj->bi", K, obs)

@@ -1,0 +1,113 @@
+"""The one validation helper for matrices: every message names the argument, the expectation
+and what was found, so a user never sees a traceback from deep inside numpy."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+#: Relative tolerance for symmetry and semidefiniteness checks:
+#: ``|M - M'| <= SYM_RTOL * max(1, |M|)`` and ``eig_min(M) >= -PSD_RTOL * max(1, |M|)``.
+SYM_RTOL = 1e-10
+PSD_RTOL = 1e-10
+
+
+class MatrixError(ValueError):
+    """A matrix argument has the wrong shape, is not finite, or lacks a required property."""
+
+
+def as_matrix(
+    name: str,
+    value: ArrayLike,
+    shape: tuple[int | None, int | None] | None = None,
+    *,
+    context: str = "",
+) -> NDArray[np.float64]:
+    """Convert ``value`` to a finite 2-D float64 array, optionally of a given shape.
+
+    Args:
+        name: The argument's name, used in error messages.
+        value: Anything numpy can turn into a 2-D array (a scalar becomes 1x1, a vector a column).
+        shape: Expected ``(rows, cols)``; ``None`` in either place accepts any size.
+        context: Optional owner of the argument (e.g. the problem name) for messages.
+
+    Returns:
+        The matrix as a new float64 array.
+
+    Raises:
+        MatrixError: If the value is not numeric, not finite, or not of the expected shape.
+    """
+    where = f" of {context}" if context else ""
+    try:
+        M = np.array(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise MatrixError(
+            f"{name}{where} must be a numeric matrix; found {type(value).__name__}: {exc}"
+        ) from None
+    if M.ndim == 0:
+        M = M.reshape(1, 1)
+    elif M.ndim == 1:
+        M = M.reshape(-1, 1)
+    elif M.ndim != 2:
+        raise MatrixError(f"{name}{where} must be a 2-D matrix; found an array of shape {M.shape}")
+    if not np.all(np.isfinite(M)):
+        raise MatrixError(f"{name}{where} must be finite; found NaN or inf entries")
+    if shape is not None:
+        rows, cols = shape
+        if (rows is not None and M.shape[0] != rows) or (cols is not None and M.shape[1] != cols):
+            want = f"({'any' if rows is None else rows}, {'any' if cols is None else cols})"
+            raise MatrixError(f"{name}{where} must have shape {want}; found shape {M.shape}")
+    return M
+
+
+def check_symmetric(name: str, M: NDArray[np.float64], *, context: str = "") -> NDArray:
+    """Return the symmetric part of ``M`` after checking that ``M`` is symmetric.
+
+    Raises:
+        MatrixError: If ``M`` is not square or ``|M - M'|`` exceeds ``SYM_RTOL * max(1, |M|)``.
+    """
+    where = f" of {context}" if context else ""
+    if M.shape[0] != M.shape[1]:
+        raise MatrixError(f"{name}{where} must be square; found shape {M.shape}")
+    scale = max(1.0, float(np.max(np.abs(M)))) if M.size else 1.0
+    asym = float(np.max(np.abs(M - M.T))) if M.size else 0.0
+    if asym > SYM_RTOL * scale:
+        raise MatrixError(
+            f"{name}{where} must be symmetric; found max |{name} - {name}'| = {asym:.3g}"
+        )
+    return 0.5 * (M + M.T)
+
+
+def check_psd(
+    name: str, M: NDArray[np.float64], *, strict: bool = False, context: str = ""
+) -> NDArray[np.float64]:
+    """Check that a symmetric matrix is positive semidefinite (or definite when ``strict``).
+
+    Returns:
+        The symmetrised matrix.
+
+    Raises:
+        MatrixError: If ``M`` is not symmetric, or its smallest eigenvalue is negative beyond
+            ``PSD_RTOL * max(1, |M|)`` (or not positive, when ``strict``).
+    """
+    where = f" of {context}" if context else ""
+    M = check_symmetric(name, M, context=context)
+    if M.size == 0:
+        return M
+    eig_min = float(np.linalg.eigvalsh(M)[0])
+    scale = max(1.0, float(np.max(np.abs(M))))
+    if strict and eig_min <= PSD_RTOL * scale:
+        raise MatrixError(
+            f"{name}{where} must be positive definite; found smallest eigenvalue {eig_min:.3g}"
+        )
+    if eig_min < -PSD_RTOL * scale:
+        raise MatrixError(
+            f"{name}{where} must be positive semidefinite; found smallest eigenvalue {eig_min:.3g}"
+        )
+    return M
+
+
+def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A factor ``L`` with ``L @ L.T == M`` for a symmetric PSD (possibly singular) matrix."""
+    eigval, eigvec = np.linalg.eigh(M)
+    return eigvec * np.sqrt(np.clip(eigval, 0.0, None))

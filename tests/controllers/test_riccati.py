@@ -1,0 +1,63 @@
+"""Riccati solvers against theory and an independent reference (python-control)."""
+
+from __future__ import annotations
+
+import control
+import numpy as np
+import pytest
+
+from lqbench.controllers import RiccatiError, dlqr, lqr, solve_care, solve_dare
+from lqbench.envs.linalg import dare_residual
+from tests.problems import random_problem
+
+
+def test_graph_laplacian_average_cost_matches_published_value():
+    """Unstable graph-Laplacian system (Dean et al., 2019): tr(P W) = 0.13729."""
+    A = np.array([[1.01, 0.01, 0.0], [0.01, 1.01, 0.01], [0.0, 0.01, 1.01]])
+    P = solve_dare(A, np.eye(3), 1e-3 * np.eye(3), np.eye(3))
+    assert np.trace(P) == pytest.approx(0.13729, abs=5e-6)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_dlqr_agrees_with_python_control(seed):
+    pb = random_problem(seed)
+    K, P = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+    K_ref, P_ref, _ = control.dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+    np.testing.assert_allclose(K, K_ref, rtol=1e-8, atol=1e-10)
+    np.testing.assert_allclose(P, P_ref, rtol=1e-8, atol=1e-10)
+    assert dare_residual(P, pb.A, pb.B, pb.Q, pb.R, pb.N) < 1e-12
+    assert np.max(np.abs(np.linalg.eigvals(pb.A - pb.B @ K))) < 1
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_lqr_agrees_with_python_control(seed):
+    rng = np.random.default_rng(seed)
+    A, B = rng.normal(size=(4, 4)), rng.normal(size=(4, 2))
+    Q, R = np.eye(4), np.diag([1.0, 2.0])
+    K, P = lqr(A, B, Q, R)
+    K_ref, P_ref, _ = control.lqr(A, B, Q, R)
+    np.testing.assert_allclose(K, K_ref, rtol=1e-8, atol=1e-10)
+    np.testing.assert_allclose(P, P_ref, rtol=1e-8, atol=1e-10)
+    assert np.max(np.linalg.eigvals(A - B @ K).real) < 0
+    np.testing.assert_allclose(solve_care(A, B, Q, R), P, rtol=1e-12)
+
+
+def test_scalar_dare_closed_form():
+    """a=2, b=1, q=1, r=1: p = 2 + sqrt(5) solves p = a^2 p - a^2 p^2/(r + p) + q."""
+    assert solve_dare(2.0, 1.0, 1.0, 1.0)[0, 0] == pytest.approx(2 + np.sqrt(5), rel=1e-13)
+
+
+def test_unstabilisable_pair_raises_riccati_error():
+    with pytest.raises(RiccatiError, match="not stabilisable"):
+        solve_dare(np.diag([1.5, 0.5]), np.array([[0.0], [1.0]]), np.eye(2), np.eye(1))
+    with pytest.raises(RiccatiError, match="not stabilisable"):
+        solve_care(np.diag([1.0, -1.0]), np.array([[0.0], [1.0]]), np.eye(2), np.eye(1))
+
+
+def test_malformed_inputs_name_the_matrix():
+    with pytest.raises(ValueError, match=r"R must be positive definite"):
+        solve_dare(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match=r"Q must be symmetric"):
+        dlqr(np.eye(2), np.eye(2), np.array([[1.0, 1.0], [0.0, 1.0]]), np.eye(2))
+    with pytest.raises(ValueError, match=r"method must be one of"):
+        solve_dare(np.eye(2), np.eye(2), np.eye(2), np.eye(2), method="magic")
