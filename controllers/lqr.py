@@ -6,7 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lqbench.controllers.policy import Controller
-from lqbench.controllers.riccati import dlqr, riccati_recursion
+from lqbench.controllers.riccati import dlqr, lqr, riccati_recursion
 from lqbench.envs import LQProblem
 
 
@@ -46,3 +46,32 @@ class LQR(Controller):
     def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
         K = self.gains[np.clip(k, 0, self.problem.horizon - 1)]
         return -np.einsum("bij,bj->bi", K, obs)
+
+
+class ContinuousLQR(Controller):
+    """The continuous-time LQR design ``K_c`` (from ``lqr`` on the continuous model) applied at
+    the sample instants under zero-order hold: ``u_k = -K_c x_k``.
+
+    It ignores sampling, so on the sampled problem it costs strictly more than the discrete
+    optimum; the gap (exact: ``linear_policy_cost(problem, K) - optimal_cost(problem)``) is the
+    price of designing in continuous time and implementing digitally.
+
+    Raises:
+        ValueError: If the problem was not built by ``LQProblem.from_continuous``, or the
+            env observes outputs.
+    """
+
+    def __init__(self, problem: LQProblem, *, observe: str = "state", time_aware: bool = False):
+        if observe != "state":
+            raise ValueError(f"ContinuousLQR needs the full state; found observe={observe!r}")
+        model = problem.continuous
+        if model is None:
+            raise ValueError(
+                f"ContinuousLQR needs a problem sampled by LQProblem.from_continuous; "
+                f"{problem.name or 'this problem'} has no continuous model"
+            )
+        super().__init__(problem, observe=observe, time_aware=time_aware)
+        self.K, self.P = lqr(model.Ac, model.Bc, model.Qc, model.Rc, model.Nc)
+
+    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+        return -obs @ self.K.T

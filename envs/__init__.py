@@ -8,7 +8,7 @@ from __future__ import annotations
 from lqbench.envs.linalg import RiccatiError, is_detectable, is_stabilisable
 from lqbench.envs.linear_env import LinearQuadraticEnv, episode_streams
 from lqbench.envs.plants import PLANTS, double_integrator
-from lqbench.envs.problem import LQProblem, ProblemError
+from lqbench.envs.problem import ContinuousModel, LQProblem, ProblemError
 from lqbench.envs.registration import env_ids, make_plant_env, register_envs
 from lqbench.envs.validation import MatrixError
 
@@ -16,6 +16,7 @@ register_envs()
 
 __all__ = [
     "PLANTS",
+    "ContinuousModel",
     "LQProblem",
     "LinearQuadraticEnv",
     "MatrixError",

@@ -12,17 +12,28 @@ Tolerances:
       marginal modes count as unstable.
     * A DARE solution is accepted when it is symmetric, the closed loop has spectral radius
       ``< 1 - STABILITY_MARGIN`` and the relative residual (below) is at most ``RESIDUAL_RTOL``.
+      Stability is certified by a Lyapunov inequality checked with Cholesky (``is_stable``)
+      and, only when that fails, by the eigenvalues.
+    * Structural reasons (``diagnose``) are computed only after a solver fails, so large
+      problems do not pay for PBH tests they pass.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 import scipy.linalg
 from numpy.typing import NDArray
 
+from lqbench.envs.validation import psd_factor
+
 PBH_RTOL = 1e-8
 RESIDUAL_RTOL = 1e-8
 STABILITY_MARGIN = 1e-12
+CERTIFICATE_MARGIN = 1e-8
+#: Up to this size eigenvalues are cheaper than the Lyapunov certificate.
+SMALL_N = 8
 
 
 class RiccatiError(ValueError):
@@ -52,6 +63,12 @@ def uncontrollable_unstable_modes(
         The failing eigenvalues; empty when ``(A, B)`` is stabilisable.
     """
     n = A.shape[0]
+    # Balance first (diagonal similarity, unit-norm input columns): neither changes the rank
+    # of [lambda I - A, B], and both keep badly scaled models from looking rank deficient.
+    _, (d, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
+    A = A * (1.0 / d)[:, None] * d[None, :]
+    B = B / d[:, None]
+    B = B / np.maximum(np.linalg.norm(B, axis=0), np.finfo(float).tiny)
     scale = max(1.0, float(np.linalg.norm(np.hstack([A, B]), 2)))
     bad = [
         lam
@@ -80,17 +97,70 @@ def dare_residual(P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N:
         ``||res||_F / (||Q||_F + ||A'PA||_F + ||P||_F + ||G||_F)`` where ``G`` is the gain term,
         a scale-free measure that is about machine precision for a backward-stable solution.
     """
-    APA = A.T @ P @ A
-    S = A.T @ P @ B + N
-    G = S @ np.linalg.solve(R + B.T @ P @ B, S.T)
+    return _dare_residual_and_gain(P, A, B, Q, R, N)[0]
+
+
+def _dare_residual_and_gain(
+    P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
+) -> tuple[float, NDArray[np.float64]]:
+    PA, PB = P @ A, P @ B
+    APA = A.T @ PA
+    S = A.T @ PB + N
+    K = np.linalg.solve(R + B.T @ PB, S.T)
+    G = S @ K
     res = APA - G + Q - P
-    scale = sum(np.linalg.norm(M) for M in (Q, APA, P, G))
-    return float(np.linalg.norm(res) / max(scale, np.finfo(float).tiny))
+    scale = sum(math.sqrt(np.vdot(M, M)) for M in (Q, APA, P, G))
+    return math.sqrt(np.vdot(res, res)) / max(scale, np.finfo(float).tiny), K
 
 
 def dare_gain(P: NDArray, A: NDArray, B: NDArray, R: NDArray, N: NDArray) -> NDArray[np.float64]:
     """The optimal gain ``K = (R + B'PB)^{-1}(B'PA + N')`` for ``u = -K x``."""
     return np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A + N.T)
+
+
+def is_stable(M: NDArray, *, discrete: bool = True, P: NDArray | None = None) -> tuple[bool, float]:
+    """Whether ``M`` is Schur (discrete) or Hurwitz (continuous) stable.
+
+    With a candidate Lyapunov matrix ``P`` and ``n > SMALL_N`` a cheap O(n^3) certificate
+    (Cholesky, no eigenvalues) is tried first: if
+    ``P > 0`` and ``P - M'PM >= CERTIFICATE_MARGIN * P`` (continuous:
+    ``-(M'P + PM) >= CERTIFICATE_MARGIN * P``), both checked by Cholesky, every eigenvalue
+    satisfies ``|lambda|^2 <= 1 - margin`` (``Re lambda <= -margin / 2``). Otherwise the
+    eigenvalues are computed.
+
+    Returns:
+        ``(stable, value)`` where value is the spectral radius (abscissa), or NaN when the
+        certificate decided without computing eigenvalues.
+    """
+    if P is not None and M.shape[0] > SMALL_N:
+        MP = M.T @ P
+        D = P - MP @ M if discrete else -(MP + MP.T)
+        try:
+            np.linalg.cholesky(P)
+            np.linalg.cholesky(0.5 * (D + D.T) - CERTIFICATE_MARGIN * P)
+            return True, float("nan")
+        except np.linalg.LinAlgError:
+            pass
+    lam = np.linalg.eigvals(M)
+    if discrete:
+        rho = float(np.max(np.abs(lam)))
+        return rho < 1.0 - STABILITY_MARGIN, rho
+    abscissa = float(np.max(lam.real))
+    return abscissa < -STABILITY_MARGIN, abscissa
+
+
+def check_solution(P: NDArray, equation: str) -> NDArray[np.float64]:
+    """Finite and symmetric to ``1e-8`` relative; returns the symmetric part.
+
+    Raises:
+        RiccatiError: Naming the equation and what is wrong.
+    """
+    if not np.isfinite(P).all():
+        raise RiccatiError(f"{equation} solution is not finite (the iteration diverged)")
+    asym = float(abs(P - P.T).max()) / max(1.0, float(abs(P).max()))
+    if asym > 1e-8:
+        raise RiccatiError(f"{equation} solution is not symmetric (relative asymmetry {asym:.3g})")
+    return 0.5 * (P + P.T)
 
 
 def verify_dare(
@@ -102,19 +172,14 @@ def verify_dare(
         RiccatiError: If ``P`` is not finite or symmetric, the residual exceeds
             ``RESIDUAL_RTOL`` (the value is given), or the closed loop is not stable.
     """
-    if not np.all(np.isfinite(P)):
-        raise RiccatiError("DARE solution is not finite")
-    asym = float(np.max(np.abs(P - P.T))) / max(1.0, float(np.max(np.abs(P))))
-    if asym > 1e-8:
-        raise RiccatiError(f"DARE solution is not symmetric (relative asymmetry {asym:.3g})")
-    P = 0.5 * (P + P.T)
-    residual = dare_residual(P, A, B, Q, R, N)
-    if residual > RESIDUAL_RTOL:
+    P = check_solution(P, "DARE")
+    residual, K = _dare_residual_and_gain(P, A, B, Q, R, N)
+    if not residual <= RESIDUAL_RTOL:
         raise RiccatiError(
             f"DARE residual too large: relative residual {residual:.3g} > {RESIDUAL_RTOL:g}"
         )
-    rho = float(np.max(np.abs(np.linalg.eigvals(A - B @ dare_gain(P, A, B, R, N)))))
-    if rho >= 1.0 - STABILITY_MARGIN:
+    stable, rho = is_stable(A - B @ K, discrete=True, P=P)
+    if not stable:
         raise RiccatiError(
             f"closed-loop spectral radius {rho:.12g} is not below 1: the solution is not "
             "stabilising (closed-loop eigenvalues on or outside the unit circle)"
@@ -122,29 +187,59 @@ def verify_dare(
     return P
 
 
-def stabilising_dare(
-    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray | None = None
-) -> NDArray[np.float64]:
-    """Stabilising solution of the DARE by SciPy's Schur method, verified before it is returned.
+def diagnose(
+    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray, *, discrete: bool
+) -> str | None:
+    """Why a Riccati equation has no stabilising solution, when a test can tell.
 
-    Args:
-        A: (n, n). B: (n, m). Q: (n, n) symmetric. R: (m, m) positive definite.
-        N: (n, m) cross term of the stage cost ``x'Qx + u'Ru + 2x'Nu`` (default 0).
-
-    Returns:
-        P, shape (n, n).
-
-    Raises:
-        RiccatiError: If ``(A, B)`` is not stabilisable, SciPy fails, or verification fails.
+    Checks, in order: stabilisability of ``(A, B)``; detectability, on the stability boundary,
+    of ``(A - B R^-1 N', (Q - N R^-1 N')^1/2)`` (PBH); eigenvalues of the symplectic pencil
+    (or Hamiltonian) on the boundary. Returns None when none explains the failure.
     """
-    N = np.zeros(B.shape) if N is None else N
-    bad = uncontrollable_unstable_modes(A, B, discrete=True)
+    bad = uncontrollable_unstable_modes(A, B, discrete=discrete)
+    region = "|lambda| >= 1" if discrete else "Re(lambda) >= 0"
     if bad.size:
-        raise RiccatiError(
-            f"(A, B) is not stabilisable: uncontrollable modes with |lambda| >= 1 at {bad}"
+        return f"(A, B) is not stabilisable: uncontrollable modes with {region} at {bad}"
+    Nt = np.linalg.solve(R, N.T)
+    Q_tilde = Q - N @ Nt
+    Q_tilde = 0.5 * (Q_tilde + Q_tilde.T)
+    if np.linalg.eigvalsh(Q_tilde)[0] < -1e-10 * max(1.0, float(np.abs(Q_tilde).max())):
+        hidden = np.zeros(0, dtype=np.complex128)  # indefinite cost: detectability is moot
+    else:
+        hidden = uncontrollable_unstable_modes(
+            (A - B @ Nt).T, psd_factor(Q_tilde), discrete=discrete
         )
-    try:
-        P = scipy.linalg.solve_discrete_are(A, B, Q, R, s=N)
-    except (np.linalg.LinAlgError, ValueError) as exc:
-        raise RiccatiError(f"Schur method failed: {exc}") from None
-    return verify_dare(P, A, B, Q, R, N)
+        boundary = np.abs(np.abs(hidden) - 1.0) if discrete else np.abs(hidden.real)
+        hidden = hidden[boundary <= PBH_RTOL**0.5]
+    where = "on the unit circle" if discrete else "on the imaginary axis"
+    if hidden.size:
+        return (
+            f"(A - B R^-1 N', (Q - N R^-1 N')^1/2) is not detectable: modes {where} at "
+            f"{hidden} are invisible to the cost"
+        )
+    return _boundary_eigenvalues(A - B @ Nt, B @ np.linalg.solve(R, B.T), Q_tilde, discrete)
+
+
+def _boundary_eigenvalues(A: NDArray, G: NDArray, H: NDArray, discrete: bool) -> str | None:
+    """Eigenvalues of the symplectic pencil (discrete) or Hamiltonian (continuous) on the
+    stability boundary: then no stabilising solution exists."""
+    n = A.shape[0]
+    eye, zero = np.eye(n), np.zeros((n, n))
+    if discrete:
+        lam = scipy.linalg.eigvals(
+            np.block([[A, zero], [-H, eye]]), np.block([[eye, G], [zero, A.T]])
+        )
+        lam = lam[np.isfinite(lam)]
+        on = lam[np.abs(np.abs(lam) - 1.0) <= 1e-6]
+        where = "on the unit circle"
+    else:
+        lam = np.linalg.eigvals(np.block([[A, -G], [-H, -A.T]]))
+        on = lam[np.abs(lam.real) <= 1e-6 * max(1.0, float(np.abs(lam).max()))]
+        where = "on the imaginary axis"
+    if on.size:
+        return (
+            f"no stabilising solution: the {'symplectic pencil' if discrete else 'Hamiltonian'} "
+            f"has eigenvalues {where} at {np.round(on, 8)}, so any solution leaves closed-loop "
+            f"eigenvalues {where}"
+        )
+    return None

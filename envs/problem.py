@@ -9,12 +9,8 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.envs.linalg import (
-    RiccatiError,
-    is_detectable,
-    stabilising_dare,
-    uncontrollable_unstable_modes,
-)
+from lqbench.envs.dare import stabilising_dare
+from lqbench.envs.linalg import RiccatiError, is_detectable, uncontrollable_unstable_modes
 from lqbench.envs.validation import (
     MatrixError,
     as_matrix,
@@ -26,6 +22,20 @@ from lqbench.envs.validation import (
 
 class ProblemError(ValueError):
     """An ``LQProblem`` argument is invalid or the problem is ill-posed; the message says which."""
+
+
+@dataclass(frozen=True, eq=False)
+class ContinuousModel:
+    """The continuous-time data a problem was sampled from by ``LQProblem.from_continuous``:
+    ``dx = (Ac x + Bc u) dt + dw`` with noise intensity ``Wc`` and running cost
+    ``x'Qc x + u'Rc u + 2x'Nc u``."""
+
+    Ac: NDArray[np.float64]
+    Bc: NDArray[np.float64]
+    Qc: NDArray[np.float64]
+    Rc: NDArray[np.float64]
+    Nc: NDArray[np.float64]
+    Wc: NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,6 +69,8 @@ class LQProblem:
         saturate: Clip actions to [-1, 1]; the Riccati cost is then only a lower bound.
         dt: Sample time in seconds (> 0).
         name: Human-readable name.
+        continuous: The ``ContinuousModel`` the problem was sampled from, if any (set by
+            ``from_continuous``; used by the continuous-design baseline).
 
     Raises:
         MatrixError: A matrix has the wrong shape, is not finite, or lacks symmetry/definiteness.
@@ -82,6 +94,7 @@ class LQProblem:
     saturate: bool = field(default=False, kw_only=True)
     dt: float = field(default=1.0, kw_only=True)
     name: str = field(default="", kw_only=True)
+    continuous: ContinuousModel | None = field(default=None, kw_only=True, repr=False)
     #: The terminal weight actually charged: ``Qf`` or, on an infinite task, ``P_inf``.
     terminal_weight: NDArray[np.float64] = field(init=False, repr=False)
 
@@ -147,6 +160,7 @@ class LQProblem:
             ("A", A), ("B", B), ("Q", Q), ("R", R), ("N", N), ("W", W), ("C", C), ("V", V),
             ("x0_mean", x0_mean), ("x0_cov", x0_cov), ("horizon", horizon), ("Qf", Qf),
             ("u_scale", u_scale), ("saturate", bool(self.saturate)), ("dt", dt),
+            ("continuous", self.continuous),
             ("terminal_weight", terminal),
         ]:  # fmt: skip
             if isinstance(value, np.ndarray):
@@ -181,14 +195,17 @@ class LQProblem:
         return self.p == self.n and np.array_equal(self.C, np.eye(self.n)) and not np.any(self.V)
 
     def replace(self, **changes: Any) -> LQProblem:
-        """A copy with some constructor arguments changed (validated again)."""
+        """A copy with some constructor arguments changed (validated again). Changing the
+        dynamics, cost, noise or ``dt`` drops the ``continuous`` model they no longer match."""
         kwargs = {
             name: getattr(self, name)
             for name in (
                 "A", "B", "Q", "R", "N", "W", "C", "V", "x0_mean", "x0_cov", "horizon", "Qf",
-                "u_scale", "saturate", "dt", "name",
+                "u_scale", "saturate", "dt", "name", "continuous",
             )
         }  # fmt: skip
+        if {"A", "B", "Q", "R", "N", "W", "dt"} & set(changes):
+            kwargs["continuous"] = None  # no longer the sampled continuous model
         unknown = set(changes) - set(kwargs)
         if unknown:
             raise ProblemError(
@@ -259,8 +276,45 @@ class LQProblem:
             N=cost[:n, n:],
             W=W,
             dt=dt,
+            continuous=ContinuousModel(Ac, Bc, Qc, Rc, Nc, Wc),
             **kwargs,
         )
+
+    @classmethod
+    def from_statespace(
+        cls, sys: Any, Q: ArrayLike, R: ArrayLike, *, dt: float | None = None, **kwargs: Any
+    ) -> LQProblem:
+        """Build a problem from a python-control ``StateSpace`` (``D`` must be 0).
+
+        A discrete-time system (``sys.dt`` > 0, or True meaning 1 s) gives
+        ``LQProblem(A, B, Q, R, C=sys.C, dt=sys.dt)``; a continuous-time one (``sys.dt == 0``)
+        is sampled exactly at ``dt`` by ``from_continuous``, Q and R being continuous weights.
+
+        Args:
+            sys: A ``control.StateSpace`` (anything with A, B, C, D, dt).
+            Q, R: Cost weights. dt: Sample time, required for a continuous-time system.
+            **kwargs: Further ``LQProblem`` / ``from_continuous`` keywords.
+
+        Raises:
+            ProblemError: Missing time base, D != 0, or dt given for a discrete system.
+        """
+        if not all(hasattr(sys, k) for k in ("A", "B", "C", "D", "dt")):
+            raise ProblemError(f"sys must be a control.StateSpace; found {type(sys).__name__}")
+        if np.any(np.asarray(sys.D, dtype=np.float64)):
+            raise ProblemError("sys.D must be zero (no direct feedthrough); found D != 0")
+        kwargs.setdefault("C", np.asarray(sys.C, dtype=np.float64))
+        if sys.dt is None:
+            raise ProblemError(
+                "sys.dt is None (unspecified time base); expected 0 or a sample time"
+            )
+        if sys.dt == 0:
+            if dt is None:
+                raise ProblemError("dt is required to sample a continuous-time StateSpace")
+            return cls.from_continuous(sys.A, sys.B, Q, R, dt, **kwargs)
+        if dt is not None:
+            raise ProblemError(f"dt must not be given for a discrete-time sys (sys.dt={sys.dt})")
+        sample = 1.0 if sys.dt is True else float(sys.dt)
+        return cls(np.asarray(sys.A), np.asarray(sys.B), Q, R, dt=sample, **kwargs)
 
 
 def _van_loan(G: NDArray, M: NDArray, dt: float) -> tuple[NDArray, NDArray]:

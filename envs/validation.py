@@ -50,7 +50,7 @@ def as_matrix(
         M = M.reshape(-1, 1)
     elif M.ndim != 2:
         raise MatrixError(f"{name}{where} must be a 2-D matrix; found an array of shape {M.shape}")
-    if not np.all(np.isfinite(M)):
+    if not np.isfinite(M).all():
         raise MatrixError(f"{name}{where} must be finite; found NaN or inf entries")
     if shape is not None:
         rows, cols = shape
@@ -69,8 +69,10 @@ def check_symmetric(name: str, M: NDArray[np.float64], *, context: str = "") -> 
     where = f" of {context}" if context else ""
     if M.shape[0] != M.shape[1]:
         raise MatrixError(f"{name}{where} must be square; found shape {M.shape}")
-    scale = max(1.0, float(np.max(np.abs(M)))) if M.size else 1.0
-    asym = float(np.max(np.abs(M - M.T))) if M.size else 0.0
+    if not M.size:
+        return M
+    scale = max(1.0, float(abs(M).max()))
+    asym = float(abs(M - M.T).max())
     if asym > SYM_RTOL * scale:
         raise MatrixError(
             f"{name}{where} must be symmetric; found max |{name} - {name}'| = {asym:.3g}"
@@ -94,8 +96,14 @@ def check_psd(
     M = check_symmetric(name, M, context=context)
     if M.size == 0:
         return M
+    scale = max(1.0, float(abs(M).max()))
+    shift = PSD_RTOL * scale * (-1.0 if strict else 1.0)
+    try:  # fast path: a Cholesky factorisation certifies the eigenvalue bound
+        np.linalg.cholesky(M + shift * np.eye(M.shape[0]))
+        return M
+    except np.linalg.LinAlgError:
+        pass
     eig_min = float(np.linalg.eigvalsh(M)[0])
-    scale = max(1.0, float(np.max(np.abs(M))))
     if strict and eig_min <= PSD_RTOL * scale:
         raise MatrixError(
             f"{name}{where} must be positive definite; found smallest eigenvalue {eig_min:.3g}"

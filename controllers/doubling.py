@@ -1,0 +1,50 @@
+"""Structure-preserving doubling for the CARE, through a Cayley transform.
+
+Works on stacks of problems like the DARE doubling in ``lqbench.envs.dare``.
+
+Reference:
+    E. K.-W. Chu, H.-Y. Fan, W.-W. Lin, C.-S. Wang, "A structure-preserving doubling algorithm
+    for continuous-time algebraic Riccati equations", LAA 396 (2005) 55-80.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lqbench.envs.dare import mT, reduce_cross_term, sda
+
+
+def cayley_shift(A: NDArray) -> NDArray[np.float64]:
+    """The Cayley parameter ``gamma > 0`` of each problem: ``1.1 ||A||_F / sqrt(n)`` (at least
+    1e-3), a scale of ``A``'s eigenvalues; the factor keeps ``gamma`` off the eigenvalue of a
+    scaled identity. A singular ``A - gamma I`` raises ``LinAlgError``, and callers fall back."""
+    n = A.shape[-1]
+    return np.maximum(1.1 * np.linalg.norm(A, axis=(-2, -1)) / np.sqrt(n), 1e-3)
+
+
+def care_doubling(
+    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Unverified CARE solution(s) ``A'X + XA - X G X + H = 0`` by SDA after a Cayley transform.
+
+    With ``A_g = A - gamma I`` and ``W_g = A_g' + H A_g^{-1} G`` the doubling starts from
+    ``A_0 = I + 2 gamma (A_g + G A_g^{-T} H)^{-1}``, ``G_0 = 2 gamma A_g^{-1} G W_g^{-1}``,
+    ``H_0 = 2 gamma W_g^{-1} H A_g^{-1}``, which maps the Hamiltonian's stable half-plane onto
+    the unit disc.
+
+    Returns:
+        ``(P, converged)``.
+    """
+    A1, G, H = reduce_cross_term(A, B, Q, R, N)
+    gamma = cayley_shift(A1)[..., None, None]
+    eye = np.eye(A.shape[-1])
+    Ag = A1 - gamma * eye
+    with np.errstate(all="ignore"):
+        AgiG = np.linalg.solve(Ag, G)
+        Wg = mT(Ag) + H @ AgiG
+        A0 = eye + 2 * gamma * np.linalg.inv(Ag + G @ np.linalg.solve(mT(Ag), H))
+        G0 = 2 * gamma * mT(np.linalg.solve(mT(Wg), mT(AgiG)))
+        H0 = 2 * gamma * np.linalg.solve(Wg, mT(np.linalg.solve(mT(Ag), H)))
+    P, converged, _ = sda(A0, 0.5 * (G0 + mT(G0)), 0.5 * (H0 + mT(H0)))
+    return P, converged
