@@ -7,6 +7,20 @@ For a policy ``u_k = -K_k x_k`` on ``x_{k+1} = A x_k + B u_k + w_k``:
 ``E[J] = tr(P_0 (Sigma_0 + mu_0 mu_0')) + sum_{k=1}^{T} tr(P_k W)``.
 
 The optimal cost uses the same expectation with the Riccati recursion's ``P_k``.
+
+Partial observation. For *any* policy, completing the square in the cost-to-go gives
+
+``E[J] = E[J*_full] + sum_{k<T} E[(u_k + K_k x_k)' G_k (u_k + K_k x_k)]``,
+``G_k = R + B'P_{k+1}B``, ``K_k = G_k^-1 (B'P_{k+1}A + N')``,
+
+with ``E[J*_full]`` the full-information optimum above. Certainty equivalence
+``u_k = -K_k xhat[k|k]`` makes the bracket ``K_k e_k`` with the estimation error
+``e_k = x_k - xhat[k|k]``, whose covariance ``Sigma_post[k]`` does not depend on the inputs, so
+
+``E[J] = E[J*_full] + sum_{k<T} tr(Sigma_post[k] K_k' G_k K_k)``
+
+for every filter-form observer (``certainty_equivalence_cost``); the time-varying Kalman filter
+from ``x0_cov`` minimises each ``Sigma_post[k]`` and gives ``E[J*]`` (``optimal_cost``).
 """
 
 from __future__ import annotations
@@ -14,7 +28,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.controllers.riccati import riccati_recursion
+from lqbench.controllers.kalman import KalmanFilter, error_covariances, observer_gains
+from lqbench.controllers.riccati import dlqr, riccati_recursion
 from lqbench.envs import LQProblem
 from lqbench.envs.validation import as_matrix
 
@@ -35,20 +50,97 @@ def _require_fully_observed(problem: LQProblem, what: str) -> None:
         )
 
 
-def optimal_cost(problem: LQProblem) -> float:
-    """Exact expected optimal episode cost ``E[J*]`` of a fully observed problem.
+def _estimation_penalty(problem: LQProblem, K: NDArray, P: NDArray, Sigma_post: NDArray) -> float:
+    """``sum_{k<T} tr(Sigma_post[k] K_k' (R + B'P_{k+1}B) K_k)``."""
+    pb = problem
+    G = pb.R + np.einsum("ji,kjl,lm->kim", pb.B, P[1:], pb.B)  # (T, m, m)
+    KGK = np.einsum("kji,kjl,klm->kim", K, G, K)
+    return float(np.einsum("kij,kji->", Sigma_post, KGK))
 
-    On an infinite-horizon task ``P_k = P_inf`` for every k, so
-    ``E[J*] = tr(P_inf (Sigma_0 + mu mu')) + T tr(P_inf W)``. On a saturated task this is the
-    unconstrained Riccati value, a lower bound on any admissible policy's cost.
+
+def _no_saturation(problem: LQProblem, what: str) -> None:
+    if problem.saturate:
+        raise ValueError(
+            f"{what} of {problem.name or 'the problem'} needs an unsaturated task; "
+            "found saturate=True (the clipped cost has no closed form)"
+        )
+
+
+def optimal_cost(problem: LQProblem) -> float:
+    """Exact expected optimal episode cost ``E[J*]``, fully or partially observed.
+
+    Fully observed: ``tr(P_0 (Sigma_0 + mu mu')) + sum_{k=1}^{T} tr(P_k W)``; on an
+    infinite-horizon task ``P_k = P_inf``. Partially observed (LQG, u[k] uses y[k]): the same
+    plus ``sum_{k<T} tr(Sigma_post[k] K_k' (R + B'P_{k+1}B) K_k)`` with ``Sigma_post`` from the
+    time-varying Kalman filter started at ``x0_cov`` (also on infinite-horizon tasks, where the
+    control gain is stationary). On a saturated task this is the unconstrained value, a lower
+    bound on any admissible policy's cost.
 
     Raises:
-        ValueError: If the problem is partially observed.
+        MatrixError: Partially observed with V not positive definite, or ``(A, C)`` not
+            detectable on an infinite-horizon task.
     """
-    _require_fully_observed(problem, "optimal_cost")
     pb = problem
-    _, P = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, pb.horizon)
-    return _expected_cost(pb, P)
+    K, P = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, pb.horizon)
+    full = _expected_cost(pb, P)
+    if pb.fully_observed:
+        return full
+    return full + _estimation_penalty(pb, K, P, KalmanFilter(pb).Sigma_post)
+
+
+def optimal_average_cost(problem: LQProblem) -> float:
+    """Infinite-horizon optimal average stage cost ``lim E[J*] / T``.
+
+    ``tr(P W)`` fully observed, ``tr(P W) + tr(Sigma K'(R + B'PB) K)`` partially observed, with
+    P the stabilising DARE solution, K the stationary LQR gain and Sigma the steady-state
+    *a-posteriori* Kalman covariance. It ignores ``Qf`` and ``x0``: it is the rate of the
+    infinite-horizon version of the task.
+
+    Raises:
+        MatrixError: V not positive definite, or ``(A, C)`` not detectable.
+        RiccatiError: The dual DARE has no stabilising solution.
+    """
+    pb = problem
+    K, P = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+    average = float(np.trace(P @ pb.W))
+    if pb.fully_observed:
+        return average
+    Sigma = KalmanFilter(pb, steady_state=True).stationary.Sigma_post
+    return average + float(np.trace(Sigma @ K.T @ (pb.R + pb.B.T @ P @ pb.B) @ K))
+
+
+def certainty_equivalence_cost(problem: LQProblem, L: ArrayLike) -> float:
+    """Exact expected episode cost of ``u_k = -K_k xhat[k|k]`` with any filter-form observer.
+
+    K_k are the LQ-optimal gains (those of ``LQR`` / ``LQG``); the observer is
+    ``xhat[k|k] = xhat[k|k-1] + L_k (y_k - C xhat[k|k-1])``, ``xhat[k+1|k] = A xhat[k|k] + B u_k``,
+    ``xhat[0|-1] = x0_mean``. Then
+    ``E[J] = optimal full-information cost + sum_k tr(Sigma_post[k] K_k' G_k K_k)`` with the
+    observer's error covariances (``error_covariances``). The time-varying Kalman gains give
+    ``optimal_cost``; the regret of any other observer is
+    ``sum_k tr((Sigma_post[k] - Sigma_kalman[k]) K_k' G_k K_k) >= 0``.
+
+    Args:
+        problem: An unsaturated ``LQProblem``.
+        L: Stationary (n, p) or time-varying (T, n, p) **filter-form** observer gains.
+
+    Returns:
+        ``E[J]``; ``inf`` on an infinite-horizon task when a stationary L gives an unstable
+        error (``rho((I - L C) A) >= 1``), since the cost of the infinite task diverges.
+
+    Raises:
+        ValueError: Malformed L or a saturated task.
+    """
+    pb = problem
+    _no_saturation(pb, "certainty_equivalence_cost")
+    gains = observer_gains(pb, L)
+    if pb.infinite_horizon and np.asarray(L).ndim == 2:
+        rho = np.max(np.abs(np.linalg.eigvals((np.eye(pb.n) - gains[0] @ pb.C) @ pb.A)))
+        if rho >= 1.0:
+            return float("inf")
+    K, P = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, pb.horizon)
+    Sigma_post = error_covariances(pb, gains)[1]
+    return _expected_cost(pb, P) + _estimation_penalty(pb, K, P, Sigma_post)
 
 
 def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
@@ -68,11 +160,7 @@ def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
     """
     pb = problem
     _require_fully_observed(pb, "linear_policy_cost")
-    if pb.saturate:
-        raise ValueError(
-            f"linear_policy_cost of {pb.name or 'the problem'} needs an unsaturated task; "
-            "found saturate=True (the clipped cost has no closed form)"
-        )
+    _no_saturation(pb, "linear_policy_cost")
     K_arr = np.asarray(K, dtype=np.float64)
     if K_arr.ndim == 3:
         if K_arr.shape != (pb.horizon, pb.m, pb.n) or not np.all(np.isfinite(K_arr)):
