@@ -28,7 +28,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.controllers.kalman import KalmanFilter, error_covariances, observer_gains
+from lqbench.controllers.kalman import (
+    KalmanFilter,
+    error_covariances,
+    kalman_gain,
+    observer_gains,
+)
 from lqbench.controllers.riccati import dlqr, riccati_recursion
 from lqbench.envs import LQProblem
 from lqbench.envs.validation import as_matrix
@@ -105,7 +110,7 @@ def optimal_average_cost(problem: LQProblem) -> float:
     average = float(np.trace(P @ pb.W))
     if pb.fully_observed:
         return average
-    Sigma = KalmanFilter(pb, steady_state=True).stationary.Sigma_post
+    Sigma = kalman_gain(pb.A, pb.C, pb.W, pb.V, context=pb.name or "LQProblem").Sigma_post
     return average + float(np.trace(Sigma @ K.T @ (pb.R + pb.B.T @ P @ pb.B) @ K))
 
 

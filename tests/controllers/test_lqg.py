@@ -87,9 +87,18 @@ def test_scalar_lqg_cost_by_hand():
     np.testing.assert_allclose(policy.observer.L[:, 0, 0], [1 / 2, 3 / 5], rtol=1e-14)
 
 
-@pytest.mark.parametrize("finite", [False, True])
-def test_lqg_monte_carlo_cost_matches_optimal_cost(finite):
-    pb = _po(1, Qf=2.0 * np.eye(4)) if finite else _po(1)
+def _position_only_double_integrator(di: LQProblem) -> LQProblem:
+    """The double integrator (cross term N, double pole at 1) seen through a noisy position."""
+    return di.replace(C=[[1.0, 0.0]], V=[[0.01]], horizon=60, name="DoubleIntegrator-PO")
+
+
+@pytest.mark.parametrize("case", ["infinite", "finite", "double-integrator"])
+def test_lqg_monte_carlo_cost_matches_optimal_cost(case, di):
+    pb = {
+        "infinite": lambda: _po(1),
+        "finite": lambda: _po(1, Qf=2.0 * np.eye(4)),
+        "double-integrator": lambda: _position_only_double_integrator(di),
+    }[case]()
     J = episode_costs(LQG.from_problem(pb), lambda: LinearQuadraticEnv(pb), range(EPISODES))
     mean, half = _interval(J)
     exact = optimal_cost(pb)
@@ -108,7 +117,9 @@ def test_exact_costs_agree_with_augmented_state_recursion(seed, finite):
         brute = augmented_cost(pb, policy.gains, policy.observer.L)
         exact = certainty_equivalence_cost(pb, policy.observer.L)
         assert exact == pytest.approx(brute, rel=1e-9)
-    assert certainty_equivalence_cost(pb, LQG(pb).observer.L) == optimal_cost(pb)
+    assert certainty_equivalence_cost(pb, LQG(pb).observer.L) == pytest.approx(
+        optimal_cost(pb), rel=1e-13
+    )
 
 
 @pytest.mark.parametrize("finite", [False, True])
@@ -182,7 +193,9 @@ def test_lqg_reduces_to_lqr_when_fully_observed(di, finite):
         a_lqg, state = lqg.predict(obs, state)
         a_lqr, lqr_state = lqr.predict(obs, lqr_state)
         np.testing.assert_array_equal(a_lqg, a_lqr)
-    assert certainty_equivalence_cost(pb, lqg.observer.L) == optimal_cost(pb)
+    assert certainty_equivalence_cost(pb, lqg.observer.L) == pytest.approx(
+        optimal_cost(pb), rel=1e-13
+    )
 
 
 def test_lqg_gains_agree_with_python_control():
