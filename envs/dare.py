@@ -219,7 +219,7 @@ def solve_verified(
             candidates.append(P)
             return verify(P)
         except (np.linalg.LinAlgError, ValueError) as exc:
-            error = exc
+            error = RiccatiError(f"{name} method failed: {exc}")
     for P in candidates:
         if np.isfinite(P).all():
             try:

@@ -63,18 +63,25 @@ def uncontrollable_unstable_modes(
         The failing eigenvalues; empty when ``(A, B)`` is stabilisable.
     """
     n = A.shape[0]
-    # Balance first (diagonal similarity, unit-norm input columns): neither changes the rank
-    # of [lambda I - A, B], and both keep badly scaled models from looking rank deficient.
-    _, (d, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
-    A = A * (1.0 / d)[:, None] * d[None, :]
-    B = B / d[:, None]
-    B = B / np.maximum(np.linalg.norm(B, axis=0), np.finfo(float).tiny)
-    scale = max(1.0, float(np.linalg.norm(np.hstack([A, B]), 2)))
+
+    def deficient(A_: NDArray, B_: NDArray, lam: complex) -> bool:
+        scale = max(1.0, float(np.linalg.norm(np.hstack([A_, B_]), 2)))
+        M = np.hstack([lam * np.eye(n) - A_, B_])
+        return np.linalg.svd(M, compute_uv=False)[-1] <= PBH_RTOL * scale
+
+    # Also test a balanced copy (diagonal similarity, unit-norm input columns): neither changes
+    # the rank of [lambda I - A, B], and a mode counts as reachable when either copy shows
+    # full rank, so neither a badly scaled model nor an extreme balancing looks deficient.
+    with np.errstate(all="ignore"):
+        _, (d, _) = scipy.linalg.matrix_balance(A, permute=False, separate=True)
+        Ab = A * (1.0 / d)[:, None] * d[None, :]
+        Bb = B / d[:, None]
+        Bb = Bb / np.maximum(np.linalg.norm(Bb, axis=0), np.finfo(float).tiny)
+    balanced_ok = np.isfinite(Ab).all() and np.isfinite(Bb).all()
     bad = [
         lam
         for lam in _unstable_eigenvalues(A, discrete=discrete)
-        if np.linalg.svd(np.hstack([lam * np.eye(n) - A, B]), compute_uv=False)[-1]
-        <= PBH_RTOL * scale
+        if deficient(A, B, lam) and (not balanced_ok or deficient(Ab, Bb, lam))
     ]
     return np.asarray(bad, dtype=np.complex128)
 
