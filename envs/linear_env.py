@@ -9,10 +9,15 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
+from lqbench.envs.kernel import StepKernel
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.validation import psd_factor
 
 Observe = Literal["state", "output"]
+
+
+#: Noise is drawn in blocks of this many steps (one call per stream and block, not per step).
+NOISE_BLOCK = 256
 
 
 def episode_streams(entropy: int) -> tuple[np.random.Generator, ...]:
@@ -22,6 +27,38 @@ def episode_streams(entropy: int) -> tuple[np.random.Generator, ...]:
     episode depends on its seed alone, never on the actions taken.
     """
     return tuple(np.random.default_rng(s) for s in np.random.SeedSequence(entropy).spawn(3))
+
+
+def episode_entropy(np_random: np.random.Generator) -> int:
+    """The entropy of an env's next episode, drawn from the env's own generator."""
+    return int(np_random.integers(2**63 - 1))
+
+
+def initial_state(
+    rng: np.random.Generator, mean: NDArray[np.float64], factor: NDArray[np.float64] | None
+) -> NDArray[np.float64]:
+    """``x0 = mean + L z`` with ``z ~ N(0, I)`` from ``rng`` and ``L L' = x0_cov`` (or ``None``)."""
+    if factor is None:
+        return mean.copy()
+    return mean + factor @ rng.standard_normal(mean.shape[0])
+
+
+def noise_block(
+    rng: np.random.Generator, steps: int, factor: NDArray[np.float64] | None
+) -> NDArray[np.float64] | None:
+    """The next ``steps`` noise vectors of a stream, ``(steps, d)``: ``z @ L'``, ``z ~ N(0, I)``.
+
+    Blocks of one stream drawn in sequence continue its realisation. ``None`` when the
+    covariance is zero (nothing is drawn: the stream is not used).
+    """
+    if factor is None:
+        return None
+    return rng.standard_normal((steps, factor.shape[1])) @ factor.T
+
+
+def noise_factor(cov: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """A factor ``L`` with ``L L' = cov``, or ``None`` when ``cov = 0``."""
+    return psd_factor(cov) if np.any(cov) else None
 
 
 class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -105,11 +142,11 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         obs_dim = (problem.n if observe == "state" else problem.p) + int(self.time_aware)
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (problem.m,), np.float32)
-        self._x0_factor = psd_factor(problem.x0_cov)
-        self._w_factor = psd_factor(problem.W)
-        self._v_factor = psd_factor(problem.V)
+        self._x0_factor = noise_factor(problem.x0_cov)
+        self._w_factor = noise_factor(problem.W)
+        self._v_factor = noise_factor(problem.V) if observe == "output" else None
+        self._kernel = StepKernel(problem, 1)
         self._k = -1
-        self._x = np.zeros(problem.n)
 
     @property
     def name(self) -> str:
@@ -121,7 +158,7 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     @property
     def state(self) -> NDArray[np.float64]:
         """The current plant state (float64, a copy)."""
-        return self._x.copy()
+        return self._kernel.x[:, 0].copy()
 
     def reset(
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
@@ -130,10 +167,8 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if options:
             raise ValueError(f"{self.name}: reset takes no options; found {sorted(options)}")
         pb = self.problem
-        x0_rng, w_rng, v_rng = episode_streams(int(self.np_random.integers(2**63 - 1)))
-        self._x = pb.x0_mean + self._x0_factor @ x0_rng.standard_normal(pb.n)
-        self._w = w_rng.standard_normal((pb.horizon, pb.n)) @ self._w_factor.T
-        self._v = v_rng.standard_normal((pb.horizon + 1, pb.p)) @ self._v_factor.T
+        x0_rng, self._w_rng, self._v_rng = episode_streams(episode_entropy(self.np_random))
+        self._kernel.x[:, 0] = initial_state(x0_rng, pb.x0_mean, self._x0_factor)
         self._k = 0
         return self._observation(), {}
 
@@ -153,16 +188,19 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"{self.name}: action must be finite; found {a}")
         if pb.saturate:
             a = np.clip(a, -1.0, 1.0)
-        u = pb.u_scale * a
-        x = self._x
-        cost = float(x @ pb.Q @ x + u @ pb.R @ u + 2.0 * x @ pb.N @ u)
-        self._x = pb.A @ x + pb.B @ u + self._w[self._k]
+        kernel = self._kernel
+        kernel.z[pb.n :, 0] = pb.u_scale * a
+        k = self._k
+        if k % NOISE_BLOCK == 0:
+            self._w = noise_block(self._w_rng, min(NOISE_BLOCK, pb.horizon - k), self._w_factor)
+        w = None if self._w is None else self._w[k % NOISE_BLOCK][:, None]
+        cost = float(kernel.step(w)[0])
         self._k += 1
         info: dict[str, Any] = {"cost": cost}
         reward = -cost
         done = self._k == pb.horizon
         if done:
-            terminal = float(self._x @ pb.terminal_weight @ self._x)
+            terminal = float(kernel.terminal_cost()[0])
             info["terminal_cost"] = terminal
             if not pb.infinite_horizon:
                 reward -= terminal
@@ -171,8 +209,15 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return self._observation(), reward, terminated, truncated, info
 
     def _observation(self) -> NDArray[np.float32]:
-        pb = self.problem
-        obs = self._x if self.observe == "state" else pb.C @ self._x + self._v[self._k]
+        pb, k = self.problem, self._k
+        if self.observe == "state":
+            obs = self._kernel.x[:, 0]
+        else:
+            if k % NOISE_BLOCK == 0:
+                steps = min(NOISE_BLOCK, pb.horizon + 1 - k)
+                self._v = noise_block(self._v_rng, steps, self._v_factor)
+            v = None if self._v is None else self._v[k % NOISE_BLOCK][:, None]
+            obs = self._kernel.output(v)[:, 0]
         if self.time_aware:
-            obs = np.append(obs, self._k / pb.horizon)
+            obs = np.append(obs, k / pb.horizon)
         return obs.astype(np.float32)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from lqbench.envs.plants._common import sensors
 from lqbench.envs.problem import LQProblem
 
 
@@ -17,6 +18,8 @@ def double_integrator(
     force_noise: float = 0.1,
     horizon: int = 200,
     u_scale: float = 5.0,
+    measure_outputs: bool = False,
+    position_noise: float = 0.01,
 ) -> LQProblem:
     r"""A point mass on a frictionless line, sampled exactly under zero-order hold.
 
@@ -38,6 +41,8 @@ def double_integrator(
         force_noise: Intensity of the white force disturbance [N^2 s].
         horizon: Episode length in steps (default 200, i.e. 20 s at dt = 0.1 s).
         u_scale: Force [N] applied for action 1.
+        measure_outputs: Observe the position only, with sensor noise.
+        position_noise: Standard deviation of the position sensor [m].
 
     Returns:
         The infinite-horizon task with ``x0 ~ N(0, I)``.
@@ -55,4 +60,5 @@ def double_integrator(
         horizon=horizon,
         u_scale=u_scale,
         name="DoubleIntegrator",
+        **(sensors([0], 2, position_noise) if measure_outputs else {}),
     )

@@ -1,0 +1,94 @@
+"""Batched arithmetic of one step, shared by the single and the vector env.
+
+Both envs run the same code on arrays laid out ``(rows, batch)``: the single env with
+``batch = 1``, the vector env with ``batch = num_envs``. Every product is accumulated with
+elementwise numpy operations in a fixed order (no BLAS, no pairwise reductions), and IEEE
+arithmetic rounds each elementwise operation identically whatever the batch size, so env ``i``
+of a vector env computes bit for bit what a single env computes from the same state and noise.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lqbench.envs.problem import LQProblem
+
+
+def _columns(M: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+    return [np.ascontiguousarray(M[:, j : j + 1]) for j in range(M.shape[1])]
+
+
+class StepKernel:
+    r"""``x+ = A x + B u + w`` and ``c = [x; u]' [[Q, N], [N', R]] [x; u]`` for a batch.
+
+    The stacked matrix ``G = [[A, B], [Q, N], [N', R]]`` (``n + K`` rows, ``K = n + m``) is
+    applied column by column: ``acc = sum_j G[:, j] z_j`` in order ``j = 0..K-1``, then
+    ``c = sum_i z_i (acc_{n+i})`` in order ``i = 0..K-1``.
+
+    Attributes:
+        z: (K, batch) buffer holding ``[x; u]``; callers write ``u`` into ``z[n:]`` before
+            ``step`` and read the next state from ``z[:n]`` after it.
+    """
+
+    def __init__(self, problem: LQProblem, batch: int) -> None:
+        pb = problem
+        self.n, self.K = pb.n, pb.n + pb.m
+        G = np.block([[pb.A, pb.B], [pb.Q, pb.N], [pb.N.T, pb.R]])
+        self._G = _columns(G)
+        self._P = _columns(np.asarray(pb.terminal_weight))
+        self._C = _columns(np.asarray(pb.C))
+        self.z = np.zeros((self.K, batch))
+        self._acc = np.empty((self.n + self.K, batch))
+        self._tmp = np.empty_like(self._acc)
+        self._prod = np.empty((self.K, batch))
+        self._cost = np.empty(batch)
+
+    @property
+    def x(self) -> NDArray[np.float64]:
+        """(n, batch) view of the state."""
+        return self.z[: self.n]
+
+    def step(self, w: NDArray[np.float64] | None) -> NDArray[np.float64]:
+        """Advance ``z[:n]`` in place by one step with noise ``w`` (n, batch) or none.
+
+        Returns:
+            (batch,) stage costs on the pre-step state (a buffer, overwritten next call).
+        """
+        z, acc, tmp, n = self.z, self._acc, self._tmp, self.n
+        np.multiply(self._G[0], z[0], out=acc)
+        for j in range(1, self.K):
+            np.multiply(self._G[j], z[j], out=tmp)
+            np.add(acc, tmp, out=acc)
+        np.multiply(z, acc[n:], out=self._prod)
+        cost = self._cost
+        np.copyto(cost, self._prod[0])
+        for i in range(1, self.K):
+            np.add(cost, self._prod[i], out=cost)
+        if w is None:
+            np.copyto(z[:n], acc[:n])
+        else:
+            np.add(acc[:n], w, out=z[:n])
+        return cost
+
+    def terminal_cost(self) -> NDArray[np.float64]:
+        """(batch,) ``x' P x`` with ``P`` the terminal weight (a new array)."""
+        x = self.x
+        Px = self._P[0] * x[0]
+        for j in range(1, self.n):
+            Px += self._P[j] * x[j]
+        Px *= x
+        out = Px[0].copy()
+        for i in range(1, self.n):
+            out += Px[i]
+        return out
+
+    def output(self, v: NDArray[np.float64] | None) -> NDArray[np.float64]:
+        """(p, batch) ``C x + v`` (a new array); ``v`` (p, batch) or none."""
+        x = self.x
+        y = self._C[0] * x[0]
+        for j in range(1, self.n):
+            y += self._C[j] * x[j]
+        if v is not None:
+            y += v
+        return y

@@ -1,0 +1,87 @@
+"""Helpers shared by the plant modules: argument checks, sensor models and the u_scale rule."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lqbench.envs.linalg import dare_gain
+from lqbench.envs.problem import LQProblem, ProblemError
+
+#: ``u_scale`` default: this many closed-loop standard deviations of each optimal input.
+U_SCALE_SIGMAS = 3.5
+
+
+def check_count(name: str, value: Any, plant: str, *, low: int = 1, high: int | None = None) -> int:
+    """``value`` as an int in ``[low, high]``.
+
+    Raises:
+        ProblemError: Naming the argument, the valid range and the value found.
+    """
+    bad = isinstance(value, bool) or not isinstance(value, int | np.integer)
+    if bad or value < low or (high is not None and value > high):
+        valid = f"an integer >= {low}" if high is None else f"an integer in [{low}, {high}]"
+        raise ProblemError(f"{name} of {plant} must be {valid}; found {value!r}")
+    return int(value)
+
+
+def sensors(
+    measured: list[int] | NDArray[np.int64], n: int, noise_std: float | NDArray[np.float64]
+) -> dict[str, NDArray[np.float64]]:
+    """``C`` and ``V`` of sensors that measure some states with white noise.
+
+    Args:
+        measured: Indices of the measured states (p of them).
+        n: Number of states.
+        noise_std: Standard deviation of each sensor's noise (scalar or (p,)), in the states' units.
+
+    Returns:
+        ``{"C": (p, n) selection matrix, "V": (p, p) diagonal noise covariance}``.
+    """
+    idx = np.asarray(measured, dtype=np.int64)
+    std = np.broadcast_to(np.asarray(noise_std, dtype=np.float64), idx.shape)
+    return {"C": np.eye(n)[idx], "V": np.diag(std**2)}
+
+
+def closed_loop_input_std(problem: LQProblem) -> NDArray[np.float64]:
+    r"""Largest standard deviation over the episode of each input of the optimal policy.
+
+    Under ``u = -K x`` with the infinite-horizon gain, ``x_k ~ N(mu_k, S_k)`` with
+    ``mu_{k+1} = A_K mu_k``, ``S_{k+1} = A_K S_k A_K' + W`` from ``(x0_mean, x0_cov)``; the
+    value returned is ``max_k sqrt(diag(K (S_k + mu_k mu_k') K'))``, in physical input units
+    (the root mean square, so a non-zero mean counts too).
+
+    Returns:
+        (m,) array.
+    """
+    pb = problem
+    K = dare_gain(pb.terminal_weight, pb.A, pb.B, pb.R, pb.N) if pb.infinite_horizon else None
+    if K is None:  # finite task: the stationary gain still describes the nominal regime
+        K = dare_gain(problem.replace(Qf="infinite").terminal_weight, pb.A, pb.B, pb.R, pb.N)
+    A_K = pb.A - pb.B @ K
+    S = pb.x0_cov + np.outer(pb.x0_mean, pb.x0_mean)
+    worst = np.zeros(pb.m)
+    for _ in range(pb.horizon):
+        worst = np.maximum(worst, np.einsum("ij,jk,ik->i", K, S, K))
+        S = A_K @ S @ A_K.T + pb.W
+    return np.sqrt(worst)
+
+
+def with_nominal_u_scale(problem: LQProblem, u_scale: Any = None) -> LQProblem:
+    """The problem with ``u_scale`` set: as given, or by the catalogue's rule.
+
+    The rule: ``u_scale_i = U_SCALE_SIGMAS * closed_loop_input_std(problem)_i`` rounded up to two
+    significant digits, so that each optimal input is Gaussian with at most
+    ``1 / U_SCALE_SIGMAS`` of the box half-width as standard deviation at every step (outside the
+    box with probability at most 0.05% per input and step). An input whose optimal value is
+    always 0 keeps ``u_scale = 1``.
+    """
+    if u_scale is not None:
+        return problem.replace(u_scale=u_scale)
+    scale = U_SCALE_SIGMAS * closed_loop_input_std(problem)
+    if not np.all(scale > 0):  # an input the optimum never uses keeps unit scale
+        scale = np.where(scale > 0, scale, 1.0)
+    digits = 10.0 ** (np.floor(np.log10(scale)) - 1)
+    return problem.replace(u_scale=np.ceil(scale / digits) * digits)

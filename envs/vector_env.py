@@ -1,0 +1,288 @@
+"""A natively batched Gymnasium vector env: all envs of an ``LQProblem`` in one numpy update."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+from numpy.typing import NDArray
+
+from lqbench.envs.kernel import StepKernel
+from lqbench.envs.linear_env import (
+    NOISE_BLOCK,
+    Observe,
+    episode_entropy,
+    episode_streams,
+    initial_state,
+    noise_block,
+    noise_factor,
+)
+from lqbench.envs.problem import LQProblem
+
+__all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "spawn_seeds"]
+
+_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
+
+
+def spawn_seeds(seed: int, num_envs: int) -> list[int]:
+    """The seeds of the single envs that the envs of a vector env seeded ``seed`` reproduce.
+
+    ``spawn_seeds(s, N)[i] = SeedSequence(s).spawn(N)[i].generate_state(1, uint64)[0] >> 1``
+    (a 63-bit integer): env ``i`` of ``LinearQuadraticVectorEnv(problem, N).reset(seed=s)``
+    follows bit for bit the trajectory of ``LinearQuadraticEnv(problem).reset(seed=seeds[i])``,
+    episode after episode, for the same actions.
+
+    Args:
+        seed: Non-negative integer root seed.
+        num_envs: Number of envs (>= 1).
+    """
+    children = np.random.SeedSequence(seed).spawn(num_envs)
+    return [int(c.generate_state(1, np.uint64)[0] >> np.uint64(1)) for c in children]
+
+
+class LinearQuadraticVectorEnv(VectorEnv):
+    r"""## Description
+
+    ``num_envs`` copies of ``LinearQuadraticEnv(problem)`` stepped together: one numpy update
+    (``StepKernel``, layout ``(state, env)``) advances every env, and each env's noise is drawn
+    ``NOISE_BLOCK`` steps at a time, so a step costs no per-env Python call. Env ``i`` after
+    ``reset(seed=s)`` reproduces exactly (bitwise states, observations and costs) the single env
+    reset with ``seed=spawn_seeds(s, num_envs)[i]``, including across autoresets (the envs'
+    episodes all have ``horizon`` steps, so they end and restart together).
+
+    ## Spaces
+
+    ``single_action_space = Box(-1, 1, (m,), float32)`` and ``single_observation_space`` as in
+    ``LinearQuadraticEnv``; ``action_space`` and ``observation_space`` are their batches
+    ``(num_envs, .)``.
+
+    ## Rewards and info
+
+    ``rewards[i] = -c_i`` (minus the terminal cost on the last step of a finite task).
+    ``info["cost"]`` (float64, ``(num_envs,)``) with mask ``info["_cost"]``; on the last step
+    ``info["terminal_cost"]`` and ``info["_terminal_cost"]`` (Gymnasium's vector info convention).
+
+    ## Autoreset
+
+    ``metadata["autoreset_mode"]`` is the instance's mode, ``NEXT_STEP`` (default: the step after
+    an episode's end resets, returning the first observation, reward 0 and an empty info) or
+    ``SAME_STEP`` (the last step resets at once; its observation and info are in
+    ``info["final_obs"]`` and ``info["final_info"]``); ``metadata["autoreset_modes"]`` lists both.
+
+    ## Arguments
+
+    * ``problem``: the ``LQProblem``; ``num_envs`` >= 1.
+    * ``observe``, ``time_aware``: as ``LinearQuadraticEnv``.
+    * ``autoreset_mode``: an ``AutoresetMode`` or its value string.
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "autoreset_modes": _MODES}  # noqa: RUF012
+
+    def __init__(
+        self,
+        problem: LQProblem,
+        num_envs: int,
+        *,
+        observe: Observe | None = None,
+        time_aware: bool = False,
+        autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+    ) -> None:
+        if not isinstance(problem, LQProblem):
+            raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
+        ctx = problem.name or type(self).__name__
+        if isinstance(num_envs, bool) or not isinstance(num_envs, int | np.integer) or num_envs < 1:
+            raise ValueError(f"num_envs of {ctx} must be an integer >= 1; found {num_envs!r}")
+        if observe is None:
+            observe = "state" if problem.fully_observed else "output"
+        if observe not in ("state", "output"):
+            raise ValueError(f"observe of {ctx} must be 'state' or 'output'; found {observe!r}")
+        valid = [m.value for m in _MODES]
+        try:
+            mode = AutoresetMode(autoreset_mode)
+        except ValueError:
+            mode = None
+        if mode not in _MODES:
+            raise ValueError(
+                f"autoreset_mode of {ctx} must be one of {valid}; found {autoreset_mode!r}"
+            )
+        self.problem = problem
+        self.num_envs = int(num_envs)
+        self.observe: Observe = observe
+        self.time_aware = bool(time_aware)
+        self.autoreset_mode = mode
+        self.metadata = {**type(self).metadata, "autoreset_mode": mode}
+        pb, E = problem, self.num_envs
+        obs_dim = (pb.n if observe == "state" else pb.p) + int(self.time_aware)
+        self.single_observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
+        self.single_action_space = spaces.Box(-1.0, 1.0, (pb.m,), np.float32)
+        self.observation_space = batch_space(self.single_observation_space, E)
+        self.action_space = batch_space(self.single_action_space, E)
+        self._x0_factor = noise_factor(pb.x0_cov)
+        self._w_factor = noise_factor(pb.W)
+        self._v_factor = noise_factor(pb.V) if observe == "output" else None
+        self._kernel = StepKernel(pb, E)
+        self._w = None if self._w_factor is None else np.empty((NOISE_BLOCK, pb.n, E))
+        self._v = None if self._v_factor is None else np.empty((NOISE_BLOCK, pb.p, E))
+        self._u_scale = np.ascontiguousarray(pb.u_scale[:, None])
+        self._rngs: list[np.random.Generator] = []
+        self._k = -1
+        self._done = False
+
+    @property
+    def name(self) -> str:
+        """The env's name in messages: the spec id when registered, else the problem name."""
+        if self.spec is not None:
+            return self.spec.id
+        return self.problem.name or type(self).__name__
+
+    @property
+    def states(self) -> NDArray[np.float64]:
+        """The current plant states, ``(num_envs, n)`` float64 (a copy)."""
+        return self._kernel.x.T.copy()
+
+    # -- reset -----------------------------------------------------------------------------
+
+    def reset(
+        self,
+        *,
+        seed: int | list[int] | None = None,
+        options: dict[str, Any] | None = None,
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        """Reset every env.
+
+        Args:
+            seed: ``int`` s: env i is seeded with ``spawn_seeds(s, num_envs)[i]``; a list of
+                ``num_envs`` ints: env i is seeded with ``seed[i]`` directly; ``None``: the
+                first call seeds from OS entropy, later calls continue each env's generator.
+            options: Not supported (must be empty).
+        """
+        if options:
+            raise ValueError(f"{self.name}: reset takes no options; found {sorted(options)}")
+        if isinstance(seed, int | np.integer) and not isinstance(seed, bool):
+            super().reset(seed=int(seed))
+            seeds: list[int | None] = list(spawn_seeds(int(seed), self.num_envs))
+        elif seed is None:
+            seeds = [None] * self.num_envs if not self._rngs else []
+            if seeds:
+                root = int(np.random.SeedSequence().entropy)  # type: ignore[arg-type]
+                seeds = list(spawn_seeds(root, self.num_envs))
+        else:
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(
+                    f"{self.name}: seed must be an int, None or a list of num_envs="
+                    f"{self.num_envs} ints; found a list of {len(seeds)}"
+                )
+        if seeds:
+            self._rngs = [seeding.np_random(s)[0] for s in seeds]
+        self._start_episodes()
+        return self._observation(), {}
+
+    def _start_episodes(self) -> None:
+        pb, x = self.problem, self._kernel.x
+        self._w_rngs, self._v_rngs = [], []
+        for i, rng in enumerate(self._rngs):
+            x0_rng, w_rng, v_rng = episode_streams(episode_entropy(rng))
+            x[:, i] = initial_state(x0_rng, pb.x0_mean, self._x0_factor)
+            self._w_rngs.append(w_rng)
+            self._v_rngs.append(v_rng)
+        self._k = 0
+        self._done = False
+
+    def _draw(self, buf: NDArray | None, rngs: list, steps: int, factor: NDArray | None) -> None:
+        if buf is None:
+            return
+        for i, rng in enumerate(rngs):
+            buf[:steps, :, i] = noise_block(rng, steps, factor)
+
+    # -- step ------------------------------------------------------------------------------
+
+    def step(
+        self, actions: NDArray[np.float32]
+    ) -> tuple[
+        NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict
+    ]:
+        pb, E = self.problem, self.num_envs
+        if self._k < 0:
+            raise RuntimeError(f"{self.name}: call reset() before step()")
+        a = self._check_actions(actions)
+        zeros = np.zeros(E, dtype=np.bool_)
+        if self._done:  # NEXT_STEP: this step only resets
+            self._start_episodes()
+            return self._observation(), np.zeros(E), zeros, zeros.copy(), {}
+        kernel, k = self._kernel, self._k
+        u = kernel.z[pb.n :]
+        if pb.saturate:
+            np.clip(a.T, -1.0, 1.0, out=u)
+        else:
+            np.copyto(u, a.T)
+        u *= self._u_scale
+        if k % NOISE_BLOCK == 0:
+            self._draw(self._w, self._w_rngs, min(NOISE_BLOCK, pb.horizon - k), self._w_factor)
+        w = None if self._w is None else self._w[k % NOISE_BLOCK]
+        cost = kernel.step(w).copy()
+        self._k += 1
+        rewards = -cost
+        info: dict[str, Any] = {"cost": cost, "_cost": np.ones(E, dtype=np.bool_)}
+        done = self._k == pb.horizon
+        terminated, truncated = zeros, zeros.copy()
+        if done:
+            terminal = kernel.terminal_cost()
+            info["terminal_cost"] = terminal
+            info["_terminal_cost"] = np.ones(E, dtype=np.bool_)
+            if pb.infinite_horizon:
+                truncated[:] = True
+            else:
+                rewards -= terminal
+                terminated[:] = True
+        obs = self._observation()
+        if done and self.autoreset_mode == AutoresetMode.SAME_STEP:
+            final_obs = np.empty(E, dtype=object)
+            final_obs[:] = list(obs)
+            mask = np.ones(E, dtype=np.bool_)
+            info = {"final_obs": final_obs, "_final_obs": mask, "final_info": info}
+            info["_final_info"] = mask.copy()
+            self._start_episodes()
+            obs = self._observation()
+        elif done:
+            self._done = True
+        return obs, rewards, terminated, truncated, info
+
+    def _check_actions(self, actions: Any) -> NDArray[np.float64]:
+        E, m = self.num_envs, self.problem.m
+        a = np.asarray(actions, dtype=np.float64)
+        if a.shape != (E, m):
+            raise ValueError(
+                f"{self.name}: actions must have shape (num_envs, m) = ({E}, {m}); "
+                f"found shape {a.shape}"
+            )
+        finite = np.isfinite(a).all(axis=1)
+        if not finite.all():
+            bad = np.flatnonzero(~finite)
+            raise ValueError(
+                f"{self.name}: actions must be finite; found NaN or inf in envs {bad[:10].tolist()}"
+            )
+        return a
+
+    def _observation(self) -> NDArray[np.float32]:
+        pb, k, E = self.problem, self._k, self.num_envs
+        if self.observe == "state":
+            values = self._kernel.x
+        else:
+            if k % NOISE_BLOCK == 0:
+                steps = min(NOISE_BLOCK, pb.horizon + 1 - k)
+                self._draw(self._v, self._v_rngs, steps, self._v_factor)
+            values = self._kernel.output(None if self._v is None else self._v[k % NOISE_BLOCK])
+        obs = np.empty((E, self.single_observation_space.shape[0]), dtype=np.float32)
+        obs[:, : values.shape[0]] = values.T
+        if self.time_aware:
+            obs[:, -1] = k / pb.horizon
+        return obs
