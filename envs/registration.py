@@ -8,7 +8,7 @@ Ids are ``lqbench/<Plant><suffix>-v0`` for every plant of ``PLANTS`` and every v
 | `"nominal"` |           | noisy, infinite horizon (episodes truncate), unsaturated            |
 | `"finite"`  | `-Finite` | terminal weight ``FINITE_QF_FACTOR * P_inf``, time-aware observation |
 | `"po"`      | `-PO`     | partially observed: ``y = C x + v`` from the plant's sensors         |
-| `"sat"`     | `-Sat`    | inputs clipped to a box ``SAT_FACTOR`` times the nominal one        |
+| `"sat"`     | `-Sat`    | inputs clipped to ``SAT_SIGMAS`` RMS sizes of the optimal input     |
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import Any
 import gymnasium as gym
 
 from lqbench.envs.linear_env import LinearQuadraticEnv, Observe
-from lqbench.envs.plants import PLANTS
+from lqbench.envs.plants import PLANTS, closed_loop_input_std
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 
@@ -27,8 +27,8 @@ from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 VARIANTS = {"nominal": "", "finite": "-Finite", "po": "-PO", "sat": "-Sat"}
 #: Terminal weight of the finite-horizon variant, relative to the infinite-horizon value P_inf.
 FINITE_QF_FACTOR = 0.5
-#: Input box of the saturated variant relative to the nominal one (``u_scale`` times this).
-SAT_FACTOR = 0.25
+#: Input box of the saturated variant: this many RMS sizes (over the episode) of each optimal input.
+SAT_SIGMAS = 1.0
 
 
 def _choose(kind: str, value: Any, valid: list[str]) -> str:
@@ -47,9 +47,11 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
       gains vary near the end); episodes terminate and charge ``x_T' Qf x_T``.
     * ``"po"``: the plant's sensors (``measure_outputs=True``: ``C`` and ``V > 0`` in the plant's
       docstring); the optimum is the LQG one.
-    * ``"sat"``: ``saturate=True`` with ``u_scale`` multiplied by ``SAT_FACTOR``, so the optimal
-      unconstrained policy leaves the box on a sizable fraction of steps; its Riccati cost is
-      then only a lower bound on any admissible policy's cost.
+    * ``"sat"``: ``saturate=True`` with ``u_scale = SAT_SIGMAS * closed_loop_input_std(pb,
+      over_episode="mean")``: the box is one RMS size of each optimal input, so the optimal
+      unconstrained policy leaves it on a sizable fraction of steps (about a third for a
+      Gaussian stationary input). The Riccati cost (``optimal_cost``) is then only a lower
+      bound on any admissible policy's cost.
 
     Args:
         plant: A key of ``PLANTS``.
@@ -69,7 +71,8 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
     if variant == "finite":
         return pb.replace(Qf=FINITE_QF_FACTOR * pb.terminal_weight, name=f"{pb.name}-Finite")
     if variant == "sat":
-        return pb.replace(saturate=True, u_scale=SAT_FACTOR * pb.u_scale, name=f"{pb.name}-Sat")
+        box = SAT_SIGMAS * closed_loop_input_std(pb, over_episode="mean")
+        return pb.replace(saturate=True, u_scale=box, name=f"{pb.name}-Sat")
     return pb
 
 

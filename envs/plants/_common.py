@@ -45,13 +45,14 @@ def sensors(
     return {"C": np.eye(n)[idx], "V": np.diag(std**2)}
 
 
-def closed_loop_input_std(problem: LQProblem) -> NDArray[np.float64]:
-    r"""Largest standard deviation over the episode of each input of the optimal policy.
+def closed_loop_input_std(problem: LQProblem, *, over_episode: str = "max") -> NDArray[np.float64]:
+    r"""Root-mean-square size of each input of the optimal policy: its worst step, or the episode's.
 
     Under ``u = -K x`` with the infinite-horizon gain, ``x_k ~ N(mu_k, S_k)`` with
     ``mu_{k+1} = A_K mu_k``, ``S_{k+1} = A_K S_k A_K' + W`` from ``(x0_mean, x0_cov)``; the
-    value returned is ``max_k sqrt(diag(K (S_k + mu_k mu_k') K'))``, in physical input units
-    (the root mean square, so a non-zero mean counts too).
+    per-step mean square of input i is ``s_ik = diag(K (S_k + mu_k mu_k') K')_i``; the value
+    returned is ``sqrt(max_k s_ik)`` (``over_episode="max"``) or ``sqrt(mean_k s_ik)``
+    (``"mean"``), in physical input units.
 
     Returns:
         (m,) array.
@@ -62,11 +63,15 @@ def closed_loop_input_std(problem: LQProblem) -> NDArray[np.float64]:
         K = dare_gain(problem.replace(Qf="infinite").terminal_weight, pb.A, pb.B, pb.R, pb.N)
     A_K = pb.A - pb.B @ K
     S = pb.x0_cov + np.outer(pb.x0_mean, pb.x0_mean)
-    worst = np.zeros(pb.m)
-    for _ in range(pb.horizon):
-        worst = np.maximum(worst, np.einsum("ij,jk,ik->i", K, S, K))
+    mean_square = np.empty((pb.horizon, pb.m))
+    for k in range(pb.horizon):
+        mean_square[k] = np.einsum("ij,jk,ik->i", K, S, K)
         S = A_K @ S @ A_K.T + pb.W
-    return np.sqrt(worst)
+    if over_episode == "max":
+        return np.sqrt(mean_square.max(axis=0))
+    if over_episode == "mean":
+        return np.sqrt(mean_square.mean(axis=0))
+    raise ValueError(f"over_episode must be 'max' or 'mean'; found {over_episode!r}")
 
 
 def with_nominal_u_scale(problem: LQProblem, u_scale: Any = None) -> LQProblem:

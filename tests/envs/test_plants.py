@@ -1,0 +1,169 @@
+"""The plant catalogue and task variants: models against closed forms, u_scale, bad arguments."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from lqbench.controllers import LQR
+from lqbench.envs import (
+    PLANTS,
+    VARIANTS,
+    LinearQuadraticVectorEnv,
+    cart_pole,
+    graph_laplacian,
+    make_plant_env,
+    make_task,
+    mass_spring_damper,
+    random_system,
+    shear_building,
+)
+from lqbench.envs.plants import closed_loop_input_std
+
+
+def _lqr_actions(problem, episodes, seed, **env_kwargs):
+    """Normalised LQR actions (episodes, T, m) on the task, one vector env episode per env."""
+    env = LinearQuadraticVectorEnv(problem, episodes, **env_kwargs)
+    policy = LQR.from_problem(problem, **env_kwargs)
+    obs, _ = env.reset(seed=seed)
+    state, actions = None, []
+    for _ in range(problem.horizon):
+        a, state = policy.predict(obs, state)
+        actions.append(a)
+        obs, *_ = env.step(a)
+    return np.stack(actions, axis=1)
+
+
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_optimal_policy_stays_in_the_nominal_box(plant):
+    """u_scale is chosen so the LQR action is inside [-1, 1] on >= 99% of nominal steps."""
+    a = _lqr_actions(make_task(plant), episodes=100, seed=11)
+    inside = np.all(np.abs(a) <= 1.0, axis=-1).mean()
+    assert inside >= 0.99
+
+
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_saturated_variant_saturates_often_and_is_labelled(plant):
+    pb = make_task(plant, "sat")
+    assert pb.saturate and pb.name.endswith("-Sat")
+    rms = closed_loop_input_std(make_task(plant), over_episode="mean")
+    np.testing.assert_allclose(pb.u_scale, rms, rtol=1e-15)
+    a = _lqr_actions(pb, episodes=20, seed=3)
+    assert np.any(np.abs(a) > 1.0, axis=-1).mean() >= 0.1
+
+
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_variants_have_the_documented_structure(plant):
+    nominal, finite, po = (make_task(plant, v) for v in ("nominal", "finite", "po"))
+    assert nominal.infinite_horizon and nominal.fully_observed and not nominal.saturate
+    assert not finite.infinite_horizon
+    np.testing.assert_allclose(finite.Qf, 0.5 * nominal.terminal_weight, rtol=1e-15)
+    assert make_plant_env(plant, "finite").time_aware
+    assert not po.fully_observed and po.p < po.n
+    assert np.all(np.linalg.eigvalsh(po.V) > 0)
+    assert make_plant_env(plant, "po").observe == "output"
+    # sensors select states: C has one 1 per row
+    np.testing.assert_array_equal(po.C.sum(axis=1), np.ones(po.p))
+
+
+def test_graph_laplacian_is_the_published_system():
+    pb = graph_laplacian()
+    A = [[1.01, 0.01, 0], [0.01, 1.01, 0.01], [0, 0.01, 1.01]]
+    np.testing.assert_array_equal(pb.A, A)
+    np.testing.assert_array_equal(pb.B, np.eye(3))
+    np.testing.assert_array_equal(pb.Q, 1e-3 * np.eye(3))
+    np.testing.assert_array_equal(pb.R, np.eye(3))
+    np.testing.assert_array_equal(pb.W, np.eye(3))
+    assert pb.dt == 1.0 and np.max(np.abs(np.linalg.eigvals(pb.A))) > 1
+
+
+def test_random_system_has_the_requested_spectral_radius_and_is_seeded():
+    pb = random_system(n=6, m=3, spectral_radius=1.2, seed=4)
+    assert (pb.n, pb.m) == (6, 3)
+    assert np.max(np.abs(np.linalg.eigvals(pb.A))) == pytest.approx(1.2, rel=1e-12)
+    np.testing.assert_array_equal(pb.A, random_system(n=6, m=3, spectral_radius=1.2, seed=4).A)
+    assert not np.array_equal(pb.A, random_system(n=6, m=3, spectral_radius=1.2, seed=5).A)
+
+
+def test_single_mass_spring_oscillates_at_its_natural_frequency():
+    """One body, no damping: A = expm([[0, 1], [-k/m, 0]] dt), a rotation by sqrt(k/m) dt."""
+    k, m, dt = 20.0, 2.0, 0.03
+    pb = mass_spring_damper(1, 1, stiffness=k, mass=m, dt=dt)
+    w = np.sqrt(k / m)
+    expected = [[np.cos(w * dt), np.sin(w * dt) / w], [-w * np.sin(w * dt), np.cos(w * dt)]]
+    np.testing.assert_allclose(pb.A, expected, rtol=1e-12)
+
+
+def test_mass_spring_chain_uses_nested_joint_coordinates():
+    """Two bodies: M = m L'L with L = [[1, 0], [1, 1]]; the first joint is driven."""
+    pb = mass_spring_damper(2, 1, dt=0.03)
+    L = np.tril(np.ones((2, 2)))
+    Minv = np.linalg.inv(L.T @ L)
+    Ac = np.block([[np.zeros((2, 2)), np.eye(2)], [-20.0 * Minv, np.zeros((2, 2))]])
+    np.testing.assert_allclose(pb.A, scipy.linalg.expm(Ac * 0.03), rtol=1e-12, atol=1e-15)
+    assert (make_task("MassSpringDamper6").n, make_task("MassSpringDamper6").m) == (12, 2)
+
+
+def test_cart_pole_matches_the_jacobian_of_gymnasium_equations():
+    """Finite differences of the nonlinear cart-pole (Florian 2007) at the upright equilibrium."""
+    M, m, ell, g = 1.0, 0.1, 0.5, 9.8
+
+    def f(s, F):
+        _, xd, th, thd = s
+        temp = (F + m * ell * thd**2 * np.sin(th)) / (M + m)
+        thacc = (g * np.sin(th) - np.cos(th) * temp) / (
+            ell * (4.0 / 3.0 - m * np.cos(th) ** 2 / (M + m))
+        )
+        xacc = temp - m * ell * thacc * np.cos(th) / (M + m)
+        return np.array([xd, xacc, thd, thacc])
+
+    h = 1e-6
+    Ac = np.column_stack([(f(h * e, 0.0) - f(-h * e, 0.0)) / (2 * h) for e in np.eye(4)])
+    Bc = (f(np.zeros(4), h) - f(np.zeros(4), -h)) / (2 * h)
+    F = np.zeros((5, 5))
+    F[:4, :4], F[:4, 4] = Ac, Bc
+    Phi = scipy.linalg.expm(F * 0.02)
+    pb = cart_pole()
+    np.testing.assert_allclose(pb.A, Phi[:4, :4], rtol=1e-7, atol=1e-9)
+    np.testing.assert_allclose(pb.B[:, 0], Phi[:4, 4], rtol=1e-7, atol=1e-9)
+
+
+def test_shear_building_first_mode_has_the_requested_damping():
+    pb = shear_building(3, damping_ratio=0.05)
+    lam = np.log(np.linalg.eigvals(pb.A).astype(complex)) / pb.dt  # continuous poles
+    slowest = lam[np.argmin(np.abs(lam))]
+    assert -slowest.real / abs(slowest) == pytest.approx(0.05, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("call", "match"),
+    [
+        (lambda: make_task("CartPol"), r"unknown plant 'CartPol' \(did you mean 'CartPole'\?\).*"
+         r"valid plants: \[.*'CartPole'.*'Spacecraft'"),
+        (lambda: make_task("CartPole", "noisy"), r"unknown variant 'noisy'.*valid variants: "
+         r"\['nominal', 'finite', 'po', 'sat'\]"),
+        (lambda: make_plant_env("Quadrotor", "Finite"), r"did you mean 'finite'"),
+        (lambda: make_task("CartPole", dt=-0.1), r"dt of CartPole must be a finite number > 0; "
+         r"found -0.1"),
+        (lambda: make_task("Random", n=0), r"n of Random must be an integer >= 1; found 0"),
+        (lambda: make_task("Random", m=0), r"m of Random must be an integer >= 1; found 0"),
+        (lambda: make_task("MassSpringDamper", n_masses=0), r"n_masses .*integer >= 1; found 0"),
+        (lambda: make_task("MassSpringDamper", n_actuators=3), r"n_actuators .*integer in "
+         r"\[1, 2\]; found 3"),
+        (lambda: make_task("ShearBuilding", storeys=0), r"storeys .*integer >= 1; found 0"),
+        (lambda: make_task("Random", spectral_radius=-1.0), r"spectral_radius .*> 0"),
+    ],
+)  # fmt: skip
+def test_bad_task_arguments_are_rejected_with_valid_choices(call, match):
+    with pytest.raises(ValueError, match=match):
+        call()
+
+
+def test_unknown_plant_keyword_is_rejected():
+    with pytest.raises(TypeError, match="unexpected keyword argument 'mas'"):
+        make_task("CartPole", mas=1.0)
+
+
+def test_every_variant_is_listed():
+    assert list(VARIANTS) == ["nominal", "finite", "po", "sat"]
