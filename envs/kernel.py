@@ -15,8 +15,26 @@ from numpy.typing import NDArray
 from lqbench.envs.problem import LQProblem
 
 
-def _columns(M: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+def columns(M: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+    """The columns of M as contiguous (rows, 1) arrays, for broadcasting over a batch."""
     return [np.ascontiguousarray(M[:, j : j + 1]) for j in range(M.shape[1])]
+
+
+def affine_columns(
+    offset: NDArray[np.float64], cols: list[NDArray[np.float64]], z: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """``offset + M z`` for a batch, ``(rows, batch)``, accumulated column by column in order.
+
+    Args:
+        offset: (rows, 1) or (rows, batch).
+        cols: The (rows, 1) columns of M (``columns(M)``).
+        z: (len(cols), batch).
+    """
+    out = cols[0] * z[0]
+    for j in range(1, len(cols)):
+        out += cols[j] * z[j]
+    out += offset
+    return out
 
 
 class StepKernel:
@@ -35,9 +53,9 @@ class StepKernel:
         pb = problem
         self.n, self.K = pb.n, pb.n + pb.m
         G = np.block([[pb.A, pb.B], [pb.Q, pb.N], [pb.N.T, pb.R]])
-        self._G = _columns(G)
-        self._P = _columns(np.asarray(pb.terminal_weight))
-        self._C = _columns(np.asarray(pb.C))
+        self._G = columns(G)
+        self._P = columns(np.asarray(pb.terminal_weight))
+        self._C = columns(np.asarray(pb.C))
         self.z = np.zeros((self.K, batch))
         self._acc = np.empty((self.n + self.K, batch))
         self._tmp = np.empty_like(self._acc)

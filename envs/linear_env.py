@@ -9,7 +9,7 @@ import numpy as np
 from gymnasium import spaces
 from numpy.typing import NDArray
 
-from lqbench.envs.kernel import StepKernel
+from lqbench.envs.kernel import StepKernel, affine_columns, columns
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.validation import psd_factor
 
@@ -37,28 +37,34 @@ def episode_entropy(np_random: np.random.Generator) -> int:
 def initial_state(
     rng: np.random.Generator, mean: NDArray[np.float64], factor: NDArray[np.float64] | None
 ) -> NDArray[np.float64]:
-    """``x0 = mean + L z`` with ``z ~ N(0, I)`` from ``rng`` and ``L L' = x0_cov`` (or ``None``)."""
+    """``x0 = mean + L z`` with ``z ~ N(0, I)`` (n draws from ``rng``) and ``L L' = x0_cov``.
+
+    ``L z`` is accumulated column by column (``affine_columns``) so that the vector env, which
+    computes all its envs' ``x0`` at once, gets the same bits. ``factor=None``: ``x0 = mean``.
+    """
     if factor is None:
         return mean.copy()
-    return mean + factor @ rng.standard_normal(mean.shape[0])
+    z = rng.standard_normal(mean.shape[0])
+    return affine_columns(mean[:, None], columns(factor), z[:, None])[:, 0]
 
 
 def noise_block(
-    rng: np.random.Generator, steps: int, factor: NDArray[np.float64] | None
+    rng: np.random.Generator, steps: int, factor_T: NDArray[np.float64] | None
 ) -> NDArray[np.float64] | None:
     """The next ``steps`` noise vectors of a stream, ``(steps, d)``: ``z @ L'``, ``z ~ N(0, I)``.
 
-    Blocks of one stream drawn in sequence continue its realisation. ``None`` when the
-    covariance is zero (nothing is drawn: the stream is not used).
+    Blocks of one stream drawn in sequence continue its realisation. ``factor_T`` is ``L'`` as
+    a C-contiguous array (``noise_factor``); the vector env makes the same BLAS call per env.
+    ``None`` when the covariance is zero (nothing is drawn: the stream is not used).
     """
-    if factor is None:
+    if factor_T is None:
         return None
-    return rng.standard_normal((steps, factor.shape[1])) @ factor.T
+    return rng.standard_normal((steps, factor_T.shape[0])) @ factor_T
 
 
 def noise_factor(cov: NDArray[np.float64]) -> NDArray[np.float64] | None:
-    """A factor ``L`` with ``L L' = cov``, or ``None`` when ``cov = 0``."""
-    return psd_factor(cov) if np.any(cov) else None
+    """``L'`` (C-contiguous) for a factor with ``L L' = cov``, or ``None`` when ``cov = 0``."""
+    return np.ascontiguousarray(psd_factor(cov).T) if np.any(cov) else None
 
 
 class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
@@ -142,7 +148,7 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         obs_dim = (problem.n if observe == "state" else problem.p) + int(self.time_aware)
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (problem.m,), np.float32)
-        self._x0_factor = noise_factor(problem.x0_cov)
+        self._x0_factor = psd_factor(problem.x0_cov) if np.any(problem.x0_cov) else None
         self._w_factor = noise_factor(problem.W)
         self._v_factor = noise_factor(problem.V) if observe == "output" else None
         self._kernel = StepKernel(problem, 1)

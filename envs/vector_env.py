@@ -11,17 +11,17 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 from numpy.typing import NDArray
 
-from lqbench.envs.kernel import StepKernel
+from lqbench.envs.kernel import StepKernel, affine_columns, columns
 from lqbench.envs.linear_env import (
     NOISE_BLOCK,
     Observe,
     episode_entropy,
     episode_streams,
-    initial_state,
-    noise_block,
     noise_factor,
 )
 from lqbench.envs.problem import LQProblem
+from lqbench.envs.seeding import batched_streams, batched_streams_match
+from lqbench.envs.validation import psd_factor
 
 __all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "spawn_seeds"]
 
@@ -125,12 +125,15 @@ class LinearQuadraticVectorEnv(VectorEnv):
         self.single_action_space = spaces.Box(-1.0, 1.0, (pb.m,), np.float32)
         self.observation_space = batch_space(self.single_observation_space, E)
         self.action_space = batch_space(self.single_action_space, E)
-        self._x0_factor = noise_factor(pb.x0_cov)
+        self._x0_factor = psd_factor(pb.x0_cov) if np.any(pb.x0_cov) else None
         self._w_factor = noise_factor(pb.W)
         self._v_factor = noise_factor(pb.V) if observe == "output" else None
         self._kernel = StepKernel(pb, E)
-        self._w = None if self._w_factor is None else np.empty((NOISE_BLOCK, pb.n, E))
-        self._v = None if self._v_factor is None else np.empty((NOISE_BLOCK, pb.p, E))
+        # env-major noise blocks: each env's block is one contiguous BLAS output
+        self._w = None if self._w_factor is None else np.empty((E, NOISE_BLOCK, pb.n))
+        self._v = None if self._v_factor is None else np.empty((E, NOISE_BLOCK, pb.p))
+        self._x0_columns = None if self._x0_factor is None else columns(self._x0_factor)
+        self._x0_mean = np.ascontiguousarray(pb.x0_mean[:, None])
         self._u_scale = np.ascontiguousarray(pb.u_scale[:, None])
         self._rngs: list[np.random.Generator] = []
         self._k = -1
@@ -187,21 +190,35 @@ class LinearQuadraticVectorEnv(VectorEnv):
         return self._observation(), {}
 
     def _start_episodes(self) -> None:
-        pb, x = self.problem, self._kernel.x
-        self._w_rngs, self._v_rngs = [], []
-        for i, rng in enumerate(self._rngs):
-            x0_rng, w_rng, v_rng = episode_streams(episode_entropy(rng))
-            x[:, i] = initial_state(x0_rng, pb.x0_mean, self._x0_factor)
-            self._w_rngs.append(w_rng)
-            self._v_rngs.append(v_rng)
+        pb, kernel = self.problem, self._kernel
+        entropy = [episode_entropy(rng) for rng in self._rngs]
+        factors = (self._x0_factor, self._w_factor, self._v_factor)
+        wanted = tuple(c for c, f in enumerate(factors) if f is not None)
+        if batched_streams_match():
+            built = dict(zip(wanted, batched_streams(entropy, wanted), strict=True))
+        else:  # a NumPy whose SeedSequence differs: build each env's streams one by one
+            streams = [episode_streams(e) for e in entropy]
+            built = {c: [s[c] for s in streams] for c in wanted}
+        if self._x0_columns is None:
+            kernel.x[:] = self._x0_mean
+        else:
+            z = np.empty((self.num_envs, pb.n))
+            for i, rng in enumerate(built[0]):
+                rng.standard_normal(out=z[i])
+            kernel.x[:] = affine_columns(self._x0_mean, self._x0_columns, z.T)
+        self._w_rngs, self._v_rngs = built.get(1, []), built.get(2, [])
         self._k = 0
         self._done = False
 
     def _draw(self, buf: NDArray | None, rngs: list, steps: int, factor: NDArray | None) -> None:
-        if buf is None:
+        """Each env's next ``steps`` noise vectors into ``buf[i, :steps]``: ``noise_block``'s
+        draws and BLAS call, written in place (``factor`` is ``L'`` from ``noise_factor``)."""
+        if buf is None or factor is None:
             return
+        z = np.empty((steps, factor.shape[0]))
         for i, rng in enumerate(rngs):
-            buf[:steps, :, i] = noise_block(rng, steps, factor)
+            rng.standard_normal(out=z)
+            np.matmul(z, factor, out=buf[i, :steps])
 
     # -- step ------------------------------------------------------------------------------
 
@@ -227,7 +244,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
         u *= self._u_scale
         if k % NOISE_BLOCK == 0:
             self._draw(self._w, self._w_rngs, min(NOISE_BLOCK, pb.horizon - k), self._w_factor)
-        w = None if self._w is None else self._w[k % NOISE_BLOCK]
+        w = None if self._w is None else self._w[:, k % NOISE_BLOCK].T
         cost = kernel.step(w).copy()
         self._k += 1
         rewards = -cost
@@ -264,12 +281,13 @@ class LinearQuadraticVectorEnv(VectorEnv):
                 f"{self.name}: actions must have shape (num_envs, m) = ({E}, {m}); "
                 f"found shape {a.shape}"
             )
-        finite = np.isfinite(a).all(axis=1)
-        if not finite.all():
-            bad = np.flatnonzero(~finite)
-            raise ValueError(
-                f"{self.name}: actions must be finite; found NaN or inf in envs {bad[:10].tolist()}"
-            )
+        if not np.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
+            bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+            if bad.size:  # else the sum overflowed on finite actions
+                raise ValueError(
+                    f"{self.name}: actions must be finite; found NaN or inf in envs "
+                    f"{bad[:10].tolist()}"
+                )
         return a
 
     def _observation(self) -> NDArray[np.float32]:
@@ -280,7 +298,8 @@ class LinearQuadraticVectorEnv(VectorEnv):
             if k % NOISE_BLOCK == 0:
                 steps = min(NOISE_BLOCK, pb.horizon + 1 - k)
                 self._draw(self._v, self._v_rngs, steps, self._v_factor)
-            values = self._kernel.output(None if self._v is None else self._v[k % NOISE_BLOCK])
+            v = None if self._v is None else self._v[:, k % NOISE_BLOCK].T
+            values = self._kernel.output(v)
         obs = np.empty((E, self.single_observation_space.shape[0]), dtype=np.float32)
         obs[:, : values.shape[0]] = values.T
         if self.time_aware:
