@@ -21,7 +21,14 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.envs.linalg import RiccatiError, dare_gain, diagnose, is_stable, verify_dare
+from lqbench.envs.linalg import (
+    SMALL_N,
+    RiccatiError,
+    dare_gain,
+    diagnose,
+    is_stable,
+    verify_dare,
+)
 from lqbench.envs.validation import as_matrix
 
 DARE_METHODS = ("auto", "schur", "doubling", "newton")
@@ -136,6 +143,33 @@ def dare_doubling(
     A0, G0, H0 = reduce_cross_term(A, B, Q, R, N)
     P, converged, _ = sda(A0, G0, H0)
     return P, converged
+
+
+def newton_step(
+    P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
+) -> NDArray[np.float64]:
+    """One Newton (Hewer) step from ``P``, with its Stein equation solved by squared Smith
+    iteration (matrix products only).
+
+    With ``K`` the gain of ``P`` and ``A_K = A - BK``, the correction solves
+    ``D = A_K' D A_K + Res(P)`` where ``Res`` is the DARE residual, i.e.
+    ``D = sum_j (A_K')^j Res A_K^j``, summed by ``D <- D + M'DM``, ``M <- M^2``. Near the
+    solution this squares the error, leaving the rounding of ``Res`` itself: large problems
+    then reach the residual of a backward-stable solver.
+    """
+    K = dare_gain(P, A, B, R, N)
+    S = A.T @ P @ B + N
+    D = Q + A.T @ P @ A - S @ K - P
+    M = A - B @ K
+    with np.errstate(all="ignore"):
+        for _ in range(SDA_MAX_ITER):
+            step = M.T @ D @ M
+            D = D + step
+            M = M @ M
+            if np.vdot(step, step) <= 1e-32 * np.vdot(D, D) or not np.isfinite(D).all():
+                break
+    P = P + D
+    return 0.5 * (P + P.T)
 
 
 NEWTON_RTOL = 1e-13
@@ -276,7 +310,10 @@ def stabilising_dare(
     N = np.zeros(B.shape) if N is None else N
 
     def doubling() -> NDArray:
-        return converged_or_raise(dare_doubling(A, B, Q, R, N))
+        P = converged_or_raise(dare_doubling(A, B, Q, R, N))
+        # beyond a few states, rounding accumulated over the doubling steps is worth one
+        # Newton correction (about a third of the doubling's cost)
+        return newton_step(P, A, B, Q, R, N) if A.shape[0] > SMALL_N else P
 
     solvers = {
         "doubling": doubling,
