@@ -2,18 +2,48 @@
 
 from __future__ import annotations
 
-from lqbench.experiments.config import ConfigError, ExperimentConfig, load_config
-from lqbench.experiments.evaluation import episode_costs, mean_interval
+from lqbench.experiments.config import (
+    ConfigError,
+    EnvSpec,
+    EvaluationSpec,
+    ExperimentConfig,
+    MethodSpec,
+    RunSpec,
+    expand_runs,
+    load_config,
+    resolve_method,
+)
+from lqbench.experiments.evaluation import (
+    episode_costs,
+    exact_cost,
+    linear_gains,
+    mean_interval,
+    reference_policy,
+    steps_to_reach,
+)
 from lqbench.experiments.report import write_report
-from lqbench.experiments.runner import execute_run, run_sweep
+from lqbench.experiments.runner import RunResult, evaluate_run, execute_run, run_sweep, train_run
 
 __all__ = [
     "ConfigError",
+    "EnvSpec",
+    "EvaluationSpec",
     "ExperimentConfig",
+    "MethodSpec",
+    "RunResult",
+    "RunSpec",
     "episode_costs",
+    "evaluate_run",
+    "exact_cost",
     "execute_run",
+    "expand_runs",
+    "linear_gains",
     "load_config",
     "mean_interval",
+    "reference_policy",
+    "resolve_method",
     "run_sweep",
+    "steps_to_reach",
+    "train_run",
     "write_report",
 ]

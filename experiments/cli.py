@@ -1,25 +1,77 @@
-"""The ``lqbench`` command line."""
+"""The ``lqbench`` command line.
+
+``lqbench run CONFIG`` is the whole pipeline (train, evaluate, report); ``train`` and
+``evaluate`` run one stage for all or some runs of a config; ``report`` rebuilds a report from
+a run store; ``list-envs`` prints the registered tasks; ``bench`` runs ``benchmarks/bench_*.py``.
+Exit codes: 0 success, 1 failure (e.g. runs left untrained), 2 bad config or arguments.
+"""
 
 from __future__ import annotations
 
 import argparse
 import logging
+import subprocess
 import sys
 from pathlib import Path
 
 from lqbench.experiments.config import ConfigError
 
+log = logging.getLogger("lqbench")
 
-def _run(args: argparse.Namespace) -> int:
-    from lqbench.experiments.config import load_config
-    from lqbench.experiments.report import write_report
-    from lqbench.experiments.runner import run_sweep
+
+def _select(args: argparse.Namespace):
+    """The config and the runs selected by ``--env``, ``--method`` and ``--seed``."""
+    from lqbench.experiments.checks import closest
+    from lqbench.experiments.config import expand_runs, load_config
 
     cfg = load_config(args.config)
-    runs = run_sweep(cfg, Path(args.runs_dir))
-    out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
-    print(f"report: {write_report(runs, out)}")
+    runs = expand_runs(cfg)
+    for option, values, valid, of in (
+        ("--env", args.env, [e.id for e in cfg.envs], lambda r: r.env.id),
+        ("--method", args.method, [m.key for m in cfg.methods], lambda r: r.method.key),
+        ("--seed", args.seed, list(cfg.seeds), lambda r: r.seed),
+    ):
+        if not values:
+            continue
+        for value in values:
+            if value not in valid:
+                raise ConfigError(
+                    f"{args.config}: {option} {value!r} is not in the config"
+                    f"{closest(str(value), [str(v) for v in valid])} (valid: {valid})"
+                )
+        runs = [r for r in runs if of(r) in values]
+    return cfg, runs
+
+
+def _sweep(args: argparse.Namespace, stage: str) -> int:
+    from lqbench.experiments.runner import run_sweep
+
+    cfg, runs = _select(args)
+    results = run_sweep(cfg, Path(args.runs_dir), jobs=args.jobs, stage=stage, runs=runs)
+    counts: dict[str, int] = {}
+    for r in results:
+        counts[r.action] = counts.get(r.action, 0) + 1
+    log.info("%s: %s", cfg.name, ", ".join(f"{n} {a}" for a, n in sorted(counts.items())))
+    if stage == "train" or counts.get("untrained"):
+        return 1 if counts.get("untrained") else 0
+    if stage == "all" and not args.no_report:
+        from lqbench.experiments.report import write_report
+
+        out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
+        print(f"report: {write_report(Path(args.runs_dir) / cfg.name, out)}")
     return 0
+
+
+def _run(args: argparse.Namespace) -> int:
+    return _sweep(args, "all")
+
+
+def _train(args: argparse.Namespace) -> int:
+    return _sweep(args, "train")
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    return _sweep(args, "evaluate")
 
 
 def _report(args: argparse.Namespace) -> int:
@@ -41,11 +93,48 @@ def _list_envs(args: argparse.Namespace) -> int:
     for env_id in env_ids():
         pb = gym.make(env_id).unwrapped.problem
         horizon = f"{pb.horizon}{'' if pb.infinite_horizon else ' (fin)'}"
-        print(
-            f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>8s} {pb.dt:6.3g} "
-            f"{optimal_cost(pb):10.4g}"
-        )
+        try:
+            cost = f"{optimal_cost(pb):10.4g}"
+        except ValueError:
+            cost = f"{'n/a':>10s}"
+        print(f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>8s} {pb.dt:6.3g} {cost}")
     return 0
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from lqbench.experiments.checks import closest
+
+    folder = Path(args.dir)
+    scripts = {p.stem.removeprefix("bench_"): p for p in sorted(folder.glob("bench_*.py"))}
+    if not scripts:
+        print(f"no benchmarks: {folder}/bench_*.py not found")
+        return 0
+    if args.list:
+        print("\n".join(scripts))
+        return 0
+    for name in args.names:
+        if name not in scripts:
+            raise ConfigError(
+                f"bench: unknown benchmark {name!r}{closest(name, list(scripts))} "
+                f"(available: {sorted(scripts)})"
+            )
+    status = 0
+    for name in args.names or scripts:
+        print(f"== {scripts[name]}", flush=True)
+        status = max(status, subprocess.run([sys.executable, str(scripts[name])]).returncode)
+    return status
+
+
+def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
+    parser.add_argument("config", help="YAML experiment config, e.g. configs/quick.yaml")
+    parser.add_argument("--runs-dir", default="runs", help="run store root (default: runs)")
+    if jobs:
+        parser.add_argument(
+            "-j", "--jobs", type=int, default=1, help="runs in parallel processes (default: 1)"
+        )
+    parser.add_argument("--env", action="append", help="only this env id (repeatable)")
+    parser.add_argument("--method", action="append", help="only this method (repeatable)")
+    parser.add_argument("--seed", action="append", type=int, help="only this seed (repeatable)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -54,31 +143,81 @@ def build_parser() -> argparse.ArgumentParser:
         prog="lqbench",
         description="Benchmark learned control policies against exact linear-quadratic optima.",
     )
-    parser.add_argument("-v", "--verbose", action="store_true", help="log every run")
+    verbosity = parser.add_mutually_exclusive_group()
+    verbosity.add_argument("-v", "--verbose", action="store_true", help="also log skipped runs")
+    verbosity.add_argument("-q", "--quiet", action="store_true", help="log warnings only")
     sub = parser.add_subparsers(dest="command", required=True)
 
-    run = sub.add_parser("run", help="train, evaluate and report every run of a config")
-    run.add_argument("config", help="YAML experiment config, e.g. configs/quick.yaml")
-    run.add_argument("--runs-dir", default="runs", help="run store root (default: runs)")
+    run = sub.add_parser(
+        "run",
+        help="train, evaluate and report every run of a config (the whole pipeline)",
+        description="Train and evaluate every (env, method, seed) of a config that has not "
+        "finished with the same resolved config, then write the report.",
+    )
+    _selection(run)
     run.add_argument("--report-dir", help="report folder (default: reports/<config name>)")
+    run.add_argument("--no-report", action="store_true", help="do not write the report")
     run.set_defaults(func=_run)
 
-    report = sub.add_parser("report", help="write report.md from a run store")
+    train = sub.add_parser(
+        "train",
+        help="train the learned runs of a config (no final evaluation)",
+        description="Train (model, normalisation statistics, learning curve) the learned runs "
+        "of a config that have not trained with the same resolved config.",
+    )
+    _selection(train)
+    train.set_defaults(func=_train)
+
+    evaluate = sub.add_parser(
+        "evaluate",
+        help="final paired evaluation of a config's trained runs and baselines",
+        description="Evaluate every selected run against the optimal controller on the "
+        "evaluation seeds; learned runs must have trained (exit code 1 if some have not).",
+    )
+    _selection(evaluate)
+    evaluate.set_defaults(func=_evaluate)
+
+    report = sub.add_parser(
+        "report",
+        help="write report.md (tables as Markdown, CSV, LaTeX; PNG figures) from a run store",
+        description="Write the report of one config's runs from the run store alone.",
+    )
     report.add_argument("runs_dir", help="folder of one config's runs, e.g. runs/quick")
     report.add_argument("--out", help="report folder (default: reports/<runs folder name>)")
     report.set_defaults(func=_report)
 
-    list_envs = sub.add_parser("list-envs", help="print every registered env id with its sizes")
+    list_envs = sub.add_parser(
+        "list-envs",
+        help="print every registered env id with its sizes and exact optimal cost",
+        description="Print every registered lqbench env id with n, m, p, horizon, dt, E[J*].",
+    )
     list_envs.set_defaults(func=_list_envs)
+
+    bench = sub.add_parser(
+        "bench",
+        help="run the benchmark scripts benchmarks/bench_*.py",
+        description="Run benchmark scripts (all, or those named without the bench_ prefix).",
+    )
+    bench.add_argument("names", nargs="*", help="benchmarks to run (default: all)")
+    bench.add_argument("--list", action="store_true", help="list the benchmarks and exit")
+    bench.add_argument("--dir", default="benchmarks", help="folder (default: benchmarks)")
+    bench.set_defaults(func=_bench)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``lqbench`` console script; returns the exit code."""
     args = build_parser().parse_args(argv)
-    logging.basicConfig(
-        level=logging.INFO if args.verbose else logging.WARNING, format="%(levelname)s %(message)s"
-    )
+    if getattr(args, "jobs", 1) < 1:
+        print(f"lqbench: --jobs: expected an integer >= 1; found {args.jobs}", file=sys.stderr)
+        return 2
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    level = logging.DEBUG if args.verbose else logging.WARNING if args.quiet else logging.INFO
+    log.setLevel(level)
+    handler = logging.StreamHandler()  # bound to the current stderr (tests swap it)
+    handler.setFormatter(logging.Formatter("lqbench: %(message)s"))
+    log.handlers = [handler]
+    log.propagate = False
     try:
         return args.func(args)
     except ConfigError as exc:

@@ -1,4 +1,9 @@
-"""Evaluation: episode costs on fixed seeds, paired with the optimal controller, and intervals."""
+"""Evaluation: episode costs on fixed seeds, paired with the optimal controller, and intervals.
+
+Paired regret of a policy on episode seeds ``s_1..s_n`` is ``Delta_i = J_i(policy) -
+J_i(reference)``, both episodes run from the same initial state and noise (the env derives them
+from the seed alone). The reference is the optimal controller of the task.
+"""
 
 from __future__ import annotations
 
@@ -54,6 +59,87 @@ def episode_costs(
     for env in envs:
         env.close()
     return J
+
+
+def reference_policy(env: gym.Env) -> Any:
+    """The optimal policy that regret is measured against, for an lqbench env.
+
+    Today the Riccati-optimal ``LQR`` (the optimum of a fully observed task); the one place to
+    change when partially observed tasks take their LQG optimum.
+    """
+    from lqbench.controllers import LQR
+
+    return LQR.from_env(env)
+
+
+def linear_gains(policy: Any) -> NDArray[np.float64] | None:
+    """The gains of a model-based policy that is a linear state feedback ``u_k = -K_k x_k``.
+
+    A controller exposing time-varying ``gains`` of shape (T, m, n) or a stationary ``K`` of
+    shape (m, n) qualifies if it observes the state and its first action on random states is
+    indeed ``-K_0 x / u_scale`` (an exposed gain that is not the whole policy, e.g. the
+    control gain of an output-feedback controller, does not).
+
+    Returns:
+        ``(T, m, n)`` or ``(m, n)`` gains in physical units, or None.
+    """
+    gains = getattr(policy, "gains", None)
+    if gains is None:
+        gains = getattr(policy, "K", None)
+    problem = getattr(policy, "problem", None)
+    if gains is None or problem is None or getattr(policy, "observe", "state") != "state":
+        return None
+    gains = np.asarray(gains, dtype=np.float64)
+    if gains.shape not in ((problem.m, problem.n), (problem.horizon, problem.m, problem.n)):
+        return None
+    K0 = gains if gains.ndim == 2 else gains[0]
+    x = np.random.default_rng(0).standard_normal((4, problem.n))
+    obs = np.hstack([x, np.zeros((4, 1))]) if getattr(policy, "time_aware", False) else x
+    action, _ = policy.predict(obs, state=None, episode_start=np.ones(4, dtype=bool))
+    u = np.asarray(action, dtype=np.float64) * problem.u_scale
+    # the policy returns float32 actions: agreement to float32 precision
+    if not np.allclose(u, -x @ K0.T, rtol=1e-5, atol=1e-5 * float(np.abs(u).max() + 1e-30)):
+        return None
+    return gains
+
+
+def exact_cost(policy: Any, problem: Any) -> float | None:
+    """Exact expected episode cost of a linear state-feedback policy, None for any other.
+
+    ``linear_policy_cost(problem, K)``; None where it has no closed form (not a linear policy,
+    a partially observed or saturated task).
+    """
+    from lqbench.controllers import linear_policy_cost
+
+    gains = linear_gains(policy)
+    if gains is None:
+        return None
+    try:
+        return linear_policy_cost(problem, gains)
+    except ValueError:
+        return None
+
+
+def steps_to_reach(
+    steps: NDArray[np.int64], relative_regret: NDArray[np.float64], threshold: float
+) -> int | None:
+    """Environment steps after which a learning curve stays at or below ``threshold``.
+
+    The first evaluation step from which the mean relative regret is ``<= threshold`` at every
+    later evaluation point too; None (not reached) if the last point is above it (a diverged
+    point, ``inf``, is above every threshold).
+
+    Args:
+        steps: Evaluation steps, increasing, shape (k,).
+        relative_regret: Mean relative regret at each step, shape (k,).
+        threshold: E.g. 0.1 for 10 %.
+    """
+    above = ~(np.asarray(relative_regret, dtype=np.float64) <= threshold)
+    if above.size == 0 or above[-1]:
+        return None
+    last_above = np.flatnonzero(above)
+    first = 0 if last_above.size == 0 else int(last_above[-1]) + 1
+    return int(np.asarray(steps)[first])
 
 
 def mean_interval(x: NDArray[np.float64], level: float = 0.95) -> tuple[float, float, float]:

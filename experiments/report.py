@@ -1,15 +1,27 @@
-"""Reports: tables computed from the run store alone."""
+"""Reports: tables and figures computed from the run store alone.
+
+``write_report(runs_dir, out_dir)`` writes ``report.md`` with the regret table, the sample
+efficiency table and the training budgets, each also as CSV and LaTeX, and PNG figures.
+"""
 
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from lqbench.experiments.evaluation import mean_interval
-from lqbench.experiments.store import COMPLETE_FILE, CONFIG_FILE, EPISODES_FILE, atomic_write
+from lqbench.experiments.evaluation import mean_interval, steps_to_reach
+from lqbench.experiments.store import (
+    COMPLETE_FILE,
+    CONFIG_FILE,
+    CURVE_EPISODES_FILE,
+    EPISODES_FILE,
+    atomic_write,
+    read_json,
+)
 
 REGRET_COLUMNS = [
     "env",
@@ -22,60 +34,163 @@ REGRET_COLUMNS = [
     "95% CI (episodes)",
     "95% CI (seeds)",
     "relative regret",
+    "exact regret",
+    "median regret",
     "diverged",
 ]
+#: Columns of ``regret_table`` (the CSV), beyond the shown ones' formatting.
+TABLE_COLUMNS = [
+    "env",
+    "method",
+    "budget",
+    "budget (steps)",
+    "seeds",
+    "status",
+    "E[J*]",
+    "mean J",
+    "mean regret",
+    "regret low",
+    "regret high",
+    "seed low",
+    "seed high",
+    "relative regret",
+    "exact regret",
+    "median regret",
+    "diverged",
+]
+#: Relative regret thresholds of the sample-efficiency table.
+THRESHOLDS = (0.1, 0.01)
 
 
-def collect(runs_dir: Path) -> tuple[pd.DataFrame, list[Path]]:
-    """Every evaluation episode of every finished run under ``runs_dir``.
+@dataclass
+class RunStore:
+    """Everything a report needs, read from the finished runs of a store.
 
-    Returns:
-        ``(episodes, incomplete)``: one row per (env, method, seed, episode) with columns
-        env, method, seed, budget, optimal_cost, episode_seed, J, J_optimal, regret; and the
-        run directories that have no completion marker.
+    Attributes:
+        runs: One row per finished run: env, method, seed, status, error, budget,
+            optimal_cost, exact_regret, train_seconds, learned, settings (JSON).
+        episodes: One row per final evaluation episode: env, method, seed, episode_seed, J,
+            J_optimal, regret.
+        curves: One row per learning-curve episode: env, method, seed, steps, episode_seed, J,
+            J_optimal, regret.
+        incomplete: Run directories without a completion marker.
     """
-    frames, incomplete = [], []
+
+    runs: pd.DataFrame
+    episodes: pd.DataFrame
+    curves: pd.DataFrame
+    incomplete: list[Path] = field(default_factory=list)
+
+
+def env_label(env: dict) -> str:
+    """An env's name in the report: its id, with its kwargs when it has any."""
+    if not env.get("kwargs"):
+        return env["id"]
+    return f"{env['id']} {json.dumps(env['kwargs'], sort_keys=True)}"
+
+
+def _compact(value: object) -> str:
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k}: {_compact(v)}" for k, v in sorted(value.items())) + "}"
+    if isinstance(value, list):
+        return "[" + ", ".join(_compact(v) for v in value) + "]"
+    return str(value)
+
+
+def _settings(method: dict, learned: bool) -> str:
+    """A method's settings in one line: options of a controller, training setup of an agent."""
+    if not learned:
+        options = sorted(method["options"].items())
+        return ", ".join(f"{k}={_compact(v)}" for k, v in options) or "(no options)"
+    parts = [method["policy"], f"n_envs={method['n_envs']}"]
+    norm = method.get("normalize")
+    if norm:
+        what = "+".join(k[5:] for k in ("norm_obs", "norm_reward") if norm[k])
+        parts.append(f"VecNormalize({what}, gamma={norm['gamma']:g})")
+    noise = method.get("action_noise")
+    if noise:
+        parts.append(f"{noise['kind']} action noise sigma={noise['sigma']:g}")
+    parts += [f"{k}={_compact(v)}" for k, v in sorted(method["hyperparams"].items())]
+    return ", ".join(parts)
+
+
+def collect(runs_dir: Path) -> RunStore:
+    """Read every finished run under ``runs_dir`` (sorted by path, so deterministic)."""
+    runs, episodes, curves, incomplete = [], [], [], []
     for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
         directory = config_file.parent
-        if not (directory / COMPLETE_FILE).exists():
+        complete = read_json(directory / COMPLETE_FILE)
+        if complete is None:
             incomplete.append(directory)
             continue
         resolved = json.loads(config_file.read_text())
-        complete = json.loads((directory / COMPLETE_FILE).read_text())
-        frame = pd.read_csv(directory / EPISODES_FILE)
         method = resolved["method"]
-        frame.insert(0, "env", resolved["env"]["id"])
-        frame.insert(1, "method", method["name"])
-        frame.insert(2, "seed", resolved["seed"])
-        frame.insert(3, "budget", method["total_timesteps"])
-        frame.insert(4, "optimal_cost", complete["optimal_cost"])
-        frames.append(frame)
-    if not frames:
-        return pd.DataFrame(), incomplete
-    return pd.concat(frames, ignore_index=True), incomplete
+        key = {
+            "env": env_label(resolved["env"]),
+            "method": method["label"] or method["name"],
+            "seed": resolved["seed"],
+        }
+        runs.append(
+            {
+                **key,
+                "status": complete["status"],
+                "error": complete.get("error", ""),
+                "budget": method["total_timesteps"],
+                "optimal_cost": complete["optimal_cost"],
+                "exact_regret": complete.get("exact_regret"),
+                "train_seconds": complete.get("train_seconds", 0.0),
+                "learned": "curve" in resolved,
+                "settings": _settings(method, "curve" in resolved),
+            }
+        )
+        if complete["status"] != "ok":
+            continue
+        episodes.append(pd.read_csv(directory / EPISODES_FILE).assign(**key))
+        if (directory / CURVE_EPISODES_FILE).exists():
+            curves.append(pd.read_csv(directory / CURVE_EPISODES_FILE).assign(**key))
+    return RunStore(
+        pd.DataFrame(runs),
+        pd.concat(episodes, ignore_index=True) if episodes else pd.DataFrame(),
+        pd.concat(curves, ignore_index=True) if curves else pd.DataFrame(),
+        incomplete,
+    )
 
 
-def regret_table(episodes: pd.DataFrame) -> pd.DataFrame:
+def regret_table(store: RunStore) -> pd.DataFrame:
     """One row per (env, method): paired regret against the optimal controller.
 
-    The episode interval is the t-interval of the pooled per-episode regrets
+    The episode interval is the 95% t-interval of the pooled per-episode regrets
     ``J_i(method) - J_i(optimal)``; the seed interval is the t-interval of the per-seed mean
     regrets (training-seed variability, NaN with one seed). Relative regret is
-    ``mean regret / E[J*]``; ``diverged`` is the fraction of episodes with infinite cost.
+    ``mean regret / E[J*]``; ``exact regret`` is ``E[J(K)] - E[J*]`` for a linear policy
+    (NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make
+    the mean infinite: counted, never dropped or capped). A (env, method) with a failed run
+    has status ``failed`` and NaN numbers.
     """
     rows = []
-    for (env, method), g in episodes.groupby(["env", "method"], sort=False):
-        optimal = float(g["optimal_cost"].iloc[0])
+    for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
+        optimal = float(runs["optimal_cost"].iloc[0])
+        budget = int(runs["budget"].iloc[0])
+        row = {
+            "env": env,
+            "method": method,
+            "budget": budget,
+            "budget (steps)": f"{budget:,}" if budget else "—",
+            "seeds": len(runs),
+            "E[J*]": optimal,
+        }
+        failed = runs[runs["status"] != "ok"]
+        if len(failed):
+            rows.append({**row, "status": f"failed ({len(failed)}/{len(runs)} seeds)"})
+            continue
+        g = store.episodes[(store.episodes["env"] == env) & (store.episodes["method"] == method)]
         regret, lo, hi = mean_interval(g["regret"].to_numpy())
         _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
-        budget = int(g["budget"].iloc[0])
+        exact = runs["exact_regret"].astype(float)
         rows.append(
             {
-                "env": env,
-                "method": method,
-                "budget (steps)": f"{budget:,}" if budget else "—",
-                "seeds": g["seed"].nunique(),
-                "E[J*]": optimal,
+                **row,
+                "status": "ok",
                 "mean J": float(g["J"].mean()),
                 "mean regret": regret,
                 "regret low": lo,
@@ -83,56 +198,183 @@ def regret_table(episodes: pd.DataFrame) -> pd.DataFrame:
                 "seed low": slo,
                 "seed high": shi,
                 "relative regret": regret / optimal,
+                "exact regret": float(exact.iloc[0]) if exact.notna().all() else np.nan,
+                "median regret": float(np.median(g["regret"].to_numpy())),
                 "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
+            }
+        )
+    return pd.DataFrame(rows, columns=TABLE_COLUMNS)
+
+
+def curve_table(store: RunStore) -> pd.DataFrame:
+    """Learning curves per (env, method, steps), pooled over seeds.
+
+    ``relative regret`` is the mean over all seeds' curve episodes divided by ``E[J*]`` (equal
+    to the mean of the per-seed means: every seed has the same episodes); the interval is
+    the 95% t-interval of those pooled episodes.
+    """
+    if store.curves.empty:
+        return pd.DataFrame()
+    optimal = store.runs.groupby("env")["optimal_cost"].first()
+    rows = []
+    for (env, method, steps), g in store.curves.groupby(["env", "method", "steps"], sort=False):
+        mean, lo, hi = mean_interval(g["regret"].to_numpy())
+        rows.append(
+            {
+                "env": env,
+                "method": method,
+                "steps": int(steps),
+                "seeds": g["seed"].nunique(),
+                "relative regret": mean / optimal[env],
+                "low": lo / optimal[env],
+                "high": hi / optimal[env],
+                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
+            }
+        )
+    return pd.DataFrame(rows).sort_values(["env", "method", "steps"], kind="stable")
+
+
+def sample_table(store: RunStore) -> pd.DataFrame:
+    """Samples to reach 10% and 1% relative regret, per (env, learned method).
+
+    Per seed, ``steps_to_reach`` on that seed's learning curve (mean relative regret over the
+    curve episodes at each point); the table gives the median over seeds, a seed that never
+    reaches the threshold counting as infinite (so the median is "not reached" when at
+    least half the seeds do not reach it), and how many seeds reached it.
+    """
+    if store.curves.empty:
+        return pd.DataFrame()
+    optimal = store.runs.groupby("env")["optimal_cost"].first()
+    budgets = store.runs.groupby(["env", "method"])["budget"].first()
+    rows = []
+    for (env, method), g in store.curves.groupby(["env", "method"], sort=False):
+        per_seed = g.groupby(["seed", "steps"])["regret"].mean().div(optimal[env])
+        row: dict = {"env": env, "method": method, "budget": int(budgets[(env, method)])}
+        last = per_seed.groupby(level="seed").last()
+        row["final curve relative regret"] = float(last.mean())
+        for threshold in THRESHOLDS:
+            reached = [
+                steps_to_reach(
+                    curve.index.get_level_values("steps").to_numpy(), curve.to_numpy(), threshold
+                )
+                for _, curve in per_seed.groupby(level="seed")
+            ]
+            values = np.array([np.inf if r is None else r for r in reached], dtype=float)
+            row[f"steps to {threshold:.0%}"] = float(np.median(values))
+            row[f"seeds reaching {threshold:.0%}"] = f"{np.isfinite(values).sum()}/{len(values)}"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def budget_table(store: RunStore) -> pd.DataFrame:
+    """What each method was given: steps, settings, and mean training wall time per run."""
+    rows = []
+    for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
+        budget = int(runs["budget"].iloc[0])
+        seconds = float(runs["train_seconds"].mean())
+        rows.append(
+            {
+                "env": env,
+                "method": method,
+                "total timesteps": f"{budget:,}" if budget else "— (model-based)",
+                "train seconds / run": f"{seconds:.1f}" if budget else "—",
+                "steps / s": f"{budget / seconds:,.0f}" if budget and seconds > 0 else "—",
+                "settings": runs["settings"].iloc[0],
             }
         )
     return pd.DataFrame(rows)
 
 
 def _g(x: float) -> str:
-    return "nan" if np.isnan(x) else f"{x:.4g}"
+    return "nan" if x is None or np.isnan(x) else f"{x:.4g}"
+
+
+def _ci(lo: pd.Series, hi: pd.Series) -> list[str]:
+    return [f"[{_g(a)}, {_g(b)}]" for a, b in zip(lo, hi, strict=True)]
+
+
+def _pct(x: float) -> str:
+    return "inf" if np.isinf(x) else f"{100 * x:.3g}%"
+
+
+def _steps(x: float) -> str:
+    return "not reached" if not np.isfinite(x) else f"{x:,.0f}"
+
+
+def shown_regret_table(table: pd.DataFrame) -> pd.DataFrame:
+    """The regret table with formatted numbers (the Markdown and LaTeX version)."""
+    t = table
+    ok = t["status"] == "ok"
+
+    def col(name: str, fmt) -> list[str]:
+        return [fmt(v) if good else "" for v, good in zip(t[name], ok, strict=True)]
+
+    return pd.DataFrame(
+        {
+            "env": t["env"],
+            "method": t["method"],
+            "budget (steps)": t["budget (steps)"],
+            "seeds": t["seeds"],
+            "E[J*]": t["E[J*]"].map(_g),
+            "mean J": col("mean J", _g),
+            "mean regret": [
+                _g(v) if good else s
+                for v, good, s in zip(t["mean regret"], ok, t["status"], strict=True)
+            ],
+            "95% CI (episodes)": np.where(ok, _ci(t["regret low"], t["regret high"]), ""),
+            "95% CI (seeds)": np.where(ok, _ci(t["seed low"], t["seed high"]), ""),
+            "relative regret": col("relative regret", _pct),
+            "exact regret": col("exact regret", lambda x: "—" if np.isnan(x) else _g(x)),
+            "median regret": col("median regret", _g),
+            "diverged": col("diverged", lambda x: f"{x:.0%}"),
+        },
+        columns=REGRET_COLUMNS,
+    )
 
 
 def markdown_table(table: pd.DataFrame) -> str:
     """The regret table formatted for ``report.md``."""
-    shown = pd.DataFrame(
+    return shown_regret_table(table).to_markdown(index=False)
+
+
+def shown_sample_table(table: pd.DataFrame) -> pd.DataFrame:
+    """The sample-efficiency table with formatted numbers."""
+    out = pd.DataFrame(
         {
             "env": table["env"],
             "method": table["method"],
-            "budget (steps)": table["budget (steps)"],
-            "seeds": table["seeds"],
-            "E[J*]": table["E[J*]"].map(_g),
-            "mean J": table["mean J"].map(_g),
-            "mean regret": table["mean regret"].map(_g),
-            "95% CI (episodes)": [
-                f"[{_g(a)}, {_g(b)}]"
-                for a, b in zip(table["regret low"], table["regret high"], strict=True)
-            ],
-            "95% CI (seeds)": [
-                f"[{_g(a)}, {_g(b)}]"
-                for a, b in zip(table["seed low"], table["seed high"], strict=True)
-            ],
-            "relative regret": table["relative regret"].map(lambda x: f"{x:.2%}"),
-            "diverged": table["diverged"].map(lambda x: f"{x:.0%}"),
-        },
-        columns=REGRET_COLUMNS,
+            "budget (steps)": table["budget"].map(lambda b: f"{b:,}"),
+            "final curve relative regret": table["final curve relative regret"].map(_pct),
+        }
     )
+    for threshold in THRESHOLDS:
+        name = f"{threshold:.0%}"
+        out[f"steps to {name} (median)"] = table[f"steps to {name}"].map(_steps)
+        out[f"seeds reaching {name}"] = table[f"seeds reaching {name}"]
+    return out
+
+
+def _write_table(out_dir: Path, stem: str, data: pd.DataFrame, shown: pd.DataFrame) -> str:
+    """``<stem>.csv`` (full precision) and ``<stem>.tex``; returns the Markdown."""
+    atomic_write(out_dir / f"{stem}.csv", data.to_csv(index=False, float_format="%.10g"))
+    atomic_write(out_dir / f"{stem}.tex", shown.to_latex(index=False, escape=True))
     return shown.to_markdown(index=False)
 
 
 def write_report(runs_dir: Path, out_dir: Path) -> Path:
-    """Write ``report.md`` and ``regret.csv`` from the run store under ``runs_dir``.
+    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store.
 
     Raises:
         FileNotFoundError: If ``runs_dir`` holds no finished run.
     """
-    episodes, incomplete = collect(runs_dir)
-    if episodes.empty:
+    from lqbench.experiments.figures import curve_figure, regret_figure
+
+    store = collect(runs_dir)
+    if store.runs.empty:
         raise FileNotFoundError(f"no finished run under {runs_dir}")
-    table = regret_table(episodes)
     out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write(out_dir / "regret.csv", table.to_csv(index=False, float_format="%.10g"))
-    n_eval = episodes.groupby(["env", "method", "seed"]).size().max()
+    regret = regret_table(store)
+    n_eval = int(store.episodes.groupby(["env", "method", "seed"]).size().max())
     lines = [
         f"# lqbench report: {runs_dir.name}",
         "",
@@ -140,18 +382,58 @@ def write_report(runs_dir: Path, out_dir: Path) -> Path:
         f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
         "and noise). `E[J*]` is the exact expected optimal episode cost; `mean J` and "
         "`mean regret` are Monte Carlo over the evaluation episodes of every seed. The episode "
-        "interval is a t-interval over the pooled per-episode regrets; the seed interval is "
-        "over the per-seed mean regrets (the spread of training outcomes). Learned methods are "
-        "measured at the stated training budget.",
+        "interval is a 95% t-interval over the pooled per-episode regrets; the seed interval is "
+        "over the per-seed mean regrets (the spread of training outcomes). `exact regret` is "
+        "`E[J(K)] - E[J*]` in closed form for linear policies. Diverged episodes have infinite "
+        "cost and are counted, never dropped. Learned methods are measured at the stated "
+        "training budget.",
         "",
         "## Regret",
         "",
-        markdown_table(table),
+        _write_table(out_dir, "regret", regret, shown_regret_table(regret)),
         "",
-        "Data: [regret.csv](regret.csv).",
+        "Data: [regret.csv](regret.csv), [regret.tex](regret.tex).",
+        "",
+        f"![final relative regret]({regret_figure(regret, out_dir).name})",
     ]
-    if incomplete:
-        lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in incomplete]
+    samples = sample_table(store)
+    if not samples.empty:
+        curves = curve_table(store)
+        atomic_write(out_dir / "curves.csv", curves.to_csv(index=False, float_format="%.10g"))
+        lines += [
+            "",
+            "## Learning curves",
+            "",
+            "Relative regret on the learning-curve episodes (seeds disjoint from training and "
+            "from the final evaluation) against environment steps: mean over seeds, band the "
+            "95% t-interval of the pooled episodes, thin lines single seeds. Steps to reach a "
+            "relative regret: the first evaluation point from which a seed's curve stays at or "
+            "below it, median over seeds (not reached: at least half the seeds never do).",
+            "",
+            _write_table(out_dir, "samples", samples, shown_sample_table(samples)),
+            "",
+            "Data: [samples.csv](samples.csv), [curves.csv](curves.csv).",
+            "",
+        ]
+        for env in curves["env"].unique():
+            figure = curve_figure(curves, store, regret, env, out_dir)
+            lines += [f"![learning curves, {env}]({figure.name})", ""]
+    budgets = budget_table(store)
+    lines += [
+        "",
+        "## Training budgets",
+        "",
+        "Regret at a budget is what is measured: each learned method's environment steps per "
+        "run and its settings (model-based controllers use the model, no samples).",
+        "",
+        _write_table(out_dir, "budgets", budgets, budgets),
+    ]
+    failed = store.runs[store.runs["status"] != "ok"]
+    if len(failed):
+        lines += ["", "## Failed baselines", ""]
+        lines += [f"- {r.env} / {r.method} / seed {r.seed}: {r.error}" for r in failed.itertuples()]
+    if store.incomplete:
+        lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in store.incomplete]
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines) + "\n")
     return path

@@ -1,110 +1,279 @@
-"""The main job: train every (env, method, seed), evaluate it paired with the optimum, store it."""
+"""The main job: train every (env, method, seed), evaluate it paired with the optimum, store it.
+
+A run has two stages, each resumable: training (learned methods: model, normalisation
+statistics and learning curve, then ``trained.json``) and the final evaluation (the evaluation
+table, then ``complete.json``). Runs execute in a local process pool; each run seeds itself,
+so the results do not depend on the number of processes or their order.
+"""
 
 from __future__ import annotations
 
-import json
 import logging
+import multiprocessing
 import shutil
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 import pandas as pd
 
-from lqbench.experiments.config import EnvSpec, ExperimentConfig, MethodSpec, to_dict
-from lqbench.experiments.evaluation import episode_costs
+from lqbench.experiments.config import ExperimentConfig, RunSpec, expand_runs
+from lqbench.experiments.evaluation import (
+    episode_costs,
+    exact_cost,
+    mean_interval,
+    reference_policy,
+)
 from lqbench.experiments.store import (
     COMPLETE_FILE,
     CONFIG_FILE,
+    CURVE_EPISODES_FILE,
+    CURVE_FILE,
     EPISODES_FILE,
-    MODEL_FILE,
+    TRAINED_FILE,
     atomic_write,
     config_hash,
     is_complete,
+    is_trained,
     library_versions,
+    read_json,
     run_dir,
+    write_json,
 )
-from lqbench.experiments.training import make_env, train
 
 log = logging.getLogger("lqbench")
 
-
-def resolved_run_config(cfg: ExperimentConfig, env: EnvSpec, method: MethodSpec, seed: int) -> dict:
-    """Everything that determines one run's results."""
-    return {
-        "config": cfg.name,
-        "env": to_dict(env),
-        "method": to_dict(method),
-        "seed": seed,
-        "evaluation": to_dict(cfg.evaluation),
-    }
+Stage = Literal["all", "train", "evaluate"]
 
 
-def execute_run(
-    cfg: ExperimentConfig, env: EnvSpec, method: MethodSpec, seed: int, runs_root: Path
-) -> Path:
-    """Run one (env, method, seed) unless it already finished with the same resolved config.
+@dataclass(frozen=True)
+class RunResult:
+    """What one call did to one run: ``action`` is ``skipped``, ``trained``, ``evaluated``,
+    ``failed`` (a baseline that could not be built, stored as such) or ``untrained`` (asked to
+    evaluate a learned run that has no model)."""
 
-    Writes ``config.json``, ``model.zip`` (learned methods), ``episodes.csv`` (per evaluation
-    episode: seed, J, J of the optimal controller, regret) and last the completion marker.
+    run: str
+    directory: Path
+    action: str
+    seconds: float = 0.0
+    relative_regret: float | None = None
 
-    Returns:
-        The run directory.
+
+def run_directory(run: RunSpec, runs_root: Path) -> Path:
+    """Where a run lives in the store."""
+    return run_dir(runs_root, run.config, run.env, run.method.key, run.seed)
+
+
+def _csv(frame: pd.DataFrame) -> str:
+    return frame.to_csv(index=False, float_format="%.17g")
+
+
+def curve_summary(episodes: pd.DataFrame, optimal: float) -> pd.DataFrame:
+    """Learning curve from its episodes: per evaluation step, mean J and mean regret with its
+    95% t-interval, relative regret and the fraction of diverged episodes."""
+    rows = []
+    for steps, g in episodes.groupby("steps", sort=True):
+        regret, lo, hi = mean_interval(g["regret"].to_numpy())
+        rows.append(
+            {
+                "steps": int(steps),
+                "episodes": len(g),
+                "mean_J": float(g["J"].mean()),
+                "mean_regret": regret,
+                "regret_low": lo,
+                "regret_high": hi,
+                "relative_regret": regret / optimal,
+                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResult:
+    """The training stage of one learned run, unless it already trained with this config.
+
+    A directory holding anything else (another config's results, a crashed run) is wiped
+    first. Writes ``config.json``, the model, ``learning_curve.csv``, ``curve_episodes.csv``
+    and last ``trained.json``.
     """
-    from lqbench.controllers import CONTROLLERS, LQR, optimal_cost
+    from lqbench.controllers import optimal_cost
+    from lqbench.experiments.training import make_env, train
 
-    directory = run_dir(runs_root, cfg.name, env, method.name, seed)
-    resolved = resolved_run_config(cfg, env, method, seed)
-    digest = config_hash(resolved)
-    if is_complete(directory, digest):
-        log.info("skip %s (finished)", directory)
-        return directory
+    directory = run_directory(run, runs_root)
+    train_hash = config_hash(run.resolved_training())
+    if is_trained(directory, train_hash):
+        return RunResult(run.name, directory, "skipped")
     if directory.exists():
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
-    atomic_write(directory / CONFIG_FILE, _json(resolved))
-
+    write_json(directory / CONFIG_FILE, run.resolved())
     start = time.perf_counter()
-    probe_env = make_env(env)
-    problem = probe_env.unwrapped.problem
-    if method.learned:
-        policy = train(env, method, seed, directory / MODEL_FILE)
+    episodes = train(run, directory, progress=progress)
+    seconds = time.perf_counter() - start
+    optimal = optimal_cost(make_env(run.env).unwrapped.problem)
+    atomic_write(directory / CURVE_EPISODES_FILE, _csv(episodes))
+    atomic_write(directory / CURVE_FILE, _csv(curve_summary(episodes, optimal)))
+    write_json(
+        directory / TRAINED_FILE,
+        {
+            "train_hash": train_hash,
+            "total_timesteps": run.method.total_timesteps,
+            "train_seconds": seconds,
+            "versions": library_versions(),
+        },
+    )
+    return RunResult(run.name, directory, "trained", seconds)
+
+
+def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
+    """The final evaluation of one run, unless it already finished with this config.
+
+    Paired episodes of the method and ``reference_policy`` on the evaluation seeds; writes
+    ``episodes.csv`` (episode_seed, J, J_optimal, regret) and last ``complete.json`` (the
+    config hash, the exact optimal cost, the exact cost of a linear policy, timings, library
+    versions). A model-based controller that cannot be built for the env is stored as a
+    failed run with the reason.
+    """
+    from lqbench.controllers import CONTROLLERS, optimal_cost
+    from lqbench.experiments.training import env_factory, load_policy, make_env
+
+    directory = run_directory(run, runs_root)
+    digest = config_hash(run.resolved())
+    if is_complete(directory, digest):
+        return RunResult(run.name, directory, "skipped")
+    start = time.perf_counter()
+    trained = read_json(directory / TRAINED_FILE)
+    if run.method.learned:
+        if not is_trained(directory, config_hash(run.resolved_training())):
+            return RunResult(run.name, directory, "untrained")
+        (directory / COMPLETE_FILE).unlink(missing_ok=True)
+    elif directory.exists():
+        shutil.rmtree(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    write_json(directory / CONFIG_FILE, run.resolved())
+    probe = make_env(run.env)
+    problem = probe.unwrapped.problem
+    marker: dict = {
+        "config_hash": digest,
+        "optimal_cost": optimal_cost(problem),
+        "total_timesteps": run.method.total_timesteps,
+        "train_seconds": trained["train_seconds"] if trained else 0.0,
+        "versions": library_versions(),
+    }
+    if run.method.learned:
+        policy = load_policy(run.method, directory)
     else:
-        policy = CONTROLLERS[method.name].from_env(probe_env)
-    train_s = time.perf_counter() - start
-
-    seeds = np.arange(cfg.evaluation.seed, cfg.evaluation.seed + cfg.evaluation.episodes)
-    J = episode_costs(policy, lambda: make_env(env), seeds)
-    J_opt = episode_costs(LQR.from_env(probe_env), lambda: make_env(env), seeds)
-    episodes = pd.DataFrame(
-        {"episode_seed": seeds, "J": J, "J_optimal": J_opt, "regret": J - J_opt}
-    )
-    atomic_write(directory / EPISODES_FILE, episodes.to_csv(index=False, float_format="%.17g"))
-    atomic_write(
+        try:
+            policy = CONTROLLERS[run.method.name].from_env(probe, **run.method.options)
+        except (ValueError, TypeError) as exc:
+            write_json(
+                directory / COMPLETE_FILE,
+                {**marker, "status": "failed", "error": f"{type(exc).__name__}: {exc}"},
+            )
+            return RunResult(run.name, directory, "failed", time.perf_counter() - start)
+    ev = run.evaluation
+    seeds = np.arange(ev.seed, ev.seed + ev.episodes)
+    factory = env_factory(run.env)
+    J = episode_costs(policy, factory, seeds)
+    J_opt = episode_costs(reference_policy(probe), factory, seeds)
+    regret = J - J_opt
+    table = pd.DataFrame({"episode_seed": seeds, "J": J, "J_optimal": J_opt, "regret": regret})
+    atomic_write(directory / EPISODES_FILE, _csv(table))
+    exact = None if run.method.learned else exact_cost(policy, problem)
+    write_json(
         directory / COMPLETE_FILE,
-        _json(
-            {
-                "config_hash": digest,
-                "optimal_cost": optimal_cost(problem),
-                "train_seconds": train_s,
-                "total_seconds": time.perf_counter() - start,
-                "versions": library_versions(),
-            }
-        ),
+        {
+            **marker,
+            "status": "ok",
+            "exact_cost": exact,
+            "exact_regret": None if exact is None else exact - marker["optimal_cost"],
+            "eval_seconds": time.perf_counter() - start,
+        },
     )
-    log.info("done %s in %.1f s", directory, time.perf_counter() - start)
-    return directory
+    relative = float(np.mean(regret)) / marker["optimal_cost"]
+    return RunResult(run.name, directory, "evaluated", time.perf_counter() - start, relative)
 
 
-def run_sweep(cfg: ExperimentConfig, runs_root: Path) -> Path:
-    """Every env x method x seed of a config; returns ``runs_root / cfg.name``."""
+def execute_run(
+    run: RunSpec, runs_root: Path, stage: Stage = "all", progress: bool = False
+) -> RunResult:
+    """One run's stages (``all``: train if learned, then evaluate); finished stages are
+    skipped, so calling it again after a crash completes the run."""
+    trained = None
+    if run.method.learned and stage in ("all", "train"):
+        trained = train_run(run, runs_root, progress=progress)
+        if stage == "train":
+            return trained
+    result = evaluate_run(run, runs_root)
+    if trained is not None and trained.action == "trained":
+        return RunResult(
+            run.name,
+            result.directory,
+            "trained",
+            trained.seconds + result.seconds,
+            result.relative_regret,
+        )
+    return result
+
+
+def _worker(run: RunSpec, runs_root: Path, stage: Stage) -> RunResult:
+    """Top-level (spawn-safe) entry of a pool process."""
+    return execute_run(run, runs_root, stage, progress=False)
+
+
+def run_sweep(
+    cfg: ExperimentConfig,
+    runs_root: Path,
+    jobs: int = 1,
+    stage: Stage = "all",
+    runs: list[RunSpec] | None = None,
+) -> list[RunResult]:
+    """Every run of a config (or the given subset), ``jobs`` at a time.
+
+    With ``jobs > 1`` runs go to a pool of fresh (spawned) processes; results are the same as
+    sequentially since every run seeds itself. Finished runs are skipped.
+
+    Returns:
+        One ``RunResult`` per run, in config order.
+    """
     from tqdm import tqdm
+    from tqdm.contrib.logging import logging_redirect_tqdm
 
-    jobs = [(e, m, s) for e in cfg.envs for m in cfg.methods for s in cfg.seeds]
-    for env, method, seed in tqdm(jobs, desc=f"sweep {cfg.name}", unit="run"):
-        execute_run(cfg, env, method, seed, runs_root)
-    return runs_root / cfg.name
+    todo = expand_runs(cfg) if runs is None else runs
+    results: dict[str, RunResult] = {}
+    bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
+    with logging_redirect_tqdm(loggers=[log]), bar:
+        if jobs <= 1:
+            for run in todo:
+                bar.set_postfix_str(run.name)
+                results[run.name] = _report(execute_run(run, runs_root, stage, progress=True))
+                bar.update()
+        else:
+            context = multiprocessing.get_context("spawn")
+            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+                futures = [pool.submit(_worker, run, runs_root, stage) for run in todo]
+                for future in as_completed(futures):
+                    result = _report(future.result())
+                    results[result.run] = result
+                    bar.update()
+    return [results[run.name] for run in todo]
 
 
-def _json(obj: object) -> str:
-    return json.dumps(obj, indent=2, sort_keys=True) + "\n"
+def _report(result: RunResult) -> RunResult:
+    if result.action == "skipped":
+        log.debug("%s: finished earlier, skipped", result.run)
+    elif result.action == "untrained":
+        log.warning("%s: not trained yet (run `lqbench train` first)", result.run)
+    elif result.action == "failed":
+        log.warning("%s: baseline failed, stored as failed (see complete.json)", result.run)
+    else:
+        regret = (
+            ""
+            if result.relative_regret is None
+            else (f", relative regret {result.relative_regret:.3g}")
+        )
+        log.info("%s: %s in %.1f s%s", result.run, result.action, result.seconds, regret)
+    return result

@@ -1,24 +1,48 @@
-"""The run store: ``runs/<config>/<env>/<method>/seed<k>/`` with atomic writes."""
+"""The run store: ``runs/<config>/<env>/<method>/seed<k>/`` with atomic writes.
+
+A run is finished when its completion marker holds the content hash of its resolved config;
+a learned run whose training marker holds the hash of its resolved training config keeps its
+model and is only re-evaluated. Anything else in a run directory is a crashed run's remains.
+"""
 
 from __future__ import annotations
 
 import hashlib
 import json
 import os
+import platform
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from lqbench.experiments.config import EnvSpec
 
-#: Files of a run directory.
+#: Files of a run directory: the resolved config, the training marker (learned methods), the
+#: model and its VecNormalize statistics, the learning curve (summary and per episode), the
+#: final evaluation table and, written last, the completion marker.
 CONFIG_FILE = "config.json"
+TRAINED_FILE = "trained.json"
+MODEL_FILE = "model.zip"
+NORMALIZE_FILE = "vecnormalize.pkl"
+CURVE_FILE = "learning_curve.csv"
+CURVE_EPISODES_FILE = "curve_episodes.csv"
 EPISODES_FILE = "episodes.csv"
 COMPLETE_FILE = "complete.json"
-MODEL_FILE = "model.zip"
+TENSORBOARD_DIR = "tensorboard"
 
-_VERSIONED = ("lqbench", "numpy", "scipy", "gymnasium", "stable_baselines3", "torch")
+_VERSIONED = (
+    "lqbench",
+    "numpy",
+    "scipy",
+    "gymnasium",
+    "stable_baselines3",
+    "sb3_contrib",
+    "torch",
+    "pandas",
+)
 
 
 def atomic_write(path: Path, text: str) -> None:
@@ -34,6 +58,34 @@ def atomic_write(path: Path, text: str) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+@contextmanager
+def atomic_file(path: Path) -> Iterator[Path]:
+    """A temporary path beside ``path`` for a library to write to (``model.save(tmp)``); on
+    success it is fsynced and renamed onto ``path``, on failure removed."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    try:
+        yield tmp
+        with open(tmp, "rb+") as f:
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_json(path: Path, obj: Any) -> None:
+    """Write ``obj`` as indented, key-sorted JSON, atomically."""
+    atomic_write(path, json.dumps(obj, indent=2, sort_keys=True) + "\n")
+
+
+def read_json(path: Path) -> Any:
+    """The JSON content of ``path``, or None when it is missing or unreadable (a crashed run)."""
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
 
 
 def config_hash(resolved: dict[str, Any]) -> str:
@@ -56,16 +108,19 @@ def run_dir(runs_root: Path, config_name: str, env: EnvSpec, method: str, seed: 
 
 def is_complete(directory: Path, digest: str) -> bool:
     """True when the run finished with exactly this resolved config."""
-    try:
-        marker = json.loads((directory / COMPLETE_FILE).read_text())
-    except (OSError, ValueError):
-        return False
-    return marker.get("config_hash") == digest
+    marker = read_json(directory / COMPLETE_FILE)
+    return isinstance(marker, dict) and marker.get("config_hash") == digest
+
+
+def is_trained(directory: Path, digest: str) -> bool:
+    """True when the run's model was trained with exactly this resolved training config."""
+    marker = read_json(directory / TRAINED_FILE)
+    return isinstance(marker, dict) and marker.get("train_hash") == digest
 
 
 def library_versions() -> dict[str, str]:
     """Versions of the libraries that determine a run's numbers."""
-    versions = {}
+    versions = {"python": platform.python_version()}
     for name in _VERSIONED:
         try:
             versions[name] = metadata.version(name)

@@ -2,85 +2,224 @@
 
 from __future__ import annotations
 
+import pickle
 from pathlib import Path
 
 import pytest
 import yaml
 
+from lqbench.experiments.agents import LinearSchedule, agent_kwargs, parse_schedule
 from lqbench.experiments.cli import main
-from lqbench.experiments.config import ConfigError, load_config
+from lqbench.experiments.config import (
+    ConfigError,
+    RunSpec,
+    expand_runs,
+    load_config,
+    resolve_method,
+)
+from lqbench.experiments.store import config_hash
 
 ROOT = Path(__file__).resolve().parents[2]
+DI = "lqbench/DoubleIntegrator-v0"
 
+#: A tiny valid config (also the pipeline tests' sweep): a few hundred training steps.
 GOOD = {
     "name": "t",
-    "envs": [{"id": "lqbench/DoubleIntegrator-v0"}],
-    "methods": [{"name": "LQR"}, {"name": "PPO", "total_timesteps": 256, "n_envs": 2}],
+    "envs": [{"id": DI}],
+    "methods": [
+        {"name": "LQR"},
+        {
+            "name": "PPO",
+            "n_envs": 2,
+            "total_timesteps": 256,
+            "normalize": True,
+            "hyperparams": {
+                "n_steps": 64,
+                "batch_size": 64,
+                "n_epochs": 2,
+                "learning_rate": "lin_3e-4",
+                "policy_kwargs": {"net_arch": [16, 16]},
+            },
+        },
+        {
+            "name": "TD3",
+            "total_timesteps": 160,
+            "action_noise": {"kind": "normal", "sigma": 0.1},
+            "hyperparams": {"learning_starts": 64, "policy_kwargs": {"net_arch": [16, 16]}},
+        },
+    ],
     "seeds": [0, 1],
-    "evaluation": {"episodes": 4, "seed": 1_000_000},
+    "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2, "frequency": 128},
 }
 
 
-def _write(tmp_path, data) -> Path:
-    path = tmp_path / "cfg.yaml"
-    path.write_text(yaml.safe_dump(data))
+def write_config(tmp_path, data, name="cfg.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
     return path
 
 
 def _with(**changes):
     data = yaml.safe_load(yaml.safe_dump(GOOD))
-    for key, value in changes.items():
-        data[key] = value
+    data.update(changes)
     return data
+
+
+def _ppo(**changes):
+    method = {"name": "PPO", "total_timesteps": 64, "hyperparams": {"n_steps": 64}}
+    method.update(changes)
+    return method
 
 
 @pytest.mark.parametrize("path", sorted((ROOT / "configs").glob("*.yaml")))
 def test_shipped_configs_are_valid(path):
-    assert load_config(path).methods
+    cfg = load_config(path)
+    assert cfg.methods and any(not m.learned for m in cfg.methods)
 
 
 def test_good_config_loads(tmp_path):
-    cfg = load_config(_write(tmp_path, GOOD))
-    assert cfg.methods[1].learned and not cfg.methods[0].learned
-    assert cfg.evaluation.episodes == 4
+    cfg = load_config(write_config(tmp_path, GOOD))
+    assert [m.learned for m in cfg.methods] == [False, True, True]
+    assert cfg.evaluation.episodes == 4 and cfg.evaluation.curve_episodes == 2
+    assert cfg.methods[1].normalize.norm_obs and cfg.methods[1].normalize.norm_reward
 
 
-@pytest.mark.parametrize(
-    ("data", "match"),
-    [
-        (_with(seed=[0]), r"cfg.yaml: <top level>: unknown key 'seed'; did you mean 'seeds'\?"),
-        (
-            _with(methods=[{"name": "PPO", "total_timestep": 5}]),
-            r"methods\[0\]: unknown key 'total_timestep'; did you mean 'total_timesteps'\?",
-        ),
-        (
-            _with(evaluation={"episodes": "many"}),
-            r"evaluation.episodes: expected int; found 'many'",
-        ),
-        (_with(seeds=[0, 1.5]), r"seeds\[1\]: expected int; found 1.5"),
-        (
-            _with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]),
-            r"envs\[0\].id: unknown env id .*did you mean 'lqbench/DoubleIntegrator-v0'\?",
-        ),
-        (_with(methods=[{"name": "PP0"}]), r"methods\[0\].name: unknown method 'PP0'.*'PPO'"),
-        (_with(seeds=[]), r"seeds: expected a non-empty list"),
-        (_with(seeds=[0, 0]), r"seeds: expected a non-empty list of distinct integers"),
-        (_with(seeds=[-1]), r"seeds\[0\]: expected 0 <= seed < 1000000"),
-        (_with(seeds=[2_000_000]), r"seeds\[0\]: expected 0 <= seed"),
-        (
-            _with(methods=[{"name": "PPO", "total_timesteps": 9, "hyperparams": {"gama": 0.9}}]),
-            r"unknown PPO hyperparameter 'gama'; did you mean 'gamma'\?",
-        ),
-        (
-            _with(methods=[{"name": "LQR", "total_timesteps": 9}]),
-            r"LQR is a model-based controller",
-        ),
-        (_with(methods=[{"name": "PPO"}]), r"total_timesteps: expected an integer >= 1"),
-        (_with(evaluation={"seed": 5}), r"evaluation.seed: expected >= 1000000"),
-    ],
-)
+BAD = [
+    # unknown keys, at every level, with the closest valid key
+    (_with(seed=[0]), r"cfg.yaml: <top level>: unknown key 'seed'; did you mean 'seeds'\?"),
+    (
+        _with(methods=[_ppo(total_timestep=5)]),
+        r"methods\[0\]: unknown key 'total_timestep'; did you mean 'total_timesteps'\?",
+    ),
+    (
+        _with(methods=[_ppo(normalize={"norm_ob": True})]),
+        r"methods\[0\].normalize: unknown key 'norm_ob'; did you mean 'norm_obs'\?",
+    ),
+    (
+        _with(methods=[_ppo(overrides={DI: {"n_env": 2}})]),
+        r"methods\[0\].overrides\['lqbench/DoubleIntegrator-v0'\]: unknown key 'n_env'; "
+        r"did you mean 'n_envs'\?",
+    ),
+    (
+        _with(evaluation={"episode": 5}),
+        r"evaluation: unknown key 'episode'; did you mean 'episodes'\?",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"gama": 0.9})]),
+        r"methods\[0\].hyperparams: unknown PPO keyword 'gama'; did you mean 'gamma'\?",
+    ),
+    (
+        _with(methods=[{"name": "LQR", "options": {"gain": 2}}]),
+        r"methods\[0\].options: unknown LQR keyword 'gain' \(LQR takes none\)",
+    ),
+    # wrong types
+    (_with(evaluation={"episodes": "many"}), r"evaluation.episodes: expected int; found 'many'"),
+    (_with(methods=[_ppo(n_envs="4")]), r"methods\[0\].n_envs: expected int; found '4'"),
+    (
+        _with(methods=[_ppo(hyperparams={"gamma": "high"})]),
+        r"methods\[0\].hyperparams.gamma: expected float; found 'high'",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"n_steps": 6.5})]),
+        r"methods\[0\].hyperparams.n_steps: expected int; found 6.5",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"learning_rate": "fast"})]),
+        r"hyperparams.learning_rate: expected float \| schedule \(lin_<x>\); found 'fast'",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"gamma": "lin_0.9"})]),
+        r"hyperparams.gamma: a linear schedule 'lin_0.9' is only accepted for",
+    ),
+    (_with(methods=[_ppo(normalize=3)]), r"methods\[0\].normalize: expected a mapping; found int"),
+    (_with(envs={"id": DI}), r"envs: expected a list"),
+    (
+        _with(methods=[_ppo(hyperparams={"policy_kwargs": {"net_arch": "big"}})]),
+        r"methods\[0\] on lqbench/DoubleIntegrator-v0: cannot build the agent: TypeError",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"policy_kwargs": {"activation_fn": "Tan"}})]),
+        r"cannot build the agent: .*activation_fn: expected a torch.nn activation name",
+    ),
+    # unknown env ids
+    (
+        _with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]),
+        r"envs\[0\].id: unknown env id .*did you mean 'lqbench/DoubleIntegrator-v0'\?",
+    ),
+    (
+        _with(envs=[{"id": DI, "kwargs": {"masss": 2.0}}]),
+        r"envs\[0\].kwargs: lqbench/DoubleIntegrator-v0 rejects them: .*masss",
+    ),
+    (
+        _with(methods=[_ppo(overrides={"lqbench/DoubleIntegrator-v1": {"n_envs": 2}})]),
+        r"methods\[0\].overrides: 'lqbench/DoubleIntegrator-v1' is not an env of this config; "
+        r"did you mean 'lqbench/DoubleIntegrator-v0'\?",
+    ),
+    (
+        _with(methods=[_ppo(envs=["lqbench/Double-v0"])]),
+        r"methods\[0\].envs\[0\]: 'lqbench/Double-v0' is not an env of this config",
+    ),
+    # unknown method, policy, noise; misplaced keys
+    (_with(methods=[{"name": "PP0"}]), r"methods\[0\].name: unknown method 'PP0'.*'PPO'"),
+    (
+        _with(methods=[_ppo(policy="MlpPolicyy")]),
+        r"policy: unknown PPO policy 'MlpPolicyy'; did you mean 'MlpPolicy'\?",
+    ),
+    (
+        _with(methods=[_ppo(name="TD3", action_noise={"kind": "gauss"})]),
+        r"methods\[0\].action_noise.kind: expected one of \['normal', 'ornstein-uhlenbeck'\]",
+    ),
+    (
+        _with(methods=[_ppo(action_noise={"kind": "normal"})]),
+        r"methods\[0\].action_noise: PPO takes no action noise",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"seed": 3})]),
+        r"hyperparams.seed: not a hyperparameter here: seeds come from the config's 'seeds'",
+    ),
+    (_with(methods=[{"name": "LQR", "total_timesteps": 9}]), r"LQR is a model-based controller"),
+    (
+        _with(methods=[{"name": "LQR", "overrides": {DI: {"hyperparams": {"gamma": 0.9}}}}]),
+        r"methods\[0\].overrides\[.*\]: LQR is a model-based controller; found training keys "
+        r"\['hyperparams'\]",
+    ),
+    (
+        _with(methods=[_ppo(options={"gamma": 0.9})]),
+        r"methods\[0\].options: PPO is a learned method",
+    ),
+    (_with(methods=[{"name": "PPO"}]), r"total_timesteps: expected an integer >= 1"),
+    (_with(methods=[_ppo(n_envs=0)]), r"n_envs: expected an integer >= 1; found 0"),
+    (
+        _with(methods=[{"name": "LQR"}, {"name": "LQR"}]),
+        r"methods: each method may appear once \(give repeats distinct 'label's\)",
+    ),
+    # bad seed lists
+    (_with(seeds=[]), r"seeds: expected a non-empty list"),
+    (_with(seeds=3), r"seeds: expected a list; found 3"),
+    (_with(seeds=[0, 0]), r"seeds: expected a non-empty list of distinct integers"),
+    (_with(seeds=[0, 1.5]), r"seeds\[1\]: expected int; found 1.5"),
+    (_with(seeds=[True]), r"seeds\[0\]: expected int; found True"),
+    (_with(seeds=[-1]), r"seeds\[0\]: expected 0 <= seed < 1000000"),
+    (_with(seeds=[2_000_000]), r"seeds\[0\]: expected 0 <= seed"),
+    (
+        _with(seeds=[999_999]),
+        r"n_envs: training env seeds run up to seed \+ n_envs - 1 = 1000000",
+    ),
+    # evaluation protocol
+    (_with(evaluation={"seed": 5}), r"evaluation.seed: expected >= 1000000"),
+    (_with(evaluation={"curve_episodes": 1}), r"evaluation.curve_episodes: expected an integer"),
+    (_with(evaluation={"frequency": 0}), r"evaluation.frequency: expected an integer >= 1"),
+    (
+        _with(evaluation={"episodes": 10, "seed": 1_000_000, "curve_seed": 1_000_005}),
+        r"evaluation.curve_seed: the learning-curve seeds \[1000005, 1000025\) overlap the "
+        r"final evaluation seeds \[1000000, 1000010\)",
+    ),
+]
+
+
+@pytest.mark.parametrize(("data", "match"), BAD)
 def test_bad_config_is_rejected_with_key_path(tmp_path, data, match):
-    path = _write(tmp_path, data)
+    path = write_config(tmp_path, data)
     with pytest.raises(ConfigError, match=match):
         load_config(path)
 
@@ -89,17 +228,128 @@ def test_missing_required_key(tmp_path):
     data = _with()
     del data["methods"]
     with pytest.raises(ConfigError, match="methods: required key is missing"):
-        load_config(_write(tmp_path, data))
+        load_config(write_config(tmp_path, data))
 
 
-def test_cli_exits_2_on_bad_config(tmp_path, capsys):
-    path = _write(tmp_path, _with(methods=[{"name": "PP0"}]))
-    assert main(["run", str(path), "--runs-dir", str(tmp_path / "runs")]) == 2
+def test_invalid_yaml(tmp_path):
+    path = tmp_path / "cfg.yaml"
+    path.write_text("name: [unclosed")
+    with pytest.raises(ConfigError, match=r"cfg\.yaml: invalid YAML"):
+        load_config(path)
+
+
+@pytest.mark.parametrize(
+    ("data", "needles"),
+    [
+        (_with(seed=[0]), ["<top level>", "unknown key 'seed'", "'seeds'"]),
+        (_with(evaluation={"episodes": "many"}), ["evaluation.episodes", "expected int"]),
+        (_with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]), ["envs[0].id", DI]),
+        (_with(methods=[{"name": "PP0"}]), ["methods[0].name", "'PPO'"]),
+        (_with(seeds=[0, 0]), ["seeds:", "distinct"]),
+    ],
+    ids=["unknown-key", "wrong-type", "unknown-env", "unknown-method", "bad-seeds"],
+)
+@pytest.mark.parametrize("command", ["run", "train", "evaluate"])
+def test_cli_exits_2_on_bad_config_before_any_run(tmp_path, capsys, data, needles, command):
+    path = write_config(tmp_path, data)
+    assert main([command, str(path), "--runs-dir", str(tmp_path / "runs")]) == 2
     err = capsys.readouterr().err
-    assert "cfg.yaml" in err and "methods[0].name" in err and "'PPO'" in err
+    assert "config error" in err and "cfg.yaml" in err
+    for needle in needles:
+        assert needle in err
     assert not (tmp_path / "runs").exists()
 
 
 def test_cli_exits_2_on_missing_file(tmp_path, capsys):
     assert main(["run", str(tmp_path / "nope.yaml")]) == 2
     assert "cannot read config" in capsys.readouterr().err
+
+
+def test_cli_exits_2_on_unknown_selection(tmp_path, capsys):
+    path = write_config(tmp_path, GOOD)
+    assert main(["train", str(path), "--method", "PP0", "--runs-dir", str(tmp_path / "r")]) == 2
+    assert "--method 'PP0' is not in the config; did you mean 'PPO'?" in capsys.readouterr().err
+
+
+def test_overrides_are_merged_per_env(tmp_path):
+    method = _ppo(
+        n_envs=2,
+        normalize={"norm_obs": False},
+        hyperparams={"n_steps": 64, "gamma": 0.97},
+        overrides={DI: {"total_timesteps": 128, "hyperparams": {"batch_size": 32}}},
+    )
+    cfg = load_config(write_config(tmp_path, _with(methods=[method])))
+    resolved = resolve_method(cfg.methods[0], DI)
+    assert resolved.total_timesteps == 128 and resolved.n_envs == 2
+    assert resolved.hyperparams == {"n_steps": 64, "gamma": 0.97, "batch_size": 32}
+    assert resolved.policy == "MlpPolicy" and not resolved.overrides
+    # VecNormalize discounts the normalised return with the agent's gamma
+    assert resolved.normalize.gamma == 0.97 and not resolved.normalize.norm_obs
+    assert resolve_method(cfg.methods[0], "lqbench/Other-v0").total_timesteps == 64
+
+
+def test_normalize_false_in_an_override_switches_it_off(tmp_path):
+    method = _ppo(normalize=True, overrides={DI: {"normalize": False}})
+    cfg = load_config(write_config(tmp_path, _with(methods=[method])))
+    assert resolve_method(cfg.methods[0], DI).normalize is None
+
+
+def test_recurrent_ppo_defaults_to_the_lstm_policy(tmp_path):
+    method = {"name": "RecurrentPPO", "total_timesteps": 64, "hyperparams": {"n_steps": 32}}
+    cfg = load_config(write_config(tmp_path, _with(methods=[method])))
+    assert resolve_method(cfg.methods[0], DI).policy == "MlpLstmPolicy"
+
+
+def test_labels_allow_one_algorithm_twice(tmp_path):
+    methods = [_ppo(), _ppo(label="PPO-g95", hyperparams={"n_steps": 64, "gamma": 0.95})]
+    cfg = load_config(write_config(tmp_path, _with(methods=methods)))
+    assert [r.method.key for r in expand_runs(cfg)] == ["PPO", "PPO", "PPO-g95", "PPO-g95"]
+
+
+def test_run_hash_covers_only_what_determines_the_run(tmp_path):
+    cfg = load_config(write_config(tmp_path, GOOD))
+    ppo = next(r for r in expand_runs(cfg) if r.method.key == "PPO")
+    lqr = next(r for r in expand_runs(cfg) if r.method.key == "LQR")
+
+    def changed(run: RunSpec, **evaluation) -> RunSpec:
+        from dataclasses import replace
+
+        return replace(run, evaluation=replace(run.evaluation, **evaluation))
+
+    # a changed final evaluation re-evaluates but does not retrain
+    more = changed(ppo, episodes=8)
+    assert config_hash(more.resolved()) != config_hash(ppo.resolved())
+    assert config_hash(more.resolved_training()) == config_hash(ppo.resolved_training())
+    # the learning curve belongs to training; controllers have none
+    denser = changed(ppo, frequency=64)
+    assert config_hash(denser.resolved_training()) != config_hash(ppo.resolved_training())
+    assert config_hash(changed(lqr, frequency=64).resolved()) == config_hash(lqr.resolved())
+
+
+def test_linear_schedule_is_the_zoo_one_and_pickles():
+    schedule = parse_schedule("lin_3e-4")
+    assert schedule == LinearSchedule(3e-4)
+    assert schedule(1.0) == 3e-4 and schedule(0.5) == 1.5e-4 and schedule(0.0) == 0.0
+    assert pickle.loads(pickle.dumps(schedule)) == schedule
+    assert parse_schedule("lin_x") is None and parse_schedule(0.1) is None
+
+
+def test_agent_kwargs_translate_yaml_values(tmp_path):
+    import torch
+
+    method = {
+        "name": "TD3",
+        "total_timesteps": 64,
+        "action_noise": {"kind": "normal", "sigma": 0.3},
+        "hyperparams": {
+            "learning_rate": "lin_1e-3",
+            "train_freq": [2, "step"],
+            "policy_kwargs": {"activation_fn": "Tanh", "net_arch": [8]},
+        },
+    }
+    cfg = load_config(write_config(tmp_path, _with(methods=[method])))
+    kwargs = agent_kwargs(resolve_method(cfg.methods[0], DI), n_actions=1)
+    assert kwargs["learning_rate"] == LinearSchedule(1e-3)
+    assert kwargs["train_freq"] == (2, "step")
+    assert kwargs["policy_kwargs"] == {"activation_fn": torch.nn.Tanh, "net_arch": [8]}
+    assert kwargs["action_noise"]._sigma.tolist() == [0.3]

@@ -1,0 +1,207 @@
+"""Report figures (PNG, matplotlib's Agg backend): learning curves and final relative regret.
+
+Relative regret spans zero (the optimal controller), a few percent (good policies) and many
+orders of magnitude (policies that barely stabilise), and a finite-sample mean may be slightly
+negative; the axes are therefore symmetric-log (linear within +-0.1 %, logarithmic beyond).
+Diverged points (infinite cost) are drawn as triangles at the edge of the axes, never dropped.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+#: Linear range of the symmetric-log axes (relative regret).
+LINTHRESH = 1e-3
+_DPI = 130
+
+
+def _percent(x: float, _pos: Any = None) -> str:
+    p = 100 * x
+    if p == 0:
+        return "0"
+    if abs(p) < 1000:
+        return f"{p:g}%"
+    return f"$10^{{{np.log10(abs(p)):.0f}}}$%"
+
+
+def _symlog(axis: str, ax: Any, top: float) -> None:
+    """Symmetric-log axis from -LINTHRESH to ``top`` with at most ~8 decade ticks."""
+    getattr(ax, f"set_{axis}scale")("symlog", linthresh=LINTHRESH, linscale=0.5)
+    getattr(ax, f"set_{axis}lim")(-LINTHRESH, top)
+    first, last = int(np.log10(LINTHRESH)), int(np.floor(np.log10(top)))
+    step = max(1, int(np.ceil((last - first + 1) / 8)))
+    ticks = [0.0, *(10.0**k for k in range(last, first - 1, -step))][::-1]
+    getattr(ax, f"{axis}axis").set_major_locator(FixedLocator(sorted(ticks)))
+    getattr(ax, f"{axis}axis").set_minor_locator(NullLocator())
+    getattr(ax, f"{axis}axis").set_major_formatter(FuncFormatter(_percent))
+
+
+def _thresholds(ax: Any, horizontal: bool) -> None:
+    for level, label in ((0.1, "10%"), (0.01, "1%")):
+        line = ax.axhline if horizontal else ax.axvline
+        line(level, color="0.6", lw=0.8, ls=":", zorder=0)
+        ax.annotate(
+            label,
+            (1.0, level) if horizontal else (level, 1.0),
+            xycoords=("axes fraction", "data") if horizontal else ("data", "axes fraction"),
+            xytext=(3, 0) if horizontal else (0, 2),
+            textcoords="offset points",
+            va="center" if horizontal else "bottom",
+            ha="left" if horizontal else "center",
+            fontsize=8,
+            color="0.4",
+        )
+
+
+def _slug(env: str) -> str:
+    return re.sub(r"[^A-Za-z0-9]+", "-", env.split("/")[-1]).strip("-")
+
+
+def curve_figure(
+    curves: pd.DataFrame, store: Any, regret: pd.DataFrame, env: str, out_dir: Path
+) -> Path:
+    """Relative regret against environment steps for every learned method on one env.
+
+    Args:
+        curves: ``curve_table`` rows (pooled over seeds).
+        store: The ``RunStore`` (for single-seed curves).
+        regret: ``regret_table`` rows (model-based methods are drawn as horizontal lines).
+        env: The env label.
+        out_dir: Where the PNG goes.
+
+    Returns:
+        The path of ``curves-<env>.png``.
+    """
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    data = curves[curves["env"] == env]
+    single = store.curves[store.curves["env"] == env]
+    optimal = float(store.runs.loc[store.runs["env"] == env, "optimal_cost"].iloc[0])
+    top = 1.0
+    for i, (method, g) in enumerate(data.groupby("method", sort=False)):
+        color = colors[i % len(colors)]
+        steps = g["steps"].to_numpy()
+        mean = g["relative regret"].to_numpy()
+        finite = np.isfinite(mean)
+        seeds = int(g["seeds"].max())
+        ax.plot(
+            steps,
+            np.where(finite, mean, np.nan),
+            color=color,
+            lw=2,
+            label=f"{method} (mean of {seeds} seeds)",
+        )
+        ax.fill_between(steps, g["low"], g["high"], color=color, alpha=0.2, lw=0)
+        for _, s in single[single["method"] == method].groupby("seed"):
+            per = s.groupby("steps")["regret"].mean() / optimal
+            per = per.where(np.isfinite(per))
+            ax.plot(per.index, per.to_numpy(), color=color, lw=0.7, alpha=0.45)
+        if (~finite).any():
+            ax.plot(
+                steps[~finite],
+                np.ones((~finite).sum()),
+                "^",
+                color=color,
+                transform=ax.get_xaxis_transform(),
+                clip_on=False,
+                label=f"{method}: diverged episodes (mean = inf)",
+            )
+        top = max(
+            top, float(np.nanmax(np.where(np.isfinite(g["high"]), g["high"], np.nan), initial=0.0))
+        )
+    offset = len(data["method"].unique())
+    rows = regret[(regret["env"] == env) & (regret["budget"] == 0) & (regret["status"] == "ok")]
+    for j, row in enumerate(rows.to_dict("records")):
+        ax.axhline(
+            row["relative regret"],
+            color=colors[(offset + j) % len(colors)],
+            lw=1.5,
+            ls="--",
+            label=f"{row['method']} (model-based)",
+        )
+    _symlog("y", ax, top * 3)
+    _thresholds(ax, horizontal=True)
+    ax.set_xlabel("environment steps")
+    ax.set_ylabel("relative regret  (J - J*) / E[J*]")
+    ax.set_title(f"Learning curves: {env}", fontsize=11)
+    ax.grid(alpha=0.3, which="major")
+    ax.legend(fontsize=8, loc="upper right", framealpha=0.9)
+    fig.tight_layout()
+    path = out_dir / f"curves-{_slug(env)}.png"
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+    return path
+
+
+def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
+    """Final relative regret per env x method: dot, 95% interval over episodes (thick) and
+    over seeds (thin).
+
+    Returns:
+        The path of ``relative_regret.png``.
+    """
+    n = len(regret)
+    fig, ax = plt.subplots(figsize=(7.5, 1.2 + 0.42 * n))
+    y = np.arange(n)[::-1]
+    labels = []
+    right = 1.0
+    for yi, row in zip(y, regret.to_dict("records"), strict=True):
+        labels.append(f"{row['env'].split('/')[-1]}  {row['method']}")
+        if row["status"] != "ok":
+            ax.annotate("failed", (0, yi), va="center", fontsize=8, color="C3")
+            continue
+        optimal = row["E[J*]"]
+        mean = row["relative regret"]
+        if not np.isfinite(mean):
+            ax.plot([1.0], [yi], ">", color="C3", transform=ax.get_yaxis_transform(), clip_on=False)
+            ax.annotate(
+                f"diverged ({row['diverged']:.0%} of episodes)",
+                (0.98, yi),
+                xycoords=("axes fraction", "data"),
+                ha="right",
+                va="center",
+                fontsize=8,
+                color="C3",
+            )
+            continue
+        for lo, hi, lw, alpha in (
+            (row["seed low"], row["seed high"], 1.0, 0.5),
+            (row["regret low"], row["regret high"], 3.0, 0.9),
+        ):
+            if np.isfinite(lo) and np.isfinite(hi):
+                ax.plot(
+                    [lo / optimal, hi / optimal],
+                    [yi, yi],
+                    color="C0",
+                    lw=lw,
+                    alpha=alpha,
+                    solid_capstyle="butt",
+                )
+                right = max(right, hi / optimal)
+        ax.plot([mean], [yi], "o", color="C0", ms=5, zorder=3)
+        right = max(right, mean)
+    _symlog("x", ax, right * 3)
+    _thresholds(ax, horizontal=False)
+    ax.set_yticks(y, labels, fontsize=8)
+    ax.set_ylim(-0.7, n - 0.3)
+    ax.set_xlabel(
+        "relative regret  (J - J*) / E[J*]   (dot: mean; bars: 95% CI, thick episodes, thin seeds)",
+        fontsize=8,
+    )
+    ax.set_title("Final relative regret at the stated budgets", fontsize=11)
+    ax.grid(alpha=0.3, axis="x")
+    fig.tight_layout()
+    path = out_dir / "relative_regret.png"
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+    return path

@@ -1,0 +1,90 @@
+"""Paired regret against theory: exact regret of linear policies, detection of linear policies,
+samples to reach a relative regret."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.stats
+
+from lqbench.controllers import LQR, linear_policy_cost, optimal_cost
+from lqbench.experiments.config import EnvSpec
+from lqbench.experiments.evaluation import (
+    episode_costs,
+    exact_cost,
+    linear_gains,
+    reference_policy,
+    steps_to_reach,
+)
+from lqbench.experiments.training import env_factory, make_env
+
+DI = EnvSpec("lqbench/DoubleIntegrator-v0")
+
+
+class Detuned(LQR):
+    """LQR with its gain scaled: a stabilising, suboptimal linear policy."""
+
+    def __init__(self, problem, *, observe="state", time_aware=False, scale=1.6):
+        super().__init__(problem, observe=observe, time_aware=time_aware)
+        self.K = scale * self.K
+        self.gains = np.broadcast_to(self.K, self.gains.shape)
+
+
+class Saturating(LQR):
+    """Exposes the LQR gain but acts through tanh: not a linear policy."""
+
+    def _control(self, obs, k):
+        return np.tanh(super()._control(obs, k))
+
+
+def test_paired_monte_carlo_regret_matches_the_exact_regret():
+    """Mean paired regret over n episodes is within its 99% t-interval of
+    ``linear_policy_cost(K) - optimal_cost``."""
+    env = make_env(DI)
+    problem = env.unwrapped.problem
+    policy = Detuned.from_env(env)
+    seeds = np.arange(1_000_000, 1_000_150)
+    factory = env_factory(DI)
+    regret = episode_costs(policy, factory, seeds) - episode_costs(
+        reference_policy(env), factory, seeds
+    )
+    exact = linear_policy_cost(problem, policy.K) - optimal_cost(problem)
+    assert exact_cost(policy, problem) - optimal_cost(problem) == pytest.approx(exact, rel=1e-12)
+    assert exact > 0.05 * optimal_cost(problem)  # a regret worth resolving
+    half = scipy.stats.t.ppf(0.995, seeds.size - 1) * regret.std(ddof=1) / np.sqrt(seeds.size)
+    assert abs(regret.mean() - exact) <= half
+
+
+def test_copied_envs_reproduce_fresh_envs():
+    seeds = np.arange(1_000_000, 1_000_005)
+    policy = Detuned.from_env(make_env(DI))
+    np.testing.assert_array_equal(
+        episode_costs(policy, env_factory(DI), seeds),
+        episode_costs(policy, lambda: make_env(DI), seeds),
+    )
+
+
+def test_linear_gains_detects_linear_state_feedback():
+    env = make_env(DI)
+    lqr = LQR.from_env(env)
+    assert linear_gains(lqr) is not None
+    np.testing.assert_array_equal(linear_gains(lqr)[0], lqr.K)
+    # a gain that is not the whole policy does not count, nor does a policy without a gain
+    assert linear_gains(Saturating.from_env(env)) is None
+    assert exact_cost(Saturating.from_env(env), env.unwrapped.problem) is None
+    assert linear_gains(object()) is None
+
+
+@pytest.mark.parametrize(
+    ("curve", "expected"),
+    [
+        ([5.0, 0.05, 0.2, 0.05], 30),  # a dip that does not last is not reaching it
+        ([5.0, 0.05, 0.05, 0.05], 10),
+        ([0.1, 0.05, 0.0, -0.01], 0),  # at or below from the start
+        ([5.0, 0.05, 0.05, 0.2], None),
+        ([5.0, 0.05, np.inf, 0.05], 30),  # a diverged point is above every threshold
+        ([5.0, np.nan, 0.05, 0.05], 20),
+    ],
+)
+def test_steps_to_reach(curve, expected):
+    assert steps_to_reach(np.array([0, 10, 20, 30]), np.array(curve), 0.1) == expected
