@@ -12,12 +12,14 @@ methods:
       batch_size: 128
       gamma: 0.98
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
-  - name: TD3
-    total_timesteps: 15000
-    action_noise: {kind: normal, sigma: 0.1}
+  - name: SAC
+    total_timesteps: 10000
+    normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       learning_starts: 1000
       gamma: 0.98
+      learning_rate: 0.001
+      ent_coef: auto_0.1
       policy_kwargs: {net_arch: [64, 64]}
 seeds: [0, 1]
 evaluation:

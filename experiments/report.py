@@ -136,6 +136,7 @@ def collect(runs_dir: Path) -> RunStore:
                 "status": complete["status"],
                 "error": complete.get("error", ""),
                 "budget": method["total_timesteps"],
+                "trained": complete.get("trained_timesteps", 0),
                 "optimal_cost": complete["optimal_cost"],
                 "exact_regret": complete.get("exact_regret"),
                 "train_seconds": complete.get("train_seconds", 0.0),
@@ -271,14 +272,16 @@ def budget_table(store: RunStore) -> pd.DataFrame:
     rows = []
     for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
         budget = int(runs["budget"].iloc[0])
+        trained = int(runs["trained"].max())
         seconds = float(runs["train_seconds"].mean())
         rows.append(
             {
                 "env": env,
                 "method": method,
                 "total timesteps": f"{budget:,}" if budget else "— (model-based)",
+                "steps trained": f"{trained:,}" if budget else "—",
                 "train seconds / run": f"{seconds:.1f}" if budget else "—",
-                "steps / s": f"{budget / seconds:,.0f}" if budget and seconds > 0 else "—",
+                "steps / s": f"{trained / seconds:,.0f}" if budget and seconds > 0 else "—",
                 "settings": runs["settings"].iloc[0],
             }
         )
@@ -374,7 +377,11 @@ def write_report(runs_dir: Path, out_dir: Path) -> Path:
         raise FileNotFoundError(f"no finished run under {runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
-    n_eval = int(store.episodes.groupby(["env", "method", "seed"]).size().max())
+    n_eval = (
+        int(store.episodes.groupby(["env", "method", "seed"]).size().max())
+        if not store.episodes.empty
+        else 0
+    )
     lines = [
         f"# lqbench report: {runs_dir.name}",
         "",
@@ -424,7 +431,9 @@ def write_report(runs_dir: Path, out_dir: Path) -> Path:
         "## Training budgets",
         "",
         "Regret at a budget is what is measured: each learned method's environment steps per "
-        "run and its settings (model-based controllers use the model, no samples).",
+        "run (`steps trained` may exceed the budget: SB3 completes the rollout it is in) and "
+        "its settings; model-based controllers use the model and no samples. Wall times are "
+        "informative only (single torch thread, shared machine).",
         "",
         _write_table(out_dir, "budgets", budgets, budgets),
     ]

@@ -67,6 +67,11 @@ def run_directory(run: RunSpec, runs_root: Path) -> Path:
     return run_dir(runs_root, run.config, run.env, run.method.key, run.seed)
 
 
+def _key(directory: Path, runs_root: Path) -> str:
+    """A run's name in logs: its store path, ``<config>/<env>/<method>/seed<k>``."""
+    return str(directory.relative_to(runs_root))
+
+
 def _csv(frame: pd.DataFrame) -> str:
     return frame.to_csv(index=False, float_format="%.17g")
 
@@ -105,7 +110,7 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
     directory = run_directory(run, runs_root)
     train_hash = config_hash(run.resolved_training())
     if is_trained(directory, train_hash):
-        return RunResult(run.name, directory, "skipped")
+        return RunResult(_key(directory, runs_root), directory, "skipped")
     if directory.exists():
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
@@ -121,11 +126,13 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
         {
             "train_hash": train_hash,
             "total_timesteps": run.method.total_timesteps,
+            # SB3 finishes the rollout it is in, so it may collect a few more steps
+            "trained_timesteps": int(episodes["steps"].max()),
             "train_seconds": seconds,
             "versions": library_versions(),
         },
     )
-    return RunResult(run.name, directory, "trained", seconds)
+    return RunResult(_key(directory, runs_root), directory, "trained", seconds)
 
 
 def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
@@ -143,12 +150,12 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     directory = run_directory(run, runs_root)
     digest = config_hash(run.resolved())
     if is_complete(directory, digest):
-        return RunResult(run.name, directory, "skipped")
+        return RunResult(_key(directory, runs_root), directory, "skipped")
     start = time.perf_counter()
     trained = read_json(directory / TRAINED_FILE)
     if run.method.learned:
         if not is_trained(directory, config_hash(run.resolved_training())):
-            return RunResult(run.name, directory, "untrained")
+            return RunResult(_key(directory, runs_root), directory, "untrained")
         (directory / COMPLETE_FILE).unlink(missing_ok=True)
     elif directory.exists():
         shutil.rmtree(directory)
@@ -160,6 +167,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
         "config_hash": digest,
         "optimal_cost": optimal_cost(problem),
         "total_timesteps": run.method.total_timesteps,
+        "trained_timesteps": trained["trained_timesteps"] if trained else 0,
         "train_seconds": trained["train_seconds"] if trained else 0.0,
         "versions": library_versions(),
     }
@@ -173,7 +181,9 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
                 directory / COMPLETE_FILE,
                 {**marker, "status": "failed", "error": f"{type(exc).__name__}: {exc}"},
             )
-            return RunResult(run.name, directory, "failed", time.perf_counter() - start)
+            return RunResult(
+                _key(directory, runs_root), directory, "failed", time.perf_counter() - start
+            )
     ev = run.evaluation
     seeds = np.arange(ev.seed, ev.seed + ev.episodes)
     factory = env_factory(run.env)
@@ -194,7 +204,9 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
         },
     )
     relative = float(np.mean(regret)) / marker["optimal_cost"]
-    return RunResult(run.name, directory, "evaluated", time.perf_counter() - start, relative)
+    return RunResult(
+        _key(directory, runs_root), directory, "evaluated", time.perf_counter() - start, relative
+    )
 
 
 def execute_run(
@@ -203,6 +215,9 @@ def execute_run(
     """One run's stages (``all``: train if learned, then evaluate); finished stages are
     skipped, so calling it again after a crash completes the run."""
     trained = None
+    if stage == "train" and not run.method.learned:  # a controller has nothing to train
+        directory = run_directory(run, runs_root)
+        return RunResult(_key(directory, runs_root), directory, "skipped")
     if run.method.learned and stage in ("all", "train"):
         trained = train_run(run, runs_root, progress=progress)
         if stage == "train":
@@ -210,7 +225,7 @@ def execute_run(
     result = evaluate_run(run, runs_root)
     if trained is not None and trained.action == "trained":
         return RunResult(
-            run.name,
+            result.run,
             result.directory,
             "trained",
             trained.seconds + result.seconds,
@@ -243,23 +258,24 @@ def run_sweep(
     from tqdm.contrib.logging import logging_redirect_tqdm
 
     todo = expand_runs(cfg) if runs is None else runs
-    results: dict[str, RunResult] = {}
+    results: list[RunResult | None] = [None] * len(todo)
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
     with logging_redirect_tqdm(loggers=[log]), bar:
         if jobs <= 1:
-            for run in todo:
+            for i, run in enumerate(todo):
                 bar.set_postfix_str(run.name)
-                results[run.name] = _report(execute_run(run, runs_root, stage, progress=True))
+                results[i] = _report(execute_run(run, runs_root, stage, progress=True))
                 bar.update()
         else:
             context = multiprocessing.get_context("spawn")
             with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
-                futures = [pool.submit(_worker, run, runs_root, stage) for run in todo]
+                futures = {
+                    pool.submit(_worker, run, runs_root, stage): i for i, run in enumerate(todo)
+                }
                 for future in as_completed(futures):
-                    result = _report(future.result())
-                    results[result.run] = result
+                    results[futures[future]] = _report(future.result())
                     bar.update()
-    return [results[run.name] for run in todo]
+    return [r for r in results if r is not None]
 
 
 def _report(result: RunResult) -> RunResult:

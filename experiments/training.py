@@ -98,6 +98,9 @@ class NormalizedPolicy:
 
 def load_policy(method: MethodSpec, directory: Path) -> NormalizedPolicy:
     """The policy of a trained run: its model with its frozen normalisation statistics."""
+    import torch
+
+    torch.set_num_threads(1)  # as in training: the same arithmetic in every process
     model = algorithm_class(method.name).load(directory / MODEL_FILE, device="cpu")
     normalizer = None
     if (directory / NORMALIZE_FILE).exists():

@@ -77,6 +77,9 @@ def test_report_files_exist_and_parse(sweep):
     budgets = pd.read_csv(rep / "budgets.csv").set_index("method")
     assert budgets.loc["PPO", "total timesteps"] == "256"
     assert budgets.loc["TD3", "total timesteps"] == "160"
+    assert (
+        budgets.loc["PPO", "steps trained"] == "256" and budgets.loc["LQR", "steps trained"] == "—"
+    )
 
 
 def test_regret_table_against_theory(sweep):
@@ -220,7 +223,8 @@ def test_train_then_evaluate_subcommands(tmp_path_factory, sweep, capsys):
     common = [str(root / "cfg.yaml"), "--runs-dir", str(root / "runs"), "--method", "PPO"]
     assert main(["evaluate", *common, "--seed", "0"]) == 1  # nothing trained yet
     assert "not trained yet" in capsys.readouterr().err
-    assert main(["train", *common]) == 0
+    assert main(["train", str(root / "cfg.yaml"), "--runs-dir", str(root / "runs")]) == 0
+    assert not (root / "runs" / RUN[0] / RUN[1] / "LQR").exists()  # nothing to train
     run = root / "runs" / RUN[0] / RUN[1] / "PPO" / "seed0"
     assert (run / "trained.json").exists() and not (run / "complete.json").exists()
     assert main(["evaluate", *common]) == 0

@@ -1,0 +1,56 @@
+name: full
+envs:
+  - id: lqbench/DoubleIntegrator-v0
+methods:
+  - name: LQR
+  - name: PPO
+    n_envs: 4
+    total_timesteps: 300000
+    normalize: {norm_obs: false, norm_reward: true}
+    hyperparams:
+      n_steps: 512
+      batch_size: 128
+      gamma: 0.98
+      learning_rate: lin_3e-4
+      policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+  - name: A2C
+    n_envs: 4
+    total_timesteps: 300000
+    normalize: {norm_obs: false, norm_reward: true}
+    hyperparams:
+      n_steps: 8
+      gamma: 0.98
+      learning_rate: lin_7e-4
+      policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+  - name: SAC
+    total_timesteps: 30000
+    normalize: {norm_obs: false, norm_reward: true}
+    hyperparams:
+      learning_starts: 1000
+      gamma: 0.98
+      learning_rate: 0.001
+      ent_coef: auto_0.1
+      policy_kwargs: {net_arch: [64, 64]}
+  - name: TD3
+    total_timesteps: 30000
+    normalize: {norm_obs: false, norm_reward: true}
+    action_noise: {kind: normal, sigma: 0.1}
+    hyperparams:
+      learning_starts: 1000
+      gamma: 0.98
+      policy_kwargs: {net_arch: [64, 64]}
+  - name: DDPG
+    total_timesteps: 30000
+    normalize: {norm_obs: false, norm_reward: true}
+    action_noise: {kind: normal, sigma: 0.1}
+    hyperparams:
+      learning_starts: 1000
+      gamma: 0.98
+      policy_kwargs: {net_arch: [64, 64]}
+seeds: [0, 1, 2, 3, 4]
+evaluation:
+  episodes: 200
+  seed: 1000000
+  curve_episodes: 20
+  curve_seed: 1500000
+  frequency: 5000
