@@ -24,8 +24,8 @@ def episode_costs(
     All episodes run side by side and the policy is queried on the batch of observations
     (``predict(obs, state, episode_start, deterministic=True)``, SB3's protocol). ``J`` is
     summed from ``info["cost"]`` and ``info["terminal_cost"]``, never from rewards. An episode
-    whose state or cost stops being finite is *diverged*: its ``J`` is ``inf`` (counted, never
-    dropped or capped).
+    whose state, cost or action stops being finite is *diverged*: its ``J`` is ``inf``
+    (counted, never dropped or capped).
 
     Args:
         policy: Anything with SB3's ``predict`` signature.
@@ -48,6 +48,10 @@ def episode_costs(
             )
             episode_start = np.zeros(len(seeds), dtype=bool)
             for i in np.flatnonzero(~done):
+                if not np.all(np.isfinite(actions[i])):  # overflow on an exploding state
+                    J[i], done[i] = np.inf, True
+                    obs[i] = 0.0
+                    continue
                 o, _, terminated, truncated, info = envs[i].step(actions[i])
                 J[i] += info["cost"]
                 if terminated or truncated:
@@ -81,7 +85,8 @@ def linear_gains(policy: Any) -> NDArray[np.float64] | None:
     control gain of an output-feedback controller, does not).
 
     Returns:
-        ``(T, m, n)`` or ``(m, n)`` gains in physical units, or None.
+        ``(T, m, n)`` time-varying or ``(m, n)`` stationary gains (also when time-varying
+        gains are all equal) in physical units, or None.
     """
     gains = getattr(policy, "gains", None)
     if gains is None:
@@ -92,6 +97,8 @@ def linear_gains(policy: Any) -> NDArray[np.float64] | None:
     gains = np.asarray(gains, dtype=np.float64)
     if gains.shape not in ((problem.m, problem.n), (problem.horizon, problem.m, problem.n)):
         return None
+    if gains.ndim == 3 and np.all(gains == gains[0]):
+        gains = gains[0]  # stationary: the exact cost then checks closed-loop stability
     K0 = gains if gains.ndim == 2 else gains[0]
     x = np.random.default_rng(0).standard_normal((4, problem.n))
     obs = np.hstack([x, np.zeros((4, 1))]) if getattr(policy, "time_aware", False) else x
@@ -115,9 +122,12 @@ def exact_cost(policy: Any, problem: Any) -> float | None:
     if gains is None:
         return None
     try:
-        return linear_policy_cost(problem, gains)
+        with np.errstate(over="ignore", invalid="ignore"):
+            cost = linear_policy_cost(problem, gains)
     except ValueError:
         return None
+    # E[J] is a sum of non-negative terms: NaN only comes from inf - inf after an overflow
+    return float("inf") if np.isnan(cost) else cost
 
 
 def steps_to_reach(

@@ -38,7 +38,8 @@ def _symlog(axis: str, ax: Any, top: float) -> None:
     """Symmetric-log axis from -LINTHRESH to ``top`` with at most ~8 decade ticks."""
     getattr(ax, f"set_{axis}scale")("symlog", linthresh=LINTHRESH, linscale=0.5)
     getattr(ax, f"set_{axis}lim")(-LINTHRESH, top)
-    first, last = int(np.log10(LINTHRESH)), int(np.floor(np.log10(top)))
+    # decade ticks from 1% up (the 0.1% tick would crowd the 0 tick beside it)
+    first, last = -2, max(-2, int(np.floor(np.log10(top))))
     step = max(1, int(np.ceil((last - first + 1) / 8)))
     ticks = [0.0, *(10.0**k for k in range(last, first - 1, -step))][::-1]
     getattr(ax, f"{axis}axis").set_major_locator(FixedLocator(sorted(ticks)))
@@ -151,7 +152,7 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         The path of ``relative_regret.png``.
     """
     n = len(regret)
-    fig, ax = plt.subplots(figsize=(7.5, 1.2 + 0.42 * n))
+    fig, ax = plt.subplots(figsize=(7.5, 1.3 + 0.5 * n))
     y = np.arange(n)[::-1]
     labels = []
     right = 1.0
@@ -189,6 +190,16 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
                 )
                 right = max(right, hi / optimal)
         ax.plot([mean], [yi], "o", color="C0", ms=5, zorder=3)
+        ax.annotate(
+            f"{100 * mean:.3g}%",
+            (mean, yi),
+            xytext=(0, 5),
+            textcoords="offset points",
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            color="C0",
+        )
         right = max(right, mean)
     _symlog("x", ax, right * 3)
     _thresholds(ax, horizontal=False)
@@ -198,7 +209,7 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         "relative regret  (J - J*) / E[J*]   (dot: mean; bars: 95% CI, thick episodes, thin seeds)",
         fontsize=8,
     )
-    ax.set_title("Final relative regret at the stated budgets", fontsize=11)
+    ax.set_title("Final relative regret at the stated budgets", fontsize=11, pad=14)
     ax.grid(alpha=0.3, axis="x")
     fig.tight_layout()
     path = out_dir / "relative_regret.png"

@@ -68,7 +68,7 @@ def test_linear_gains_detects_linear_state_feedback():
     env = make_env(DI)
     lqr = LQR.from_env(env)
     assert linear_gains(lqr) is not None
-    np.testing.assert_array_equal(linear_gains(lqr)[0], lqr.K)
+    np.testing.assert_array_equal(linear_gains(lqr), lqr.K)  # stationary on this task
     # a gain that is not the whole policy does not count, nor does a policy without a gain
     assert linear_gains(Saturating.from_env(env)) is None
     assert exact_cost(Saturating.from_env(env), env.unwrapped.problem) is None

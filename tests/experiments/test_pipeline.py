@@ -242,17 +242,26 @@ def test_different_seeds_give_different_agents(sweep):
     assert not np.array_equal(a["J"], b["J"])
 
 
-def test_failed_baseline_is_reported_not_skipped(tmp_path_factory, monkeypatch):
+def test_failed_and_diverging_baselines_are_reported(tmp_path_factory, monkeypatch):
+    """A baseline that cannot be built is reported as failed; one whose episodes diverge is
+    counted with infinite cost (never dropped or capped), and its exact cost is infinite."""
     from lqbench.controllers import CONTROLLERS, LQR, RiccatiError
 
     class Unsolvable(LQR):
         def __init__(self, problem, *, observe="state", time_aware=False):
             raise RiccatiError("no stabilising solution (test)")
 
+    class Destabilising(LQR):
+        def __init__(self, problem, *, observe="state", time_aware=False, gain: float = -50.0):
+            super().__init__(problem, observe=observe, time_aware=time_aware)
+            self.K = gain * self.K
+            self.gains = np.broadcast_to(self.K, self.gains.shape)
+
     monkeypatch.setitem(CONTROLLERS, "Unsolvable", Unsolvable)
+    monkeypatch.setitem(CONTROLLERS, "Destabilising", Destabilising)
     root = _fresh(tmp_path_factory, "failed")
-    data = {**GOOD, "methods": [{"name": "LQR"}, {"name": "Unsolvable"}]}
-    write_config(root, data)
+    methods = [{"name": "LQR"}, {"name": "Unsolvable"}, {"name": "Destabilising"}]
+    write_config(root, {**GOOD, "methods": methods})
     assert main(_argv(root)) == 0
     text = (root / "rep" / "report.md").read_text()
     assert "failed (2/2 seeds)" in text and "## Failed baselines" in text
@@ -260,6 +269,14 @@ def test_failed_baseline_is_reported_not_skipped(tmp_path_factory, monkeypatch):
     table = pd.read_csv(root / "rep" / "regret.csv").set_index("method")
     assert table.loc["Unsolvable", "status"].startswith("failed")
     assert np.isnan(table.loc["Unsolvable", "mean regret"])
+    unstable = table.loc["Destabilising"]
+    assert unstable["diverged"] == 1.0 and unstable["mean regret"] == np.inf
+    assert unstable["exact regret"] == np.inf and np.isnan(unstable["regret low"])
+    episodes = pd.read_csv(
+        root / "runs" / "t" / RUN[1] / "Destabilising" / "seed0" / "episodes.csv"
+    )
+    assert len(episodes) == 4 and np.isinf(episodes["J"]).all()
+    assert matplotlib.image.imread(root / "rep" / "relative_regret.png").ndim == 3
 
 
 def test_subcommands_have_help(capsys):
