@@ -136,7 +136,7 @@ def curve_figure(
     ax.set_ylabel("relative regret  (J - J*) / E[J*]")
     ax.set_title(f"Learning curves: {env}", fontsize=11)
     ax.grid(alpha=0.3, which="major")
-    ax.legend(fontsize=8, loc="upper right", framealpha=0.9)
+    ax.legend(fontsize=8, loc="best", framealpha=0.9)
     fig.tight_layout()
     path = out_dir / f"curves-{_slug(env)}.png"
     fig.savefig(path, dpi=_DPI)

@@ -1,26 +1,23 @@
-"""Reports: tables and figures computed from the run store alone.
-
-``write_report(runs_dir, out_dir)`` writes ``report.md`` with the regret table, the sample
-efficiency table and the training budgets, each also as CSV and LaTeX, and PNG figures.
+"""Reports: ``write_report(runs_dir, out_dir)`` writes ``report.md`` with the regret table, the
+sample-efficiency table and the training budgets, each also as CSV and LaTeX, and PNG figures,
+every number read from the run store.
 """
 
 from __future__ import annotations
 
-import json
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from lqbench.experiments.evaluation import mean_interval, steps_to_reach
-from lqbench.experiments.store import (
-    COMPLETE_FILE,
-    CONFIG_FILE,
-    CURVE_EPISODES_FILE,
-    EPISODES_FILE,
-    atomic_write,
-    read_json,
+from lqbench.experiments.store import atomic_write
+from lqbench.experiments.tables import (
+    THRESHOLDS,
+    budget_table,
+    collect,
+    curve_table,
+    regret_table,
+    sample_table,
 )
 
 REGRET_COLUMNS = [
@@ -38,254 +35,6 @@ REGRET_COLUMNS = [
     "median regret",
     "diverged",
 ]
-#: Columns of ``regret_table`` (the CSV), beyond the shown ones' formatting.
-TABLE_COLUMNS = [
-    "env",
-    "method",
-    "budget",
-    "budget (steps)",
-    "seeds",
-    "status",
-    "E[J*]",
-    "mean J",
-    "mean regret",
-    "regret low",
-    "regret high",
-    "seed low",
-    "seed high",
-    "relative regret",
-    "exact regret",
-    "median regret",
-    "diverged",
-]
-#: Relative regret thresholds of the sample-efficiency table.
-THRESHOLDS = (0.1, 0.01)
-
-
-@dataclass
-class RunStore:
-    """Everything a report needs, read from the finished runs of a store.
-
-    Attributes:
-        runs: One row per finished run: env, method, seed, status, error, budget,
-            optimal_cost, exact_regret, train_seconds, learned, settings (JSON).
-        episodes: One row per final evaluation episode: env, method, seed, episode_seed, J,
-            J_optimal, regret.
-        curves: One row per learning-curve episode: env, method, seed, steps, episode_seed, J,
-            J_optimal, regret.
-        incomplete: Run directories without a completion marker.
-    """
-
-    runs: pd.DataFrame
-    episodes: pd.DataFrame
-    curves: pd.DataFrame
-    incomplete: list[Path] = field(default_factory=list)
-
-
-def env_label(env: dict) -> str:
-    """An env's name in the report: its id, with its kwargs when it has any."""
-    if not env.get("kwargs"):
-        return env["id"]
-    return f"{env['id']} {json.dumps(env['kwargs'], sort_keys=True)}"
-
-
-def _compact(value: object) -> str:
-    if isinstance(value, dict):
-        return "{" + ", ".join(f"{k}: {_compact(v)}" for k, v in sorted(value.items())) + "}"
-    if isinstance(value, list):
-        return "[" + ", ".join(_compact(v) for v in value) + "]"
-    return str(value)
-
-
-def _settings(method: dict, learned: bool) -> str:
-    """A method's settings in one line: options of a controller, training setup of an agent."""
-    if not learned:
-        options = sorted(method["options"].items())
-        return ", ".join(f"{k}={_compact(v)}" for k, v in options) or "(no options)"
-    parts = [method["policy"], f"n_envs={method['n_envs']}"]
-    norm = method.get("normalize")
-    if norm:
-        what = "+".join(k[5:] for k in ("norm_obs", "norm_reward") if norm[k])
-        parts.append(f"VecNormalize({what}, gamma={norm['gamma']:g})")
-    noise = method.get("action_noise")
-    if noise:
-        parts.append(f"{noise['kind']} action noise sigma={noise['sigma']:g}")
-    parts += [f"{k}={_compact(v)}" for k, v in sorted(method["hyperparams"].items())]
-    return ", ".join(parts)
-
-
-def collect(runs_dir: Path) -> RunStore:
-    """Read every finished run under ``runs_dir`` (sorted by path, so deterministic)."""
-    runs, episodes, curves, incomplete = [], [], [], []
-    for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
-        directory = config_file.parent
-        complete = read_json(directory / COMPLETE_FILE)
-        if complete is None:
-            incomplete.append(directory)
-            continue
-        resolved = json.loads(config_file.read_text())
-        method = resolved["method"]
-        key = {
-            "env": env_label(resolved["env"]),
-            "method": method["label"] or method["name"],
-            "seed": resolved["seed"],
-        }
-        runs.append(
-            {
-                **key,
-                "status": complete["status"],
-                "error": complete.get("error", ""),
-                "budget": method["total_timesteps"],
-                "trained": complete.get("trained_timesteps", 0),
-                "optimal_cost": complete["optimal_cost"],
-                "exact_regret": complete.get("exact_regret"),
-                "train_seconds": complete.get("train_seconds", 0.0),
-                "learned": "curve" in resolved,
-                "settings": _settings(method, "curve" in resolved),
-            }
-        )
-        if complete["status"] != "ok":
-            continue
-        episodes.append(pd.read_csv(directory / EPISODES_FILE).assign(**key))
-        if (directory / CURVE_EPISODES_FILE).exists():
-            curves.append(pd.read_csv(directory / CURVE_EPISODES_FILE).assign(**key))
-    return RunStore(
-        pd.DataFrame(runs),
-        pd.concat(episodes, ignore_index=True) if episodes else pd.DataFrame(),
-        pd.concat(curves, ignore_index=True) if curves else pd.DataFrame(),
-        incomplete,
-    )
-
-
-def regret_table(store: RunStore) -> pd.DataFrame:
-    """One row per (env, method): paired regret against the optimal controller.
-
-    The episode interval is the 95% t-interval of the pooled per-episode regrets
-    ``J_i(method) - J_i(optimal)``; the seed interval is the t-interval of the per-seed mean
-    regrets (training-seed variability, NaN with one seed). Relative regret is
-    ``mean regret / E[J*]``; ``exact regret`` is ``E[J(K)] - E[J*]`` for a linear policy
-    (NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make
-    the mean infinite: counted, never dropped or capped). A (env, method) with a failed run
-    has status ``failed`` and NaN numbers.
-    """
-    rows = []
-    for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
-        optimal = float(runs["optimal_cost"].iloc[0])
-        budget = int(runs["budget"].iloc[0])
-        row = {
-            "env": env,
-            "method": method,
-            "budget": budget,
-            "budget (steps)": f"{budget:,}" if budget else "—",
-            "seeds": len(runs),
-            "E[J*]": optimal,
-        }
-        failed = runs[runs["status"] != "ok"]
-        if len(failed):
-            rows.append({**row, "status": f"failed ({len(failed)}/{len(runs)} seeds)"})
-            continue
-        g = store.episodes[(store.episodes["env"] == env) & (store.episodes["method"] == method)]
-        regret, lo, hi = mean_interval(g["regret"].to_numpy())
-        _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
-        exact = runs["exact_regret"].astype(float)
-        rows.append(
-            {
-                **row,
-                "status": "ok",
-                "mean J": float(g["J"].mean()),
-                "mean regret": regret,
-                "regret low": lo,
-                "regret high": hi,
-                "seed low": slo,
-                "seed high": shi,
-                "relative regret": regret / optimal,
-                "exact regret": float(exact.iloc[0]) if exact.notna().all() else np.nan,
-                "median regret": float(np.median(g["regret"].to_numpy())),
-                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
-            }
-        )
-    return pd.DataFrame(rows, columns=TABLE_COLUMNS)
-
-
-def curve_table(store: RunStore) -> pd.DataFrame:
-    """Learning curves per (env, method, steps), pooled over seeds.
-
-    ``relative regret`` is the mean over all seeds' curve episodes divided by ``E[J*]`` (equal
-    to the mean of the per-seed means: every seed has the same episodes); the interval is
-    the 95% t-interval of those pooled episodes.
-    """
-    if store.curves.empty:
-        return pd.DataFrame()
-    optimal = store.runs.groupby("env")["optimal_cost"].first()
-    rows = []
-    for (env, method, steps), g in store.curves.groupby(["env", "method", "steps"], sort=False):
-        mean, lo, hi = mean_interval(g["regret"].to_numpy())
-        rows.append(
-            {
-                "env": env,
-                "method": method,
-                "steps": int(steps),
-                "seeds": g["seed"].nunique(),
-                "relative regret": mean / optimal[env],
-                "low": lo / optimal[env],
-                "high": hi / optimal[env],
-                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
-            }
-        )
-    return pd.DataFrame(rows).sort_values(["env", "method", "steps"], kind="stable")
-
-
-def sample_table(store: RunStore) -> pd.DataFrame:
-    """Samples to reach 10% and 1% relative regret, per (env, learned method).
-
-    Per seed, ``steps_to_reach`` on that seed's learning curve (mean relative regret over the
-    curve episodes at each point); the table gives the median over seeds, a seed that never
-    reaches the threshold counting as infinite (so the median is "not reached" when at
-    least half the seeds do not reach it), and how many seeds reached it.
-    """
-    if store.curves.empty:
-        return pd.DataFrame()
-    optimal = store.runs.groupby("env")["optimal_cost"].first()
-    budgets = store.runs.groupby(["env", "method"])["budget"].first()
-    rows = []
-    for (env, method), g in store.curves.groupby(["env", "method"], sort=False):
-        per_seed = g.groupby(["seed", "steps"])["regret"].mean().div(optimal[env])
-        row: dict = {"env": env, "method": method, "budget": int(budgets[(env, method)])}
-        last = per_seed.groupby(level="seed").last()
-        row["final curve relative regret"] = float(last.mean())
-        for threshold in THRESHOLDS:
-            reached = [
-                steps_to_reach(
-                    curve.index.get_level_values("steps").to_numpy(), curve.to_numpy(), threshold
-                )
-                for _, curve in per_seed.groupby(level="seed")
-            ]
-            values = np.array([np.inf if r is None else r for r in reached], dtype=float)
-            row[f"steps to {threshold:.0%}"] = float(np.median(values))
-            row[f"seeds reaching {threshold:.0%}"] = f"{np.isfinite(values).sum()}/{len(values)}"
-        rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def budget_table(store: RunStore) -> pd.DataFrame:
-    """What each method was given: steps, settings, and mean training wall time per run."""
-    rows = []
-    for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
-        budget = int(runs["budget"].iloc[0])
-        trained = int(runs["trained"].max())
-        seconds = float(runs["train_seconds"].mean())
-        rows.append(
-            {
-                "env": env,
-                "method": method,
-                "total timesteps": f"{budget:,}" if budget else "— (model-based)",
-                "steps trained": f"{trained:,}" if budget else "—",
-                "train seconds / run": f"{seconds:.1f}" if budget else "—",
-                "steps / s": f"{trained / seconds:,.0f}" if budget and seconds > 0 else "—",
-                "settings": runs["settings"].iloc[0],
-            }
-        )
-    return pd.DataFrame(rows)
 
 
 def _g(x: float) -> str:

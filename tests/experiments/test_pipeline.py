@@ -128,6 +128,27 @@ def test_run_store_layout_and_pairing(sweep):
     assert resolved["seed"] == 1 and resolved["method"]["normalize"]["gamma"] == 0.99
 
 
+def test_evaluation_uses_the_frozen_normalisation(sweep):
+    """The stored evaluation table is reproduced from the stored model and VecNormalize
+    statistics; without the statistics the same model scores differently."""
+    from lqbench.experiments.config import expand_runs
+    from lqbench.experiments.evaluation import episode_costs
+    from lqbench.experiments.training import NormalizedPolicy, env_factory, load_policy
+
+    run = next(
+        r for r in expand_runs(load_config(sweep / "cfg.yaml")) if r.name.endswith("PPO/seed0")
+    )
+    directory = sweep / "runs" / RUN[0] / RUN[1] / "PPO" / "seed0"
+    policy = load_policy(run.method, directory)
+    assert not policy.normalizer.training and policy.normalizer.norm_obs
+    table = pd.read_csv(directory / "episodes.csv")
+    seeds = table["episode_seed"].to_numpy()
+    J = episode_costs(policy, env_factory(run.env), seeds)
+    np.testing.assert_array_equal(J, table["J"])
+    raw = episode_costs(NormalizedPolicy(policy.model), env_factory(run.env), seeds)
+    assert not np.array_equal(raw, J)
+
+
 def test_learning_curve(sweep):
     run = sweep / "runs" / RUN[0] / RUN[1] / "PPO" / "seed0"
     curve = pd.read_csv(run / "learning_curve.csv")
