@@ -149,10 +149,10 @@ def _check_method(cfg: ExperimentConfig, method: MethodSpec, key: str) -> None:
     if method.learned:
         _check_learned(cfg, method, key)
     else:
-        _check_controller(method, CONTROLLERS[method.name], key)
+        _check_controller(cfg, method, CONTROLLERS[method.name], key)
 
 
-def _check_controller(method: MethodSpec, cls: type, key: str) -> None:
+def _check_controller(cfg: ExperimentConfig, method: MethodSpec, cls: type, key: str) -> None:
     parts: list[tuple[str, Any]] = [(key, method)]
     parts += [(f"{key}.overrides[{e!r}]", o) for e, o in method.overrides.items()]
     for where, part in parts:
@@ -163,6 +163,23 @@ def _check_controller(method: MethodSpec, cls: type, key: str) -> None:
                 f"{training} that only learned methods take (controllers take 'options')"
             )
         _check_keywords(part.options, _controller_parameters(cls), f"{where}.options", cls)
+    params = inspect.signature(cls.__init__).parameters
+    required = [
+        n
+        for n, p in params.items()
+        if n not in _FROM_ENV
+        and p.default is p.empty
+        and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    ]
+    for env in cfg.envs:
+        if method.envs and env.id not in method.envs:
+            continue
+        missing = [n for n in required if n not in resolve_method(method, env.id).options]
+        if missing:
+            raise ConfigError(
+                f"{key}.options: {method.name} needs {missing} (on {env.id}); found "
+                f"{sorted(resolve_method(method, env.id).options)}"
+            )
 
 
 def _training_keys(part: MethodSpec | MethodOverride) -> list[str]:

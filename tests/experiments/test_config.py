@@ -224,6 +224,28 @@ def test_bad_config_is_rejected_with_key_path(tmp_path, data, match):
         load_config(path)
 
 
+def test_controller_options_are_checked_against_the_constructor(tmp_path, monkeypatch):
+    from lqbench.controllers import CONTROLLERS, LQR
+
+    class Discounted(LQR):
+        def __init__(self, problem, *, gamma: float, observe="state", time_aware=False):
+            super().__init__(problem, observe=observe, time_aware=time_aware)
+            self.gamma = gamma
+
+    monkeypatch.setitem(CONTROLLERS, "Discounted", Discounted)
+    for options, match in [
+        ({}, r"methods\[0\].options: Discounted needs \['gamma'\]"),
+        ({"gama": 0.9}, r"unknown Discounted keyword 'gama'; did you mean 'gamma'\?"),
+        ({"gamma": "0.9"}, r"methods\[0\].options.gamma: expected float; found '0.9'"),
+    ]:
+        path = write_config(tmp_path, _with(methods=[{"name": "Discounted", "options": options}]))
+        with pytest.raises(ConfigError, match=match):
+            load_config(path)
+    good = {"name": "Discounted", "overrides": {DI: {"options": {"gamma": 0.95}}}}
+    cfg = load_config(write_config(tmp_path, _with(methods=[good])))
+    assert resolve_method(cfg.methods[0], DI).options == {"gamma": 0.95}
+
+
 def test_missing_required_key(tmp_path):
     data = _with()
     del data["methods"]
