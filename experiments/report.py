@@ -1,15 +1,24 @@
-"""Reports: tables computed from the run store alone."""
+"""Reports: ``write_report(runs_dir, out_dir)`` writes ``report.md`` with the regret table, the
+sample-efficiency table and the training budgets, each also as CSV and LaTeX, and PNG figures,
+every number read from the run store.
+"""
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from lqbench.experiments.evaluation import mean_interval
-from lqbench.experiments.store import COMPLETE_FILE, CONFIG_FILE, EPISODES_FILE, atomic_write
+from lqbench.experiments.store import atomic_write
+from lqbench.experiments.tables import (
+    THRESHOLDS,
+    budget_table,
+    collect,
+    curve_table,
+    regret_table,
+    sample_table,
+)
 
 REGRET_COLUMNS = [
     "env",
@@ -22,117 +31,106 @@ REGRET_COLUMNS = [
     "95% CI (episodes)",
     "95% CI (seeds)",
     "relative regret",
+    "exact regret",
+    "median regret",
     "diverged",
 ]
 
 
-def collect(runs_dir: Path) -> tuple[pd.DataFrame, list[Path]]:
-    """Every evaluation episode of every finished run under ``runs_dir``.
-
-    Returns:
-        ``(episodes, incomplete)``: one row per (env, method, seed, episode) with columns
-        env, method, seed, budget, optimal_cost, episode_seed, J, J_optimal, regret; and the
-        run directories that have no completion marker.
-    """
-    frames, incomplete = [], []
-    for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
-        directory = config_file.parent
-        if not (directory / COMPLETE_FILE).exists():
-            incomplete.append(directory)
-            continue
-        resolved = json.loads(config_file.read_text())
-        complete = json.loads((directory / COMPLETE_FILE).read_text())
-        frame = pd.read_csv(directory / EPISODES_FILE)
-        method = resolved["method"]
-        frame.insert(0, "env", resolved["env"]["id"])
-        frame.insert(1, "method", method["name"])
-        frame.insert(2, "seed", resolved["seed"])
-        frame.insert(3, "budget", method["total_timesteps"])
-        frame.insert(4, "optimal_cost", complete["optimal_cost"])
-        frames.append(frame)
-    if not frames:
-        return pd.DataFrame(), incomplete
-    return pd.concat(frames, ignore_index=True), incomplete
-
-
-def regret_table(episodes: pd.DataFrame) -> pd.DataFrame:
-    """One row per (env, method): paired regret against the optimal controller.
-
-    The episode interval is the t-interval of the pooled per-episode regrets
-    ``J_i(method) - J_i(optimal)``; the seed interval is the t-interval of the per-seed mean
-    regrets (training-seed variability, NaN with one seed). Relative regret is
-    ``mean regret / E[J*]``; ``diverged`` is the fraction of episodes with infinite cost.
-    """
-    rows = []
-    for (env, method), g in episodes.groupby(["env", "method"], sort=False):
-        optimal = float(g["optimal_cost"].iloc[0])
-        regret, lo, hi = mean_interval(g["regret"].to_numpy())
-        _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
-        budget = int(g["budget"].iloc[0])
-        rows.append(
-            {
-                "env": env,
-                "method": method,
-                "budget (steps)": f"{budget:,}" if budget else "—",
-                "seeds": g["seed"].nunique(),
-                "E[J*]": optimal,
-                "mean J": float(g["J"].mean()),
-                "mean regret": regret,
-                "regret low": lo,
-                "regret high": hi,
-                "seed low": slo,
-                "seed high": shi,
-                "relative regret": regret / optimal,
-                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
-            }
-        )
-    return pd.DataFrame(rows)
-
-
 def _g(x: float) -> str:
-    return "nan" if np.isnan(x) else f"{x:.4g}"
+    return "nan" if x is None or np.isnan(x) else f"{x:.4g}"
+
+
+def _ci(lo: pd.Series, hi: pd.Series) -> list[str]:
+    return [f"[{_g(a)}, {_g(b)}]" for a, b in zip(lo, hi, strict=True)]
+
+
+def _pct(x: float) -> str:
+    return "inf" if np.isinf(x) else f"{100 * x:.3g}%"
+
+
+def _steps(x: float) -> str:
+    return "not reached" if not np.isfinite(x) else f"{x:,.0f}"
+
+
+def shown_regret_table(table: pd.DataFrame) -> pd.DataFrame:
+    """The regret table with formatted numbers (the Markdown and LaTeX version)."""
+    t = table
+    ok = t["status"] == "ok"
+
+    def col(name: str, fmt) -> list[str]:
+        return [fmt(v) if good else "" for v, good in zip(t[name], ok, strict=True)]
+
+    return pd.DataFrame(
+        {
+            "env": t["env"],
+            "method": t["method"],
+            "budget (steps)": t["budget (steps)"],
+            "seeds": t["seeds"],
+            "E[J*]": t["E[J*]"].map(_g),
+            "mean J": col("mean J", _g),
+            "mean regret": [
+                _g(v) if good else s
+                for v, good, s in zip(t["mean regret"], ok, t["status"], strict=True)
+            ],
+            "95% CI (episodes)": np.where(ok, _ci(t["regret low"], t["regret high"]), ""),
+            "95% CI (seeds)": np.where(ok, _ci(t["seed low"], t["seed high"]), ""),
+            "relative regret": col("relative regret", _pct),
+            "exact regret": col("exact regret", lambda x: "—" if np.isnan(x) else _g(x)),
+            "median regret": col("median regret", _g),
+            "diverged": col("diverged", lambda x: f"{x:.0%}"),
+        },
+        columns=REGRET_COLUMNS,
+    )
 
 
 def markdown_table(table: pd.DataFrame) -> str:
     """The regret table formatted for ``report.md``."""
-    shown = pd.DataFrame(
+    return shown_regret_table(table).to_markdown(index=False)
+
+
+def shown_sample_table(table: pd.DataFrame) -> pd.DataFrame:
+    """The sample-efficiency table with formatted numbers."""
+    out = pd.DataFrame(
         {
             "env": table["env"],
             "method": table["method"],
-            "budget (steps)": table["budget (steps)"],
-            "seeds": table["seeds"],
-            "E[J*]": table["E[J*]"].map(_g),
-            "mean J": table["mean J"].map(_g),
-            "mean regret": table["mean regret"].map(_g),
-            "95% CI (episodes)": [
-                f"[{_g(a)}, {_g(b)}]"
-                for a, b in zip(table["regret low"], table["regret high"], strict=True)
-            ],
-            "95% CI (seeds)": [
-                f"[{_g(a)}, {_g(b)}]"
-                for a, b in zip(table["seed low"], table["seed high"], strict=True)
-            ],
-            "relative regret": table["relative regret"].map(lambda x: f"{x:.2%}"),
-            "diverged": table["diverged"].map(lambda x: f"{x:.0%}"),
-        },
-        columns=REGRET_COLUMNS,
+            "budget (steps)": table["budget"].map(lambda b: f"{b:,}"),
+            "final curve relative regret": table["final curve relative regret"].map(_pct),
+        }
     )
+    for threshold in THRESHOLDS:
+        name = f"{threshold:.0%}"
+        out[f"steps to {name} (median)"] = table[f"steps to {name}"].map(_steps)
+        out[f"seeds reaching {name}"] = table[f"seeds reaching {name}"]
+    return out
+
+
+def _write_table(out_dir: Path, stem: str, data: pd.DataFrame, shown: pd.DataFrame) -> str:
+    """``<stem>.csv`` (full precision) and ``<stem>.tex``; returns the Markdown."""
+    atomic_write(out_dir / f"{stem}.csv", data.to_csv(index=False, float_format="%.10g"))
+    atomic_write(out_dir / f"{stem}.tex", shown.to_latex(index=False, escape=True))
     return shown.to_markdown(index=False)
 
 
 def write_report(runs_dir: Path, out_dir: Path) -> Path:
-    """Write ``report.md`` and ``regret.csv`` from the run store under ``runs_dir``.
+    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store.
 
     Raises:
         FileNotFoundError: If ``runs_dir`` holds no finished run.
     """
-    episodes, incomplete = collect(runs_dir)
-    if episodes.empty:
+    from lqbench.experiments.figures import curve_figure, regret_figure
+
+    store = collect(runs_dir)
+    if store.runs.empty:
         raise FileNotFoundError(f"no finished run under {runs_dir}")
-    table = regret_table(episodes)
     out_dir.mkdir(parents=True, exist_ok=True)
-    atomic_write(out_dir / "regret.csv", table.to_csv(index=False, float_format="%.10g"))
-    n_eval = episodes.groupby(["env", "method", "seed"]).size().max()
+    regret = regret_table(store)
+    n_eval = (
+        int(store.episodes.groupby(["env", "method", "seed"]).size().max())
+        if not store.episodes.empty
+        else 0
+    )
     lines = [
         f"# lqbench report: {runs_dir.name}",
         "",
@@ -140,18 +138,60 @@ def write_report(runs_dir: Path, out_dir: Path) -> Path:
         f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
         "and noise). `E[J*]` is the exact expected optimal episode cost; `mean J` and "
         "`mean regret` are Monte Carlo over the evaluation episodes of every seed. The episode "
-        "interval is a t-interval over the pooled per-episode regrets; the seed interval is "
-        "over the per-seed mean regrets (the spread of training outcomes). Learned methods are "
-        "measured at the stated training budget.",
+        "interval is a 95% t-interval over the pooled per-episode regrets; the seed interval is "
+        "over the per-seed mean regrets (the spread of training outcomes). `exact regret` is "
+        "`E[J(K)] - E[J*]` in closed form for linear policies. Diverged episodes have infinite "
+        "cost and are counted, never dropped. Learned methods are measured at the stated "
+        "training budget.",
         "",
         "## Regret",
         "",
-        markdown_table(table),
+        _write_table(out_dir, "regret", regret, shown_regret_table(regret)),
         "",
-        "Data: [regret.csv](regret.csv).",
+        "Data: [regret.csv](regret.csv), [regret.tex](regret.tex).",
+        "",
+        f"![final relative regret]({regret_figure(regret, out_dir).name})",
     ]
-    if incomplete:
-        lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in incomplete]
+    samples = sample_table(store)
+    if not samples.empty:
+        curves = curve_table(store)
+        atomic_write(out_dir / "curves.csv", curves.to_csv(index=False, float_format="%.10g"))
+        lines += [
+            "",
+            "## Learning curves",
+            "",
+            "Relative regret on the learning-curve episodes (seeds disjoint from training and "
+            "from the final evaluation) against environment steps: mean over seeds, band the "
+            "95% t-interval of the pooled episodes, thin lines single seeds. Steps to reach a "
+            "relative regret: the first evaluation point from which a seed's curve stays at or "
+            "below it, median over seeds (not reached: at least half the seeds never do).",
+            "",
+            _write_table(out_dir, "samples", samples, shown_sample_table(samples)),
+            "",
+            "Data: [samples.csv](samples.csv), [curves.csv](curves.csv).",
+            "",
+        ]
+        for env in curves["env"].unique():
+            figure = curve_figure(curves, store, regret, env, out_dir)
+            lines += [f"![learning curves, {env}]({figure.name})", ""]
+    budgets = budget_table(store)
+    lines += [
+        "",
+        "## Training budgets",
+        "",
+        "Regret at a budget is what is measured: each learned method's environment steps per "
+        "run (`steps trained` may exceed the budget: SB3 completes the rollout it is in) and "
+        "its settings; model-based controllers use the model and no samples. Wall times are "
+        "informative only (single torch thread, shared machine).",
+        "",
+        _write_table(out_dir, "budgets", budgets, budgets),
+    ]
+    failed = store.runs[store.runs["status"] != "ok"]
+    if len(failed):
+        lines += ["", "## Failed baselines", ""]
+        lines += [f"- {r.env} / {r.method} / seed {r.seed}: {r.error}" for r in failed.itertuples()]
+    if store.incomplete:
+        lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in store.incomplete]
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines) + "\n")
     return path
