@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test lint format bench clean
+.PHONY: report test lint bench full clean
 
 # Reinstall only when the project metadata or the pinned versions change.
 $(STAMP): pyproject.toml constraints.txt
@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml constraints.txt
 	touch $(STAMP)
 
 report: $(STAMP)
-	$(BIN)/lqbench run configs/quick.yaml --report-dir reports/quick
+	$(BIN)/lqbench run configs/quick.yaml --report-dir reports/quick --jobs 2
 
 test: $(STAMP)
 	$(BIN)/ruff check .
@@ -24,6 +24,13 @@ test: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check --fix .
 	$(BIN)/ruff format .
+
+bench: $(STAMP)
+	$(BIN)/lqbench bench
+
+# The whole benchmark (hours; resumes where it stopped) -> reports/full/
+full: $(STAMP)
+	$(BIN)/lqbench run configs/full.yaml --report-dir reports/full --jobs 2
 
 clean:
 	rm -rf $(VENV) runs

@@ -1,11 +1,123 @@
+# The whole benchmark: every registered task x every applicable method, 5 seeds.
+# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); the sweep resumes,
+# so it may be produced over several sittings. Regret is measured at the stated budgets:
+# PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
+# 5k, 370, 170, 300 and 370 steps/s on one core).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v0
+  - id: lqbench/DoubleIntegrator-Finite-v0
+  - id: lqbench/DoubleIntegrator-Sat-v0
+  - id: lqbench/DoubleIntegrator-PO-v0
+  - id: lqbench/GraphLaplacian-v0
+  - id: lqbench/GraphLaplacian-Finite-v0
+  - id: lqbench/GraphLaplacian-Sat-v0
+  - id: lqbench/GraphLaplacian-PO-v0
+  - id: lqbench/CartPole-v0
+  - id: lqbench/CartPole-Finite-v0
+  - id: lqbench/CartPole-Sat-v0
+  - id: lqbench/CartPole-PO-v0
+  - id: lqbench/MassSpringDamper-v0
+  - id: lqbench/MassSpringDamper-Finite-v0
+  - id: lqbench/MassSpringDamper-Sat-v0
+  - id: lqbench/MassSpringDamper-PO-v0
+  - id: lqbench/MassSpringDamper6-v0
+  - id: lqbench/MassSpringDamper6-Finite-v0
+  - id: lqbench/MassSpringDamper6-Sat-v0
+  - id: lqbench/MassSpringDamper6-PO-v0
+  - id: lqbench/Quadrotor-v0
+  - id: lqbench/Quadrotor-Finite-v0
+  - id: lqbench/Quadrotor-Sat-v0
+  - id: lqbench/Quadrotor-PO-v0
+  - id: lqbench/Spacecraft-v0
+  - id: lqbench/Spacecraft-Finite-v0
+  - id: lqbench/Spacecraft-Sat-v0
+  - id: lqbench/Spacecraft-PO-v0
+  - id: lqbench/ShearBuilding-v0
+  - id: lqbench/ShearBuilding-Finite-v0
+  - id: lqbench/ShearBuilding-Sat-v0
+  - id: lqbench/ShearBuilding-PO-v0
+  - id: lqbench/Random-v0
+  - id: lqbench/Random-Finite-v0
+  - id: lqbench/Random-Sat-v0
+  - id: lqbench/Random-PO-v0
 methods:
   - name: LQR
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/DoubleIntegrator-Finite-v0
+      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v0
+      - lqbench/CartPole-Finite-v0
+      - lqbench/CartPole-Sat-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper-Finite-v0
+      - lqbench/MassSpringDamper-Sat-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/MassSpringDamper6-Finite-v0
+      - lqbench/MassSpringDamper6-Sat-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Quadrotor-Finite-v0
+      - lqbench/Quadrotor-Sat-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/Spacecraft-Finite-v0
+      - lqbench/Spacecraft-Sat-v0
+      - lqbench/ShearBuilding-v0
+      - lqbench/ShearBuilding-Finite-v0
+      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
+  - name: ContinuousLQR
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/CartPole-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/ShearBuilding-v0
+  - name: LQG
+    envs:
+      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/GraphLaplacian-PO-v0
+      - lqbench/CartPole-PO-v0
+      - lqbench/MassSpringDamper-PO-v0
+      - lqbench/MassSpringDamper6-PO-v0
+      - lqbench/Quadrotor-PO-v0
+      - lqbench/Spacecraft-PO-v0
+      - lqbench/ShearBuilding-PO-v0
+      - lqbench/Random-PO-v0
+  - name: LQG
+    label: LQG-steady
+    options: {steady_state_filter: true}
+    envs:
+      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/GraphLaplacian-PO-v0
+      - lqbench/CartPole-PO-v0
+      - lqbench/MassSpringDamper-PO-v0
+      - lqbench/MassSpringDamper6-PO-v0
+      - lqbench/Quadrotor-PO-v0
+      - lqbench/Spacecraft-PO-v0
+      - lqbench/ShearBuilding-PO-v0
+      - lqbench/Random-PO-v0
+  - name: PolePlacementLQG
+    envs:
+      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/GraphLaplacian-PO-v0
+      - lqbench/CartPole-PO-v0
+      - lqbench/MassSpringDamper-PO-v0
+      - lqbench/MassSpringDamper6-PO-v0
+      - lqbench/Quadrotor-PO-v0
+      - lqbench/Spacecraft-PO-v0
+      - lqbench/ShearBuilding-PO-v0
+      - lqbench/Random-PO-v0
   - name: PPO
     n_envs: 4
-    total_timesteps: 300000
+    total_timesteps: 100000
     normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       n_steps: 512
@@ -13,17 +125,86 @@ methods:
       gamma: 0.98
       learning_rate: lin_3e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+  - name: PPO
+    label: PPO-stack4
+    n_envs: 4
+    total_timesteps: 100000
+    frame_stack: 4
+    normalize: {norm_obs: false, norm_reward: true}
+    hyperparams:
+      n_steps: 512
+      batch_size: 128
+      gamma: 0.98
+      learning_rate: lin_3e-4
+      policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+    envs:
+      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/GraphLaplacian-PO-v0
+      - lqbench/CartPole-PO-v0
+      - lqbench/MassSpringDamper-PO-v0
+      - lqbench/MassSpringDamper6-PO-v0
+      - lqbench/Quadrotor-PO-v0
+      - lqbench/Spacecraft-PO-v0
+      - lqbench/ShearBuilding-PO-v0
+      - lqbench/Random-PO-v0
+  - name: RecurrentPPO
+    n_envs: 4
+    total_timesteps: 30000
+    normalize: {norm_obs: false, norm_reward: true}
+    hyperparams:
+      n_steps: 256
+      batch_size: 128
+      gamma: 0.98
+      policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64], lstm_hidden_size: 32}
+    envs:
+      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/GraphLaplacian-PO-v0
+      - lqbench/CartPole-PO-v0
+      - lqbench/MassSpringDamper-PO-v0
+      - lqbench/MassSpringDamper6-PO-v0
+      - lqbench/Quadrotor-PO-v0
+      - lqbench/Spacecraft-PO-v0
+      - lqbench/ShearBuilding-PO-v0
+      - lqbench/Random-PO-v0
   - name: A2C
     n_envs: 4
-    total_timesteps: 300000
+    total_timesteps: 100000
     normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       n_steps: 8
       gamma: 0.98
       learning_rate: lin_7e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/DoubleIntegrator-Finite-v0
+      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v0
+      - lqbench/CartPole-Finite-v0
+      - lqbench/CartPole-Sat-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper-Finite-v0
+      - lqbench/MassSpringDamper-Sat-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/MassSpringDamper6-Finite-v0
+      - lqbench/MassSpringDamper6-Sat-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Quadrotor-Finite-v0
+      - lqbench/Quadrotor-Sat-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/Spacecraft-Finite-v0
+      - lqbench/Spacecraft-Sat-v0
+      - lqbench/ShearBuilding-v0
+      - lqbench/ShearBuilding-Finite-v0
+      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
   - name: SAC
-    total_timesteps: 30000
+    total_timesteps: 10000
     normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       learning_starts: 1000
@@ -32,21 +213,77 @@ methods:
       ent_coef: auto_0.1
       policy_kwargs: {net_arch: [64, 64]}
   - name: TD3
-    total_timesteps: 30000
+    total_timesteps: 10000
     normalize: {norm_obs: false, norm_reward: true}
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000
       gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/DoubleIntegrator-Finite-v0
+      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v0
+      - lqbench/CartPole-Finite-v0
+      - lqbench/CartPole-Sat-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper-Finite-v0
+      - lqbench/MassSpringDamper-Sat-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/MassSpringDamper6-Finite-v0
+      - lqbench/MassSpringDamper6-Sat-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Quadrotor-Finite-v0
+      - lqbench/Quadrotor-Sat-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/Spacecraft-Finite-v0
+      - lqbench/Spacecraft-Sat-v0
+      - lqbench/ShearBuilding-v0
+      - lqbench/ShearBuilding-Finite-v0
+      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
   - name: DDPG
-    total_timesteps: 30000
+    total_timesteps: 10000
     normalize: {norm_obs: false, norm_reward: true}
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000
       gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/DoubleIntegrator-Finite-v0
+      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v0
+      - lqbench/CartPole-Finite-v0
+      - lqbench/CartPole-Sat-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper-Finite-v0
+      - lqbench/MassSpringDamper-Sat-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/MassSpringDamper6-Finite-v0
+      - lqbench/MassSpringDamper6-Sat-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Quadrotor-Finite-v0
+      - lqbench/Quadrotor-Sat-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/Spacecraft-Finite-v0
+      - lqbench/Spacecraft-Sat-v0
+      - lqbench/ShearBuilding-v0
+      - lqbench/ShearBuilding-Finite-v0
+      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
 seeds: [0, 1, 2, 3, 4]
 evaluation:
   episodes: 200

@@ -184,9 +184,12 @@ def _check_controller(cfg: ExperimentConfig, method: MethodSpec, cls: type, key:
 
 def _training_keys(part: MethodSpec | MethodOverride) -> list[str]:
     """The training entries a method or override sets (controllers take none)."""
-    names = ("policy", "n_envs", "total_timesteps", "normalize", "action_noise", "hyperparams")
+    names = (
+        "policy", "n_envs", "total_timesteps", "normalize", "action_noise", "frame_stack",
+        "hyperparams",
+    )  # fmt: skip
     if isinstance(part, MethodOverride):
-        return [n for n in names if getattr(part, n) not in (None, {})]
+        return [n for n in names if getattr(part, n, None) not in (None, {})]
     default = MethodSpec(name=part.name)
     return [n for n in names if getattr(part, n) != getattr(default, n)]
 
@@ -293,7 +296,11 @@ def _check_resolved(cfg: ExperimentConfig, method: MethodSpec, where: str, env: 
             f"{where}: policy: unknown {method.name} policy {method.policy!r}"
             f"{closest(method.policy, aliases)} (valid: {aliases})"
         )
-    venv = make_training_env(env, method.n_envs, 0, method.normalize)
+    if method.frame_stack < 1:
+        raise ConfigError(
+            f"{where}: frame_stack: expected an integer >= 1; found {method.frame_stack}"
+        )
+    venv = make_training_env(env, method.n_envs, 0, method.normalize, method.frame_stack)
     try:
         build_agent(method, venv, seed=0)
     except (TypeError, ValueError, AssertionError) as exc:

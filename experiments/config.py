@@ -105,7 +105,9 @@ class MethodSpec:
 
     Model-based controllers take ``options`` (keywords of the controller's constructor, passed
     to ``from_env``). Learned methods train ``policy`` for ``total_timesteps`` environment
-    steps on ``n_envs`` parallel envs, optionally under ``VecNormalize``; ``hyperparams`` go to
+    steps on ``n_envs`` parallel envs, optionally under ``VecNormalize`` and observing the last
+    ``frame_stack`` observations (SB3's ``VecFrameStack``, for partially observed tasks);
+    ``hyperparams`` go to
     the algorithm's constructor (checked against its signature; ``lin_<x>`` is a linear
     schedule from ``x`` to 0 for ``learning_rate`` and ``clip_range``). ``overrides`` maps an
     env id to per-env values; ``envs`` restricts the method to some env ids (empty: all).
@@ -121,6 +123,7 @@ class MethodSpec:
     total_timesteps: int = 0
     normalize: NormalizeSpec | None = None
     action_noise: ActionNoiseSpec | None = None
+    frame_stack: int = 1
     hyperparams: dict[str, Any] = field(default_factory=dict)
     overrides: dict[str, MethodOverride] = field(default_factory=dict)
     envs: list[str] = field(default_factory=list)
@@ -236,6 +239,7 @@ def resolve_method(method: MethodSpec, env_id: str) -> MethodSpec:
         ),
         normalize=normalize,
         action_noise=o.action_noise if o.action_noise is not None else method.action_noise,
+        frame_stack=method.frame_stack,
         hyperparams=hyperparams,
     )
 

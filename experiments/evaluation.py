@@ -66,14 +66,15 @@ def episode_costs(
 
 
 def reference_policy(env: gym.Env) -> Any:
-    """The optimal policy that regret is measured against, for an lqbench env.
+    """The optimal policy that regret is measured against, for an lqbench env: the
+    Riccati-optimal ``LQR`` when the env observes the state, the ``LQG`` policy (time-varying
+    Kalman filter from the initial-state distribution, the exact optimum) when it observes
+    outputs. On a saturated task it is the clipped Riccati policy, whose unconstrained cost
+    ``E[J*]`` is only a lower bound."""
+    from lqbench.controllers import LQG, LQR, env_setup
 
-    Today the Riccati-optimal ``LQR`` (the optimum of a fully observed task); the one place to
-    change when partially observed tasks take their LQG optimum.
-    """
-    from lqbench.controllers import LQR
-
-    return LQR.from_env(env)
+    _, observe, _ = env_setup(env)
+    return LQR.from_env(env) if observe == "state" else LQG.from_env(env)
 
 
 def linear_gains(policy: Any) -> NDArray[np.float64] | None:

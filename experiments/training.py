@@ -7,7 +7,6 @@ Reads top to bottom: the env factories, the policy a trained model evaluates as,
 from __future__ import annotations
 
 import copy
-import functools
 import pickle
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -40,46 +39,73 @@ def env_factory(env: EnvSpec) -> Callable[[], gym.Env]:
 
 
 def make_training_env(
-    env_spec: EnvSpec, n_envs: int, seed: int, normalize: NormalizeSpec | None
+    env_spec: EnvSpec,
+    n_envs: int,
+    seed: int,
+    normalize: NormalizeSpec | None,
+    frame_stack: int = 1,
 ) -> Any:
-    """The SB3 ``VecEnv`` an agent trains on: ``n_envs`` copies of the env, env ``i`` seeded
-    ``seed + i``, under ``VecNormalize`` (training mode) when ``normalize`` is given.
+    """The SB3 ``VecEnv`` an agent trains on: ``n_envs`` envs of the native batched vector env
+    (``lqbench.envs.sb3_adapter``), env ``i`` seeded ``seed + i``, under ``VecNormalize``
+    (training mode) when ``normalize`` is given, then ``VecFrameStack`` of ``frame_stack``
+    observations when it exceeds 1.
 
     This is the only place that builds training envs, so the vector env implementation is
     chosen here alone.
     """
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import VecNormalize
+    from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize
 
-    venv = make_vec_env(functools.partial(make_env, env_spec), n_envs=n_envs, seed=seed)
-    if normalize is None:
-        return venv
-    return VecNormalize(
-        venv,
-        norm_obs=normalize.norm_obs,
-        norm_reward=normalize.norm_reward,
-        clip_obs=normalize.clip_obs,
-        clip_reward=normalize.clip_reward,
-        gamma=0.99 if normalize.gamma is None else normalize.gamma,
-        epsilon=normalize.epsilon,
-    )
+    from lqbench.envs.sb3_adapter import make_sb3_vec_env
+
+    venv = make_sb3_vec_env(env_spec.id, n_envs, seed, **env_spec.kwargs)
+    if normalize is not None:
+        venv = VecNormalize(
+            venv,
+            norm_obs=normalize.norm_obs,
+            norm_reward=normalize.norm_reward,
+            clip_obs=normalize.clip_obs,
+            clip_reward=normalize.clip_reward,
+            gamma=0.99 if normalize.gamma is None else normalize.gamma,
+            epsilon=normalize.epsilon,
+        )
+    if frame_stack > 1:
+        venv = VecFrameStack(venv, frame_stack)
+    return venv
 
 
 class NormalizedPolicy:
-    """A trained model behind frozen ``VecNormalize`` observation statistics.
+    """A trained model behind frozen ``VecNormalize`` observation statistics and, when it was
+    trained on stacked frames, the same frame stack.
 
-    ``predict`` normalises raw env observations as training did and queries the model
+    ``predict`` normalises raw env observations as training did, stacks the last
+    ``frame_stack`` of them as SB3's ``VecFrameStack`` does (zeros before the episode's first
+    observation; a row restarts where ``episode_start`` is True) and queries the model
     deterministically; rewards are never involved, so evaluation scores ``J`` from the env's
     ``info`` exactly as for any other policy.
 
     Args:
         model: An SB3 model.
         normalizer: The ``VecNormalize`` whose ``obs_rms`` the model trained under, or None.
+        frame_stack: Number of stacked observations the model expects (1: none).
     """
 
-    def __init__(self, model: Any, normalizer: Any = None):
+    def __init__(self, model: Any, normalizer: Any = None, frame_stack: int = 1):
         self.model = model
         self.normalizer = normalizer
+        self.frame_stack = frame_stack
+        self._frames: np.ndarray | None = None
+
+    def _stack(self, observation: np.ndarray, episode_start: np.ndarray | None) -> np.ndarray:
+        obs = np.atleast_2d(observation)
+        d = obs.shape[-1]
+        if self._frames is None or self._frames.shape[0] != obs.shape[0]:
+            self._frames = np.zeros((obs.shape[0], d * self.frame_stack), dtype=obs.dtype)
+        elif episode_start is not None:
+            self._frames[np.asarray(episode_start, dtype=bool).reshape(-1)] = 0
+        self._frames = np.roll(self._frames, -d, axis=-1)
+        self._frames[:, -d:] = obs
+        stacked = self._frames.copy()
+        return stacked[0] if np.ndim(observation) == 1 else stacked
 
     def predict(
         self,
@@ -91,6 +117,10 @@ class NormalizedPolicy:
         """SB3's ``predict`` on raw observations."""
         if self.normalizer is not None:
             observation = self.normalizer.normalize_obs(observation)
+        if self.frame_stack > 1:
+            if state is None and episode_start is None:
+                self._frames = None  # a new batch of episodes
+            observation = self._stack(observation, episode_start)
         return self.model.predict(
             observation, state=state, episode_start=episode_start, deterministic=deterministic
         )
@@ -108,7 +138,7 @@ def load_policy(method: MethodSpec, directory: Path) -> NormalizedPolicy:
             normalizer = pickle.load(f)
         normalizer.training = False
         normalizer.norm_reward = False
-    return NormalizedPolicy(model, normalizer)
+    return NormalizedPolicy(model, normalizer, method.frame_stack)
 
 
 class RegretCurveCallback(BaseCallback):
@@ -125,8 +155,15 @@ class RegretCurveCallback(BaseCallback):
         frequency: Environment steps between points.
     """
 
-    def __init__(self, make_env: Callable[[], gym.Env], seeds: Sequence[int], frequency: int):
+    def __init__(
+        self,
+        make_env: Callable[[], gym.Env],
+        seeds: Sequence[int],
+        frequency: int,
+        frame_stack: int = 1,
+    ):
         super().__init__()
+        self.frame_stack = frame_stack
         self.make_env = make_env
         self.seeds = np.asarray(seeds)
         self.frequency = frequency
@@ -140,7 +177,9 @@ class RegretCurveCallback(BaseCallback):
     def _evaluate(self) -> None:
         from stable_baselines3.common.vec_env import unwrap_vec_normalize
 
-        policy = NormalizedPolicy(self.model, unwrap_vec_normalize(self.training_env))
+        policy = NormalizedPolicy(
+            self.model, unwrap_vec_normalize(self.training_env), self.frame_stack
+        )
         J = episode_costs(policy, self.make_env, self.seeds)
         self.rows.append(
             pd.DataFrame(
@@ -214,12 +253,13 @@ def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame
 
     torch.set_num_threads(1)  # small MLPs: one thread is fastest and keeps runs reproducible
     method, ev = run.method, run.evaluation
-    venv = make_training_env(run.env, method.n_envs, run.seed, method.normalize)
+    venv = make_training_env(run.env, method.n_envs, run.seed, method.normalize, method.frame_stack)
     model = build_agent(method, venv, run.seed, tensorboard_log=str(directory / TENSORBOARD_DIR))
     curve = RegretCurveCallback(
         env_factory(run.env),
         np.arange(ev.curve_seed, ev.curve_seed + ev.curve_episodes),
         ev.frequency,
+        method.frame_stack,
     )
     bar = ProgressCallback(method.total_timesteps, run.name, enabled=progress)
     model.learn(total_timesteps=method.total_timesteps, callback=[curve, bar], tb_log_name="run")

@@ -88,3 +88,46 @@ def test_linear_gains_detects_linear_state_feedback():
 )
 def test_steps_to_reach(curve, expected):
     assert steps_to_reach(np.array([0, 10, 20, 30]), np.array(curve), 0.1) == expected
+
+
+def test_reference_policy_is_lqg_on_partially_observed_tasks():
+    import gymnasium as gym
+
+    from lqbench.controllers import LQG, LQR, optimal_cost
+    from lqbench.experiments.evaluation import episode_costs, reference_policy
+
+    po = gym.make("lqbench/DoubleIntegrator-PO-v0")
+    assert isinstance(reference_policy(po), LQG)
+    assert isinstance(reference_policy(gym.make("lqbench/DoubleIntegrator-v0")), LQR)
+    J = episode_costs(
+        reference_policy(po), lambda: gym.make("lqbench/DoubleIntegrator-PO-v0"), range(300)
+    )
+    half = 2.59 * J.std(ddof=1) / np.sqrt(J.size)  # t_{0.995, 299}
+    assert abs(J.mean() - optimal_cost(po.unwrapped.problem)) <= half
+
+
+def test_frame_stacked_policy_sees_what_vec_frame_stack_gives():
+    """The evaluation wrapper stacks observations exactly as SB3's VecFrameStack does."""
+    from stable_baselines3.common.vec_env import VecFrameStack
+
+    from lqbench.envs.sb3_adapter import make_sb3_vec_env
+    from lqbench.experiments.training import NormalizedPolicy
+
+    seen = []
+
+    class Recorder:
+        def predict(self, observation, state=None, episode_start=None, deterministic=True):
+            seen.append(np.array(observation))
+            return np.zeros((observation.shape[0], 1), np.float32), None
+
+    venv = VecFrameStack(make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v0", 2, 7), 3)
+    policy = NormalizedPolicy(Recorder(), None, frame_stack=3)
+    raw = make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v0", 2, 7)
+    stacked, obs = venv.reset(), raw.reset()
+    start = np.ones(2, dtype=bool)
+    for _ in range(5):
+        policy.predict(obs, episode_start=start)
+        np.testing.assert_array_equal(seen[-1], stacked)
+        start = np.zeros(2, dtype=bool)
+        stacked, *_ = venv.step(np.zeros((2, 1), np.float32))
+        obs, *_ = raw.step(np.zeros((2, 1), np.float32))
