@@ -71,6 +71,36 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+  - name: DiscountedLQR
+    options: {gamma: 0.98}
+    envs:
+      - lqbench/DoubleIntegrator-v0
+      - lqbench/DoubleIntegrator-Finite-v0
+      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v0
+      - lqbench/CartPole-Finite-v0
+      - lqbench/CartPole-Sat-v0
+      - lqbench/MassSpringDamper-v0
+      - lqbench/MassSpringDamper-Finite-v0
+      - lqbench/MassSpringDamper-Sat-v0
+      - lqbench/MassSpringDamper6-v0
+      - lqbench/MassSpringDamper6-Finite-v0
+      - lqbench/MassSpringDamper6-Sat-v0
+      - lqbench/Quadrotor-v0
+      - lqbench/Quadrotor-Finite-v0
+      - lqbench/Quadrotor-Sat-v0
+      - lqbench/Spacecraft-v0
+      - lqbench/Spacecraft-Finite-v0
+      - lqbench/Spacecraft-Sat-v0
+      - lqbench/ShearBuilding-v0
+      - lqbench/ShearBuilding-Finite-v0
+      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
   - name: ContinuousLQR
     envs:
       - lqbench/DoubleIntegrator-v0

@@ -7,6 +7,8 @@ envs:
   - id: lqbench/CartPole-v0
 methods:
   - name: LQR
+  - name: DiscountedLQR  # the optimum of the agents' discounted objective (gamma 0.98)
+    options: {gamma: 0.98}
   - name: PPO
     n_envs: 4
     total_timesteps: 40000

@@ -20,7 +20,7 @@ from lqbench.controllers.kalman import (
     predictor_gain,
 )
 from lqbench.controllers.lqg import LQG, PolePlacementLQG, pole_placement_gain
-from lqbench.controllers.lqr import LQR, ContinuousLQR
+from lqbench.controllers.lqr import LQR, ContinuousLQR, DiscountedLQR
 from lqbench.controllers.policy import Controller, env_setup
 from lqbench.controllers.riccati import (
     care_finite_horizon,
@@ -43,6 +43,7 @@ from lqbench.envs.linalg import RiccatiError
 CONTROLLERS: dict[str, type[Controller]] = {
     "LQR": LQR,
     "ContinuousLQR": ContinuousLQR,
+    "DiscountedLQR": DiscountedLQR,
     "LQG": LQG,
     "PolePlacementLQG": PolePlacementLQG,
 }
@@ -53,6 +54,7 @@ __all__ = [
     "LQR",
     "ContinuousLQR",
     "Controller",
+    "DiscountedLQR",
     "KalmanFilter",
     "LinearObserver",
     "PolePlacementLQG",

@@ -75,3 +75,42 @@ class ContinuousLQR(Controller):
 
     def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
         return -obs @ self.K.T
+
+
+class DiscountedLQR(Controller):
+    """The optimum of the *discounted* cost ``sum_k gamma^k c_k``: the stationary LQR gain of
+    ``(sqrt(gamma) A, sqrt(gamma) B)``, which is what an agent maximising a discounted return
+    converges to at best.
+
+    Scored on the benchmark's undiscounted cost it shows what discounting alone costs,
+    separately from what learning costs: it is less aggressive than the LQR, and for an unstable
+    plant and small ``gamma`` it may not even stabilise (``rho(A - BK) < 1/sqrt(gamma)`` only).
+
+    Args:
+        problem: A fully observed problem.
+        gamma: Discount factor in (0, 1].
+
+    Raises:
+        ValueError: If ``gamma`` is outside (0, 1] or the env observes outputs.
+    """
+
+    def __init__(
+        self,
+        problem: LQProblem,
+        *,
+        gamma: float = 0.99,
+        observe: str = "state",
+        time_aware: bool = False,
+    ):
+        if observe != "state":
+            raise ValueError(f"DiscountedLQR needs the full state; found observe={observe!r}")
+        if isinstance(gamma, bool) or not isinstance(gamma, int | float) or not 0 < gamma <= 1:
+            raise ValueError(f"gamma of DiscountedLQR must be in (0, 1]; found {gamma!r}")
+        super().__init__(problem, observe=observe, time_aware=time_aware)
+        self.gamma = float(gamma)
+        root = np.sqrt(self.gamma)
+        pb = problem
+        self.K, self.P = dlqr(root * pb.A, root * pb.B, pb.Q, pb.R, pb.N)
+
+    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+        return -obs @ self.K.T

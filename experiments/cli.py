@@ -89,15 +89,16 @@ def _list_envs(args: argparse.Namespace) -> int:
     from lqbench.controllers import optimal_cost
     from lqbench.envs import env_ids
 
-    print(f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>8s} {'dt':>6s} {'E[J*]':>10s}")
+    print(f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}")
     for env_id in env_ids():
         pb = gym.make(env_id).unwrapped.problem
         horizon = f"{pb.horizon}{'' if pb.infinite_horizon else ' (fin)'}"
-        try:
-            cost = f"{optimal_cost(pb):10.4g}"
-        except ValueError:
-            cost = f"{'n/a':>10s}"
-        print(f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>8s} {pb.dt:6.3g} {cost}")
+        # the unconstrained Riccati value only bounds a saturated task's optimum from below
+        note = " (lower bound)" if pb.saturate else ""
+        print(
+            f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
+            f"{optimal_cost(pb):10.4g}{note}"
+        )
     return 0
 
 
