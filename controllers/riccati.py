@@ -10,9 +10,12 @@ Methods:
     ``"schur"``: SciPy's generalised Schur (QZ) method.
     ``"doubling"``: structure-preserving doubling (the CARE through a Cayley transform).
     ``"newton"``: Hewer (DARE) or Newton-Kleinman (CARE) from a stabilising gain ``K0``.
-    ``"auto"``: doubling, which the benchmark (``benchmarks/bench_riccati.py``) finds fastest
-    at every size from n = 4 to 500 with residuals as small as SciPy's, falling back to the
-    Schur method when doubling does not converge or fails verification.
+    ``"eigen"`` (DARE only): eigenvectors of the symplectic matrix.
+    ``"auto"``: what ``benchmarks/bench_riccati.py`` finds fastest and accurate at every size
+    from n = 4 to 500: doubling (with one Newton correction beyond 8 states, which brings the
+    residual to rounding level); then the Schur method when it fails verification, and finally
+    Newton polishing of the best candidate. The eigenvector method is 15% faster at n = 4 but
+    20x less accurate, so ``auto`` leaves it out.
 """
 
 from __future__ import annotations
@@ -37,8 +40,9 @@ from lqbench.envs.dare import (
 from lqbench.envs.linalg import RESIDUAL_RTOL, RiccatiError, check_solution, dare_gain, is_stable
 from lqbench.envs.validation import as_matrix, check_psd, check_symmetric
 
-Method = Literal["auto", "schur", "doubling", "newton"]
+Method = Literal["auto", "schur", "doubling", "newton", "eigen"]
 METHODS = DARE_METHODS
+CARE_METHODS = ("auto", "schur", "doubling", "newton")
 
 __all__ = [
     "METHODS",
@@ -67,9 +71,9 @@ def _lq_matrices(
     return A, B, Q, R, N
 
 
-def _check_method(method: str) -> None:
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {list(METHODS)}; found {method!r}")
+def _check_method(method: str, valid: tuple[str, ...] = METHODS) -> None:
+    if method not in valid:
+        raise ValueError(f"method must be one of {list(valid)}; found {method!r}")
 
 
 def solve_dare(
@@ -89,7 +93,7 @@ def solve_dare(
     Args:
         A: (n, n). B: (n, m). Q: (n, n) symmetric (may be indefinite). R: (m, m) positive
             definite. N: (n, m) cross weight (default 0).
-        method: ``"auto"``, ``"schur"``, ``"doubling"`` or ``"newton"`` (Hewer).
+        method: ``"auto"``, ``"schur"``, ``"doubling"``, ``"newton"`` (Hewer) or ``"eigen"``.
         K0: Stabilising initial gain for ``"newton"`` (default: 0 if A is stable, else the
             doubling solution's gain).
 
@@ -171,7 +175,7 @@ def solve_care(
     Raises:
         RiccatiError: No stabilising solution (with the reason) or verification failed.
     """
-    _check_method(method)
+    _check_method(method, CARE_METHODS)
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, N)
 
     def doubling() -> NDArray:
@@ -190,7 +194,7 @@ def solve_care(
         lambda P: care_newton_kleinman(
             A, B, Q, R, N, np.linalg.solve(R, B.T @ P + N.T), max_iter=8
         ),
-        lambda P: verify_care(P, A, B, Q, R, N),
+        lambda P, _name: verify_care(P, A, B, Q, R, N),
         (A, B, Q, R, N),
         discrete=False,
     )

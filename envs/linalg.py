@@ -171,20 +171,25 @@ def check_solution(P: NDArray, equation: str) -> NDArray[np.float64]:
 
 
 def verify_dare(
-    P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
+    P: NDArray,
+    A: NDArray,
+    B: NDArray,
+    Q: NDArray,
+    R: NDArray,
+    N: NDArray,
+    *,
+    rtol: float = RESIDUAL_RTOL,
 ) -> NDArray[np.float64]:
     """Check that ``P`` is the stabilising DARE solution and return it symmetrised.
 
     Raises:
-        RiccatiError: If ``P`` is not finite or symmetric, the residual exceeds
-            ``RESIDUAL_RTOL`` (the value is given), or the closed loop is not stable.
+        RiccatiError: If ``P`` is not finite or symmetric, the residual exceeds ``rtol``
+            (default ``RESIDUAL_RTOL``; the value is given), or the closed loop is not stable.
     """
     P = check_solution(P, "DARE")
     residual, K = _dare_residual_and_gain(P, A, B, Q, R, N)
-    if not residual <= RESIDUAL_RTOL:
-        raise RiccatiError(
-            f"DARE residual too large: relative residual {residual:.3g} > {RESIDUAL_RTOL:g}"
-        )
+    if not residual <= rtol:
+        raise RiccatiError(f"DARE residual too large: relative residual {residual:.3g} > {rtol:g}")
     stable, rho = is_stable(A - B @ K, discrete=True, P=P)
     if not stable:
         raise RiccatiError(

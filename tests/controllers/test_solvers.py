@@ -25,6 +25,7 @@ from lqbench.envs import LQProblem
 from lqbench.envs.linalg import RESIDUAL_RTOL, dare_residual, verify_dare
 
 METHODS = ["auto", "schur", "doubling", "newton"]
+DARE_ONLY = ["eigen"]
 bounded = st.floats(-2.0, 2.0, allow_nan=False, allow_infinity=False, width=64)
 
 
@@ -39,7 +40,7 @@ def _random(seed: int, n: int, m: int, *, cross: bool = True):
     return A, B, M[:n, :n], M[n:, n:], N
 
 
-@pytest.mark.parametrize("method", METHODS)
+@pytest.mark.parametrize("method", METHODS + DARE_ONLY)
 @pytest.mark.parametrize(("n", "m"), [(1, 1), (3, 1), (6, 2), (30, 5)])
 def test_dare_methods_agree_with_python_control(method, n, m):
     A, B, Q, R, N = _random(n * 7 + m, n, m)
@@ -87,7 +88,7 @@ def test_dare_properties_on_random_systems(A, B, q, r):
     K, _ = dlqr(A, B, Q, R)
     assert dare_residual(P, A, B, Q, R, N) <= RESIDUAL_RTOL
     assert np.max(np.abs(np.linalg.eigvals(A - B @ K))) < 1
-    for method in ("schur", "doubling", "newton"):
+    for method in ("schur", "doubling", "newton", "eigen"):
         try:  # a named method may fail where "auto" succeeds, but never silently
             P_method = solve_dare(A, B, Q, R, method=method)
         except RiccatiError as exc:
@@ -198,6 +199,10 @@ def test_badly_scaled_input_is_verified_where_scipy_is_not(seed):
         (
             lambda: solve_dare(np.eye(2), np.eye(2), np.eye(2), np.eye(2), method="qz"),
             "method must be one of",
+        ),
+        (
+            lambda: solve_care(np.eye(2), np.eye(2), np.eye(2), np.eye(2), method="eigen"),
+            r"method must be one of \['auto', 'schur', 'doubling', 'newton'\]",
         ),
         (
             lambda: solve_dare(2 * np.eye(1), 1.0, 1.0, 1.0, method="newton", K0=[[0.0]]),
