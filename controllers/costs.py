@@ -183,10 +183,14 @@ def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
         gains = np.broadcast_to(K_arr, (pb.horizon, pb.m, pb.n))
     P = np.empty((pb.horizon + 1, pb.n, pb.n))
     P[pb.horizon] = pb.terminal_weight
-    for k in range(pb.horizon - 1, -1, -1):
-        Kk = gains[k]
-        A_K = pb.A - pb.B @ Kk
-        Q_K = pb.Q + Kk.T @ pb.R @ Kk - pb.N @ Kk - Kk.T @ pb.N.T
-        Pk = Q_K + A_K.T @ P[k + 1] @ A_K
-        P[k] = 0.5 * (Pk + Pk.T)
-    return _expected_cost(pb, P)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for k in range(pb.horizon - 1, -1, -1):
+            Kk = gains[k]
+            A_K = pb.A - pb.B @ Kk
+            Q_K = pb.Q + Kk.T @ pb.R @ Kk - pb.N @ Kk - Kk.T @ pb.N.T
+            Pk = Q_K + A_K.T @ P[k + 1] @ A_K
+            P[k] = 0.5 * (Pk + Pk.T)
+        cost = _expected_cost(pb, P)
+    # a cost recursion that overflows (gains violently unstable over the episode) is an
+    # infinite expected cost, not a NaN
+    return cost if np.isfinite(cost) else float("inf")

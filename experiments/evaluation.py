@@ -123,12 +123,9 @@ def exact_cost(policy: Any, problem: Any) -> float | None:
     if gains is None:
         return None
     try:
-        with np.errstate(over="ignore", invalid="ignore"):
-            cost = linear_policy_cost(problem, gains)
+        return linear_policy_cost(problem, gains)
     except ValueError:
         return None
-    # E[J] is a sum of non-negative terms: NaN only comes from inf - inf after an overflow
-    return float("inf") if np.isnan(cost) else cost
 
 
 def steps_to_reach(

@@ -113,3 +113,8 @@ def test_lqr_predict_single_and_batched_agree(di):
     np.testing.assert_allclose(batched, -(obs @ policy.K.T) / di.u_scale, rtol=1e-6)
     with pytest.raises(ValueError, match=r"observation must have shape \(2,\)"):
         policy.predict(np.zeros(3))
+
+
+def test_overflowing_time_varying_gains_cost_inf_not_nan(di):
+    K = np.broadcast_to(np.array([[-1e80, -1e80]]), (di.horizon, 1, 2))
+    assert linear_policy_cost(di, K) == np.inf
