@@ -68,3 +68,23 @@ def test_lqr_monte_carlo_cost_matches_the_exact_optimum(env_id_):
     half = scipy.stats.t.ppf(0.5 + level / 2, len(J) - 1) * J.std(ddof=1) / np.sqrt(len(J))
     exact = optimal_cost(gym.make(env_id_).unwrapped.problem)
     assert abs(J.mean() - exact) <= half, (J.mean(), exact, half)
+
+
+PARTIALLY_OBSERVED = [i for i in env_ids() if i.endswith("-PO-v0")]
+
+
+@pytest.mark.parametrize("env_id_", PARTIALLY_OBSERVED)
+def test_lqg_is_the_exact_optimum_of_every_partially_observed_task(env_id_):
+    """Paired regret of the LQG against itself is exactly 0, and E[J*] (closed form, LQG) lies
+    in the t-interval of 400 LQG episodes at familywise level 99% (Bonferroni over the ids)."""
+    from lqbench.controllers import LQG
+
+    problem = gym.make(env_id_).unwrapped.problem
+    seeds = list(range(3000, 3400))
+    J = _episode_costs(env_id_, seeds, LQG.from_problem(problem, observe="output"))
+    J_again = _episode_costs(env_id_, seeds, LQG.from_problem(problem, observe="output"))
+    np.testing.assert_array_equal(J_again - J, np.zeros(len(seeds)))
+    level = 1.0 - 0.01 / len(PARTIALLY_OBSERVED)
+    half = scipy.stats.t.ppf(0.5 + level / 2, len(J) - 1) * J.std(ddof=1) / np.sqrt(len(J))
+    exact = optimal_cost(problem)
+    assert abs(J.mean() - exact) <= half, (J.mean(), exact, half)
