@@ -55,10 +55,12 @@ def _thresholds(ax: Any, horizontal: bool) -> None:
             label,
             (1.0, level) if horizontal else (level, 1.0),
             xycoords=("axes fraction", "data") if horizontal else ("data", "axes fraction"),
-            xytext=(3, 0) if horizontal else (0, 2),
+            # on the vertical lines the two labels sit close: put 1% left of its line and
+            # 10% right of its line so they never overlap
+            xytext=(3, 0) if horizontal else ((2, 2) if level == 0.1 else (-2, 2)),
             textcoords="offset points",
             va="center" if horizontal else "bottom",
-            ha="left" if horizontal else "center",
+            ha="left" if horizontal or level == 0.1 else "right",
             fontsize=8,
             color="0.4",
         )
