@@ -25,6 +25,7 @@ from lqbench.controllers.kalman import KalmanFilter, LinearObserver, undetectabl
 from lqbench.controllers.lqr import LQR
 from lqbench.controllers.policy import Controller
 from lqbench.envs import LQProblem
+from lqbench.envs.linear_env import resolve_observe
 from lqbench.envs.validation import MatrixError, as_matrix
 
 
@@ -67,14 +68,7 @@ class LQG(Controller):
         time_aware: bool = False,
         steady_state_filter: bool = False,
     ) -> None:
-        if not isinstance(problem, LQProblem):
-            raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
-        if observe is None:
-            observe = "state" if problem.fully_observed else "output"
-        if observe not in ("state", "output"):
-            raise ValueError(
-                f"{type(self).__name__}: observe must be 'state' or 'output'; found {observe!r}"
-            )
+        observe = resolve_observe(problem, observe, type(self).__name__)
         super().__init__(problem, observe=observe, time_aware=time_aware)
         self.steady_state_filter = bool(steady_state_filter)
         lqr = LQR(problem)  # the same gains as LQR, so LQG reduces to it exactly

@@ -16,6 +16,23 @@ from lqbench.envs.validation import psd_factor
 Observe = Literal["state", "output"]
 
 
+def resolve_observe(problem: LQProblem, observe: str | None, owner: str) -> Observe:
+    """Check ``problem`` and resolve ``observe`` for an env or policy named ``owner``:
+    ``None`` means ``"state"`` on a fully observed problem and ``"output"`` otherwise.
+
+    Raises:
+        TypeError: If ``problem`` is not an ``LQProblem``.
+        ValueError: If ``observe`` is not ``"state"``, ``"output"`` or None.
+    """
+    if not isinstance(problem, LQProblem):
+        raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
+    if observe is None:
+        return "state" if problem.fully_observed else "output"
+    if observe not in ("state", "output"):
+        raise ValueError(f"observe of {owner} must be 'state' or 'output'; found {observe!r}")
+    return observe  # type: ignore[return-value]
+
+
 #: Noise is drawn in blocks of this many steps (one call per stream and block, not per step).
 NOISE_BLOCK = 256
 
@@ -131,15 +148,9 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         time_aware: bool = False,
         render_mode: None = None,
     ) -> None:
-        if not isinstance(problem, LQProblem):
-            raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
-        if observe is None:
-            observe = "state" if problem.fully_observed else "output"
-        if observe not in ("state", "output"):
-            raise ValueError(
-                f"observe of {problem.name or 'LinearQuadraticEnv'} must be 'state' or "
-                f"'output'; found {observe!r}"
-            )
+        observe = resolve_observe(
+            problem, observe, getattr(problem, "name", "") or "LinearQuadraticEnv"
+        )
         if render_mode is not None:
             raise ValueError(f"render_mode must be None (no rendering); found {render_mode!r}")
         self.problem = problem

@@ -18,6 +18,7 @@ from lqbench.envs.linear_env import (
     episode_entropy,
     episode_streams,
     noise_factor,
+    resolve_observe,
 )
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.seeding import batched_streams, batched_streams_match
@@ -95,15 +96,12 @@ class LinearQuadraticVectorEnv(VectorEnv):
         time_aware: bool = False,
         autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
     ) -> None:
-        if not isinstance(problem, LQProblem):
-            raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
+        observe = resolve_observe(
+            problem, observe, getattr(problem, "name", "") or type(self).__name__
+        )
         ctx = problem.name or type(self).__name__
         if isinstance(num_envs, bool) or not isinstance(num_envs, int | np.integer) or num_envs < 1:
             raise ValueError(f"num_envs of {ctx} must be an integer >= 1; found {num_envs!r}")
-        if observe is None:
-            observe = "state" if problem.fully_observed else "output"
-        if observe not in ("state", "output"):
-            raise ValueError(f"observe of {ctx} must be 'state' or 'output'; found {observe!r}")
         valid = [m.value for m in _MODES]
         try:
             mode = AutoresetMode(autoreset_mode)

@@ -327,7 +327,7 @@ def test_lqg_bad_inputs_are_named():
     )
     with pytest.raises(MatrixError, match=r"\(A, C\) of H must be detectable"):
         LQG(hidden)
-    with pytest.raises(ValueError, match=r"observe must be 'state' or 'output'; found 'y'"):
+    with pytest.raises(ValueError, match=r"observe of LQG must be 'state' or 'output'; found 'y'"):
         LQG(pb, observe="y")
     with pytest.raises(TypeError, match=r"problem must be an LQProblem"):
         LQG("DoubleIntegrator")
