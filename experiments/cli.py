@@ -58,7 +58,8 @@ def _sweep(args: argparse.Namespace, stage: str) -> int:
         from lqbench.experiments.report import write_report
 
         out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
-        print(f"report: {write_report(Path(args.runs_dir) / cfg.name, out)}")
+        report = write_report(Path(args.runs_dir) / cfg.name, out, Path(args.config))
+        print(f"report: {report}")
     return 0
 
 
@@ -79,7 +80,8 @@ def _report(args: argparse.Namespace) -> int:
 
     runs = Path(args.runs_dir)
     out = Path(args.out) if args.out else Path("reports") / runs.name
-    print(f"report: {write_report(runs, out)}")
+    config = Path(args.config) if args.config else None
+    print(f"report: {write_report(runs, out, config)}")
     return 0
 
 
@@ -185,6 +187,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     report.add_argument("runs_dir", help="folder of one config's runs, e.g. runs/quick")
     report.add_argument("--out", help="report folder (default: reports/<runs folder name>)")
+    report.add_argument(
+        "--config", help="the config of these runs: adds how many of its runs are still to do"
+    )
     report.set_defaults(func=_report)
 
     list_envs = sub.add_parser(

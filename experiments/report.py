@@ -113,8 +113,38 @@ def _write_table(out_dir: Path, stem: str, data: pd.DataFrame, shown: pd.DataFra
     return shown.to_markdown(index=False)
 
 
-def write_report(runs_dir: Path, out_dir: Path) -> Path:
-    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store.
+def progress_lines(runs_dir: Path, config: Path) -> list[str]:
+    """A ``## Progress`` section: how many of the config's runs the store holds finished
+    (with the config's current resolved settings), and per method how many are still to run.
+    """
+    from lqbench.experiments.config import expand_runs, load_config
+    from lqbench.experiments.runner import run_directory
+    from lqbench.experiments.store import config_hash, is_complete
+
+    cfg = load_config(config)
+    runs = expand_runs(cfg)
+    missing: dict[str, int] = {}
+    for run in runs:
+        if not is_complete(run_directory(run, runs_dir.parent), config_hash(run.resolved())):
+            missing[run.method.key] = missing.get(run.method.key, 0) + 1
+    done = len(runs) - sum(missing.values())
+    lines = [
+        "## Progress",
+        "",
+        f"{done} of the {len(runs)} runs of `{config}` are finished; the tables cover those. "
+        "The sweep resumes where it stopped (`lqbench run` skips finished runs).",
+    ]
+    if missing:
+        lines += [
+            "",
+            "Runs still to do: " + ", ".join(f"{k} {v}" for k, v in missing.items()) + ".",
+        ]
+    return [*lines, ""]
+
+
+def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> Path:
+    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
+    ``config``, also a progress section counting the config's runs still to do.
 
     Raises:
         FileNotFoundError: If ``runs_dir`` holds no finished run.
@@ -134,6 +164,7 @@ def write_report(runs_dir: Path, out_dir: Path) -> Path:
     lines = [
         f"# lqbench report: {runs_dir.name}",
         "",
+        *(progress_lines(runs_dir, config) if config is not None else []),
         "Regret of each method against the Riccati-optimal controller, paired on the same "
         f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
         "and noise). `E[J*]` is the exact expected optimal episode cost; `mean J` and "

@@ -326,3 +326,20 @@ def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
     assert main(["bench", "--dir", str(tmp_path), "sped"]) == 2
     assert "did you mean 'speed'?" in capfd.readouterr().err
     assert main(["bench", "--dir", str(tmp_path / "none")]) == 0
+
+
+def test_report_counts_the_runs_still_to_do(tmp_path):
+    cfg = {
+        "name": "partial",
+        "envs": [{"id": "lqbench/DoubleIntegrator-v0"}],
+        "methods": [{"name": "LQR"}, {"name": "DiscountedLQR", "options": {"gamma": 0.9}}],
+        "seeds": [0, 1],
+        "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2},
+    }
+    path = write_config(tmp_path, cfg)
+    runs = tmp_path / "runs"
+    assert main(["run", str(path), "--runs-dir", str(runs), "--method", "LQR", "--no-report"]) == 0
+    out = tmp_path / "rep"
+    assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
+    text = (out / "report.md").read_text()
+    assert "2 of the 4 runs of" in text and "Runs still to do: DiscountedLQR 2." in text
