@@ -12,8 +12,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from lqbench.envs.linalg import PBH_RTOL, uncontrollable_unstable_modes
+from lqbench.envs.linalg import PBH_RTOL, is_detectable, is_stabilisable
 from lqbench.envs.validation import as_matrix
+
+__all__ = ["controllability_rank", "is_detectable", "is_stabilisable", "observability_rank"]
 
 
 def _pair(A: ArrayLike, B: ArrayLike, names: str = "AB") -> tuple[np.ndarray, np.ndarray]:
@@ -41,16 +43,3 @@ def observability_rank(A: ArrayLike, C: ArrayLike) -> int:
     A = as_matrix("A", A)
     C = as_matrix("C", C, (None, A.shape[0]))
     return controllability_rank(A.T, C.T)
-
-
-def is_stabilisable(A: ArrayLike, B: ArrayLike, *, discrete: bool = True) -> bool:
-    """PBH: ``rank [lambda I - A, B] = n`` for every eigenvalue outside the stability region."""
-    A, B = _pair(A, B)
-    return uncontrollable_unstable_modes(A, B, discrete=discrete).size == 0
-
-
-def is_detectable(A: ArrayLike, C: ArrayLike, *, discrete: bool = True) -> bool:
-    """PBH on the dual: ``(A, C)`` detectable iff ``(A', C')`` stabilisable."""
-    A = as_matrix("A", A)
-    C = as_matrix("C", C, (None, A.shape[0]))
-    return is_stabilisable(A.T, C.T, discrete=discrete)

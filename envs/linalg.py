@@ -24,9 +24,9 @@ import math
 
 import numpy as np
 import scipy.linalg
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-from lqbench.envs.validation import psd_factor
+from lqbench.envs.validation import as_matrix, psd_factor
 
 PBH_RTOL = 1e-8
 RESIDUAL_RTOL = 1e-8
@@ -86,13 +86,26 @@ def uncontrollable_unstable_modes(
     return np.asarray(bad, dtype=np.complex128)
 
 
-def is_stabilisable(A: NDArray, B: NDArray, *, discrete: bool = True) -> bool:
-    """PBH test: every mode with ``|lambda| >= 1`` (or ``Re lambda >= 0``) is controllable."""
+def is_stabilisable(A: ArrayLike, B: ArrayLike, *, discrete: bool = True) -> bool:
+    """PBH test: every mode with ``|lambda| >= 1`` (or ``Re lambda >= 0``) is controllable.
+
+    Raises:
+        MatrixError: If A is not a finite square matrix or B has a different row count.
+    """
+    A = as_matrix("A", A)
+    A = as_matrix("A", A, (A.shape[0], A.shape[0]))
+    B = as_matrix("B", B, (A.shape[0], None))
     return uncontrollable_unstable_modes(A, B, discrete=discrete).size == 0
 
 
-def is_detectable(A: NDArray, C: NDArray, *, discrete: bool = True) -> bool:
-    """PBH test on the dual pair: ``(A, C)`` detectable iff ``(A', C')`` stabilisable."""
+def is_detectable(A: ArrayLike, C: ArrayLike, *, discrete: bool = True) -> bool:
+    """PBH test on the dual pair: ``(A, C)`` detectable iff ``(A', C')`` stabilisable.
+
+    Raises:
+        MatrixError: If A is not a finite square matrix or C has a different column count.
+    """
+    A = as_matrix("A", A)
+    C = as_matrix("C", C, (None, A.shape[0]))
     return is_stabilisable(A.T, C.T, discrete=discrete)
 
 
