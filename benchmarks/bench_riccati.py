@@ -38,7 +38,7 @@ def system(n: int, seed: int, *, discrete: bool):
 
 
 def repeats_for(n: int) -> int:
-    return 30 if n <= 20 else 5 if n <= 100 else 2
+    return 200 if n <= 4 else 30 if n <= 20 else 5 if n <= 100 else 2
 
 
 def dare_table(sizes: list[int]) -> None:
@@ -112,6 +112,26 @@ def batched_table(batch: int) -> None:
     print(f"| {t_loop:.3g} | {t_batch:.3g} | **{t_loop / t_batch:.0f}x** | {diff:.1e} |")
 
 
+def small_spread_table(seeds: int) -> None:
+    """The n = 4 ratio over several random systems (the tables above use one), since at this
+    size the iteration count, hence the time, depends on the closed-loop spectrum."""
+    rows = []
+    for label, sp, ours, discrete in [
+        ("DARE", scipy.linalg.solve_discrete_are, solve_dare, True),
+        ("CARE", scipy.linalg.solve_continuous_are, solve_care, False),
+    ]:
+        ratios = []
+        for seed in range(seeds):
+            args = system(4, seed, discrete=discrete)[:4]
+            ratios.append(best_time(sp, args, 100)[0] / best_time(ours, args, 100)[0])
+        r = np.array(ratios)
+        rows.append(f"| {label} | {np.median(r):.2f}x | {r.min():.2f}x | {r.max():.2f}x |")
+    print(f"\n### n = 4 over {seeds} random systems: SciPy time / lqbench auto time\n")
+    print("| equation | median | min | max |")
+    print("|---|---|---|---|")
+    print("\n".join(rows))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="small sizes only")
@@ -120,6 +140,7 @@ def main() -> None:
     dare_table(sizes)
     care_table(sizes)
     batched_table(1000 if args.quick else 10_000)
+    small_spread_table(3 if args.quick else 10)
 
 
 if __name__ == "__main__":

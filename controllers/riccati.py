@@ -14,12 +14,15 @@ Methods:
     ``"auto"``: what ``benchmarks/bench_riccati.py`` finds fastest and accurate at every size
     from n = 4 to 500: doubling (with one Newton correction beyond 8 states, which brings the
     residual to rounding level); then the Schur method when it fails verification, and finally
-    Newton polishing of the best candidate. The eigenvector method is 15% faster at n = 4 but
-    20x less accurate, so ``auto`` leaves it out.
+    Newton polishing of the best candidate. The eigenvector method is no faster at n = 4 and
+    about 20x less accurate, so ``auto`` leaves it out. Single small problems call LAPACK
+    directly (``lqbench.envs.validation.LAPACK_MAX_N``): at n = 4 numpy's call overhead, not
+    arithmetic, is most of the time.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any, Literal
 
 import numpy as np
@@ -37,7 +40,15 @@ from lqbench.envs.dare import (
     solve_verified,
     stabilising_dare,
 )
-from lqbench.envs.linalg import RESIDUAL_RTOL, RiccatiError, check_solution, dare_gain, is_stable
+from lqbench.envs.linalg import (
+    RESIDUAL_RTOL,
+    TINY,
+    RiccatiError,
+    check_solution,
+    dare_gain,
+    is_stable,
+    solve,
+)
 from lqbench.envs.validation import as_matrix, check_psd, check_symmetric
 
 Method = Literal["auto", "schur", "doubling", "newton", "eigen"]
@@ -62,7 +73,8 @@ def _lq_matrices(
 ) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
     A = as_matrix("A", A)
     n = A.shape[0]
-    A = as_matrix("A", A, (n, n))
+    if A.shape[1] != n:
+        as_matrix("A", A, (n, n))  # raises, naming the expected shape
     B = as_matrix("B", B, (n, None))
     m = B.shape[1]
     Q = check_symmetric("Q", as_matrix("Q", Q, (n, n)))
@@ -113,12 +125,14 @@ def solve_dare(
 def care_residual(P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray) -> float:
     """Relative residual of ``A'P + PA - (PB + N) R^{-1} (B'P + N') + Q = 0``:
     ``||res||_F / (||Q||_F + 2 ||A'P||_F + ||G||_F)`` with ``G`` the quadratic term."""
-    S = P @ B + N
-    G = S @ np.linalg.solve(R, S.T)
-    AP = A.T @ P
+    dot = np.dot  # cheaper to call than @ on small matrices
+    S = dot(P, B) + N
+    G = dot(S, solve(R, S.T))
+    AP = dot(A.T, P)
     res = AP + AP.T - G + Q
-    scale = sum(np.linalg.norm(M) for M in (Q, AP, AP, G))
-    return float(np.linalg.norm(res) / max(scale, np.finfo(float).tiny))
+    vdot, sqrt = np.vdot, math.sqrt
+    scale = sqrt(vdot(Q, Q)) + 2 * sqrt(vdot(AP, AP)) + sqrt(vdot(G, G))
+    return math.sqrt(np.vdot(res, res)) / max(scale, TINY)
 
 
 def verify_care(
@@ -136,8 +150,8 @@ def verify_care(
         raise RiccatiError(
             f"CARE residual too large: relative residual {residual:.3g} > {RESIDUAL_RTOL:g}"
         )
-    K = np.linalg.solve(R, B.T @ P + N.T)
-    stable, abscissa = is_stable(A - B @ K, discrete=False, P=P)
+    K = solve(R, np.dot(B.T, P) + N.T)
+    stable, abscissa = is_stable(A - np.dot(B, K), discrete=False, P=P)
     if not stable:
         raise RiccatiError(
             f"closed-loop spectral abscissa {abscissa:.3g} is not negative: the solution is "

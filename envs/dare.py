@@ -27,14 +27,15 @@ from lqbench.envs.linalg import (
     dare_gain,
     diagnose,
     is_stable,
+    solve,
     verify_dare,
 )
-from lqbench.envs.validation import as_matrix
+from lqbench.envs.validation import all_finite, as_matrix, identity
 
 DARE_METHODS = ("auto", "schur", "doubling", "newton", "eigen")
 #: The eigenvector method is accepted only at this relative residual (it is cheap for small n
-#: but less accurate than doubling); ``"auto"`` does not use it: at n = 4 it saves 15% of the
-#: time for a residual about 20x larger than doubling's.
+#: but less accurate than doubling); ``"auto"`` does not use it: at n = 4 it takes about 1.1x
+#: doubling's time for a residual about 20x larger.
 EIGEN_RTOL = 1e-13
 
 #: Stop when the relative step ``||H_{k+1} - H_k||_F / ||H_{k+1}||_F <= SDA_RTOL`` for every
@@ -100,37 +101,41 @@ def sda(
 def _sda_single(
     A: NDArray, G: NDArray, H: NDArray, *, rtol: float, max_iter: int
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_], int]:
-    """``sda`` for one problem: the same iteration with the fewest numpy calls (small n is
-    dominated by call overhead)."""
-    eye = np.eye(A.shape[0])
+    """``sda`` for one problem with the fewest and cheapest calls (small n is dominated by call
+    overhead): one solve gives ``W^{-1} [A, G]``, ``A_k`` and ``G_k`` are updated only when
+    ``H_k`` has not converged, and products use ``np.dot`` (a third cheaper to call than ``@``)."""
+    n = A.shape[0]
+    eye = identity(n)
     rtol2 = rtol * rtol
     converged = False
+    dot = np.dot
     with np.errstate(all="ignore"):
         for k in range(1, max_iter + 1):  # noqa: B007  (k is returned)
-            Winv = np.linalg.inv(eye + G @ H)
-            WA = Winv @ A
-            step = A.T @ H @ WA
+            V = solve(eye + dot(G, H), np.concatenate((A, G), axis=1))
+            WA = V[:, :n]
+            step = dot(dot(A.T, H), WA)
             H = H + step
-            G = G + A @ Winv @ G @ A.T
-            A = A @ WA
             change = np.vdot(step, step)
             converged = change <= rtol2 * np.vdot(H, H)
             if converged or not math.isfinite(change):
                 break
+            G = G + dot(dot(A, V[:, n:]), A.T)
+            A = dot(A, WA)
     H = 0.5 * (H + H.T)
-    return H, np.bool_(converged and np.isfinite(H).all()), k
+    return H, np.bool_(converged and all_finite(H)), k
 
 
 def reduce_cross_term(
     A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
 ) -> tuple[NDArray, NDArray, NDArray]:
     """``(A - B R^-1 N', B R^-1 B', Q - N R^-1 N')``: the equation without cross term."""
-    Rinv = np.linalg.inv(R)
-    G = B @ Rinv @ mT(B)
+    single = A.ndim == 2  # one problem: LAPACK directly (``linalg.solve``); stacks: np.linalg
+    Rinv = None if single else np.linalg.inv(R)
+    G = B @ (solve(R, B.T) if single else Rinv @ mT(B))
     G = 0.5 * (G + mT(G))
     if not N.any():
         return A, G, Q
-    RiNt = Rinv @ mT(N)
+    RiNt = solve(R, N.T) if single else Rinv @ mT(N)
     H = Q - N @ RiNt
     return A - B @ RiNt, G, 0.5 * (H + mT(H))
 

@@ -25,8 +25,15 @@ import math
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
-from lqbench.envs.validation import as_matrix, psd_factor
+from lqbench.envs.validation import (
+    LAPACK_MAX_N,
+    all_finite,
+    as_matrix,
+    is_positive_definite,
+    psd_factor,
+)
 
 PBH_RTOL = 1e-8
 RESIDUAL_RTOL = 1e-8
@@ -34,10 +41,46 @@ STABILITY_MARGIN = 1e-12
 CERTIFICATE_MARGIN = 1e-8
 #: Up to this size eigenvalues are cheaper than the Lyapunov certificate.
 SMALL_N = 8
+TINY = np.finfo(float).tiny
 
 
 class RiccatiError(ValueError):
     """The Riccati equation has no (verifiable) stabilising solution; the message says why."""
+
+
+# ``solve`` and ``spectrum`` call LAPACK directly for small matrices; see ``LAPACK_MAX_N``.
+
+
+def solve(A: NDArray[np.float64], B: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``A^{-1} B`` for one square float64 ``A`` and a 2-D ``B`` (LAPACK ``gesv`` when small).
+
+    Raises:
+        LinAlgError: If ``A`` is exactly singular.
+    """
+    if A.shape[0] > LAPACK_MAX_N:
+        return np.linalg.solve(A, B)
+    _, _, X, info = lapack.dgesv(A, B)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"singular matrix (gesv info {info})")
+    return X
+
+
+def spectrum(M: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Real and imaginary parts of the eigenvalues of one square float64 ``M`` (LAPACK ``geev``
+    when small).
+
+    Raises:
+        LinAlgError: If ``M`` is not finite or the QR algorithm fails.
+    """
+    if not all_finite(M):
+        raise np.linalg.LinAlgError("eigenvalues of a non-finite matrix")
+    if M.shape[0] > LAPACK_MAX_N:
+        lam = np.linalg.eigvals(M)
+        return lam.real, lam.imag
+    wr, wi, _, _, info = lapack.dgeev(M, compute_vl=0, compute_vr=0)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"eigenvalues did not converge (geev info {info})")
+    return wr, wi
 
 
 def _unstable_eigenvalues(A: NDArray, *, discrete: bool) -> NDArray[np.complex128]:
@@ -123,19 +166,21 @@ def dare_residual(P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N:
 def _dare_residual_and_gain(
     P: NDArray, A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray
 ) -> tuple[float, NDArray[np.float64]]:
-    PA, PB = P @ A, P @ B
-    APA = A.T @ PA
-    S = A.T @ PB + N
-    K = np.linalg.solve(R + B.T @ PB, S.T)
-    G = S @ K
+    dot = np.dot  # cheaper to call than @ on small matrices
+    PA, PB = dot(P, A), dot(P, B)
+    APA = dot(A.T, PA)
+    S = dot(A.T, PB) + N
+    K = solve(R + dot(B.T, PB), S.T)
+    G = dot(S, K)
     res = APA - G + Q - P
-    scale = sum(math.sqrt(np.vdot(M, M)) for M in (Q, APA, P, G))
-    return math.sqrt(np.vdot(res, res)) / max(scale, np.finfo(float).tiny), K
+    vdot, sqrt = np.vdot, math.sqrt
+    scale = sqrt(vdot(Q, Q)) + sqrt(vdot(APA, APA)) + sqrt(vdot(P, P)) + sqrt(vdot(G, G))
+    return math.sqrt(np.vdot(res, res)) / max(scale, TINY), K
 
 
 def dare_gain(P: NDArray, A: NDArray, B: NDArray, R: NDArray, N: NDArray) -> NDArray[np.float64]:
     """The optimal gain ``K = (R + B'PB)^{-1}(B'PA + N')`` for ``u = -K x``."""
-    return np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A + N.T)
+    return solve(R + B.T @ P @ B, B.T @ P @ A + N.T)
 
 
 def is_stable(M: NDArray, *, discrete: bool = True, P: NDArray | None = None) -> tuple[bool, float]:
@@ -155,17 +200,18 @@ def is_stable(M: NDArray, *, discrete: bool = True, P: NDArray | None = None) ->
     if P is not None and M.shape[0] > SMALL_N:
         MP = M.T @ P
         D = P - MP @ M if discrete else -(MP + MP.T)
-        try:
-            np.linalg.cholesky(P)
-            np.linalg.cholesky(0.5 * (D + D.T) - CERTIFICATE_MARGIN * P)
+        if is_positive_definite(P) and is_positive_definite(
+            0.5 * (D + D.T) - CERTIFICATE_MARGIN * P
+        ):
             return True, float("nan")
-        except np.linalg.LinAlgError:
-            pass
-    lam = np.linalg.eigvals(M)
+    try:
+        wr, wi = spectrum(M)
+    except np.linalg.LinAlgError:  # a diverged closed loop (non-finite gain): not stable
+        return False, float("inf")
     if discrete:
-        rho = float(np.max(np.abs(lam)))
+        rho = float(np.hypot(wr, wi).max())
         return rho < 1.0 - STABILITY_MARGIN, rho
-    abscissa = float(np.max(lam.real))
+    abscissa = float(np.max(wr))
     return abscissa < -STABILITY_MARGIN, abscissa
 
 
@@ -175,9 +221,12 @@ def check_solution(P: NDArray, equation: str) -> NDArray[np.float64]:
     Raises:
         RiccatiError: Naming the equation and what is wrong.
     """
-    if not np.isfinite(P).all():
+    if not all_finite(P):
         raise RiccatiError(f"{equation} solution is not finite (the iteration diverged)")
-    asym = float(abs(P - P.T).max()) / max(1.0, float(abs(P).max()))
+    if (P == P.T).all():
+        return P
+    asym = float(abs(P - P.T).max())
+    asym /= max(1.0, float(abs(P).max()))
     if asym > 1e-8:
         raise RiccatiError(f"{equation} solution is not symmetric (relative asymmetry {asym:.3g})")
     return 0.5 * (P + P.T)
@@ -203,7 +252,7 @@ def verify_dare(
     residual, K = _dare_residual_and_gain(P, A, B, Q, R, N)
     if not residual <= rtol:
         raise RiccatiError(f"DARE residual too large: relative residual {residual:.3g} > {rtol:g}")
-    stable, rho = is_stable(A - B @ K, discrete=True, P=P)
+    stable, rho = is_stable(A - np.dot(B, K), discrete=True, P=P)
     if not stable:
         raise RiccatiError(
             f"closed-loop spectral radius {rho:.12g} is not below 1: the solution is not "

@@ -3,8 +3,12 @@ and what was found, so a user never sees a traceback from deep inside numpy."""
 
 from __future__ import annotations
 
+import functools
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
 #: Relative tolerance for symmetry and semidefiniteness checks:
 #: ``|M - M'| <= SYM_RTOL * max(1, |M|)`` and ``eig_min(M) >= -PSD_RTOL * max(1, |M|)``.
@@ -50,7 +54,7 @@ def as_matrix(
         M = M.reshape(-1, 1)
     elif M.ndim != 2:
         raise MatrixError(f"{name}{where} must be a 2-D matrix; found an array of shape {M.shape}")
-    if not np.isfinite(M).all():
+    if not all_finite(M):
         raise MatrixError(f"{name}{where} must be finite; found NaN or inf entries")
     if shape is not None:
         rows, cols = shape
@@ -58,6 +62,41 @@ def as_matrix(
             want = f"({'any' if rows is None else rows}, {'any' if cols is None else cols})"
             raise MatrixError(f"{name}{where} must have shape {want}; found shape {M.shape}")
     return M
+
+
+# One small matrix at a time, LAPACK's drivers are called directly: the same routines as
+# ``np.linalg`` without its per-call overhead, which dominates a whole Riccati solve at small n
+# (``gesv`` costs about 1 us against 4 us for ``np.linalg.solve`` on a 4 x 4 system, ``geev``
+# 3 us against 9 us, ``potrf`` 0.3 us against 3 us). Beyond ``LAPACK_MAX_N`` np.linalg is used:
+# SciPy's LAPACK runs on its own OpenBLAS, whose threads then contend with numpy's (a 100-state
+# DARE alternating between the two ran 6x slower).
+LAPACK_MAX_N = 16
+
+
+def all_finite(M: NDArray[np.float64]) -> bool:
+    """Whether every entry of the float array ``M`` is finite. The sum of squares decides in one
+    cheap call unless it overflows (entries beyond about 1e154), when the entries are checked."""
+    return math.isfinite(np.vdot(M, M)) or bool(np.isfinite(M).all())
+
+
+@functools.cache
+def identity(n: int) -> NDArray[np.float64]:
+    """The ``n x n`` identity, built once and read-only (``np.eye`` costs as much to call as a
+    4 x 4 product)."""
+    eye = np.eye(n)
+    eye.setflags(write=False)
+    return eye
+
+
+def is_positive_definite(M: NDArray[np.float64]) -> bool:
+    """Whether the symmetric float64 ``M`` has a Cholesky factorisation (LAPACK ``potrf``)."""
+    if M.shape[0] > LAPACK_MAX_N:
+        try:
+            np.linalg.cholesky(M)
+        except np.linalg.LinAlgError:
+            return False
+        return True
+    return lapack.dpotrf(M, clean=0)[1] == 0
 
 
 def check_symmetric(name: str, M: NDArray[np.float64], *, context: str = "") -> NDArray:
@@ -71,9 +110,10 @@ def check_symmetric(name: str, M: NDArray[np.float64], *, context: str = "") -> 
         raise MatrixError(f"{name}{where} must be square; found shape {M.shape}")
     if not M.size:
         return M
-    scale = max(1.0, float(abs(M).max()))
+    if (M == M.T).all():  # exactly symmetric (the usual case): M is its own symmetric part
+        return M
     asym = float(abs(M - M.T).max())
-    if asym > SYM_RTOL * scale:
+    if asym > SYM_RTOL * max(1.0, float(abs(M).max())):
         raise MatrixError(
             f"{name}{where} must be symmetric; found max |{name} - {name}'| = {asym:.3g}"
         )
@@ -98,11 +138,9 @@ def check_psd(
         return M
     scale = max(1.0, float(abs(M).max()))
     shift = PSD_RTOL * scale * (-1.0 if strict else 1.0)
-    try:  # fast path: a Cholesky factorisation certifies the eigenvalue bound
-        np.linalg.cholesky(M + shift * np.eye(M.shape[0]))
+    # fast path: a Cholesky factorisation certifies the eigenvalue bound
+    if is_positive_definite(M + shift * identity(M.shape[0])):
         return M
-    except np.linalg.LinAlgError:
-        pass
     eig_min = float(np.linalg.eigvalsh(M)[0])
     if strict and eig_min <= PSD_RTOL * scale:
         raise MatrixError(
