@@ -146,12 +146,16 @@ def curve_figure(
     return path
 
 
-def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
+def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_regret") -> Path:
     """Final relative regret per env x method: dot, 95% interval over episodes (thick) and
     over seeds (thin).
 
+    Args:
+        regret: Rows of ``regret_table`` (all, or one plant's).
+        name: File stem; the title names what follows ``relative_regret-`` in it.
+
     Returns:
-        The path of ``relative_regret.png``.
+        The path of ``<name>.png``.
     """
     n = len(regret)
     fig, ax = plt.subplots(figsize=(7.5, 1.3 + 0.5 * n))
@@ -211,10 +215,70 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         "relative regret  (J - J*) / E[J*]   (dot: mean; bars: 95% CI, thick episodes, thin seeds)",
         fontsize=8,
     )
-    ax.set_title("Final relative regret at the stated budgets", fontsize=11, pad=14)
+    subject = name.partition("-")[2]
+    title = "Final relative regret at the stated budgets" + (f": {subject}" if subject else "")
+    ax.set_title(title, fontsize=11, pad=14)
     ax.grid(alpha=0.3, axis="x")
     fig.tight_layout()
-    path = out_dir / "relative_regret.png"
+    path = out_dir / f"{name}.png"
+    fig.savefig(path, dpi=_DPI)
+    plt.close(fig)
+    return path
+
+
+def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
+    """Every task x method at a glance: a grid coloured by the decade of the mean relative
+    regret (the number in each cell; ``inf``: some episodes diverged; blank: not run).
+
+    Returns:
+        The path of ``relative_regret-overview.png``.
+    """
+    envs = list(dict.fromkeys(regret["env"]))
+    methods = list(dict.fromkeys(regret["method"]))
+    grid = np.full((len(envs), len(methods)), np.nan)
+    text = [["" for _ in methods] for _ in envs]
+    for row in regret.to_dict("records"):
+        i, j = envs.index(row["env"]), methods.index(row["method"])
+        value = row["relative regret"]
+        if row["status"] != "ok":
+            text[i][j] = "failed"
+            continue
+        p = 100 * value
+        text[i][j] = "inf" if np.isinf(value) else f"{p:.3g}%" if abs(p) < 1000 else _percent(value)
+        # colour: log10 of the relative regret, with |r| < 0.1% (rounding, optimal) at the floor
+        grid[i, j] = np.log10(max(abs(value), LINTHRESH)) if np.isfinite(value) else np.inf
+    finite = grid[np.isfinite(grid)]
+    top = max(2.0, float(finite.max())) if finite.size else 2.0  # at least 100%; inf drawn at top
+    fig, ax = plt.subplots(figsize=(1.6 + 0.95 * len(methods), 1.4 + 0.32 * len(envs)))
+    image = ax.imshow(
+        np.where(np.isinf(grid), top, grid),
+        cmap="viridis",
+        vmin=np.log10(LINTHRESH),
+        vmax=top,
+        aspect="auto",
+    )
+    for i in range(len(envs)):
+        for j in range(len(methods)):
+            if text[i][j]:
+                light = not np.isfinite(grid[i, j]) or grid[i, j] < (top + np.log10(LINTHRESH)) / 2
+                ax.text(
+                    j,
+                    i,
+                    text[i][j],
+                    ha="center",
+                    va="center",
+                    fontsize=6.5,
+                    color="white" if light else "black",
+                )
+    ax.set_xticks(range(len(methods)), methods, rotation=40, ha="right", fontsize=8)
+    ax.set_yticks(range(len(envs)), [e.split("/")[-1] for e in envs], fontsize=8)
+    bar = fig.colorbar(image, ax=ax, fraction=0.04, pad=0.02)
+    bar.set_label("mean relative regret (colour: decade)", fontsize=8)
+    bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _p: _percent(10.0**v)))
+    bar.ax.tick_params(labelsize=7)
+    ax.set_title("Final relative regret at the stated budgets: overview", fontsize=11)
+    fig.tight_layout()
+    path = out_dir / "relative_regret-overview.png"
     fig.savefig(path, dpi=_DPI)
     plt.close(fig)
     return path

@@ -142,6 +142,15 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     return [*lines, ""]
 
 
+#: Above this many env x method rows the regret figure is split into one figure per plant.
+MAX_FIGURE_ROWS = 40
+
+
+def plant_of(env: str) -> str:
+    """The plant of a task id: ``lqbench/CartPole-Sat-v0`` -> ``CartPole``."""
+    return env.split("/")[-1].split("-")[0]
+
+
 def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> Path:
     """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
     ``config``, also a progress section counting the config's runs still to do.
@@ -149,7 +158,7 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
     Raises:
         FileNotFoundError: If ``runs_dir`` holds no finished run.
     """
-    from lqbench.experiments.figures import curve_figure, regret_figure
+    from lqbench.experiments.figures import curve_figure, overview_figure, regret_figure
 
     store = collect(runs_dir)
     if store.runs.empty:
@@ -181,8 +190,20 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         "",
         "Data: [regret.csv](regret.csv), [regret.tex](regret.tex).",
         "",
-        f"![final relative regret]({regret_figure(regret, out_dir).name})",
     ]
+    written: list[Path] = []
+    plants = regret["env"].map(plant_of)
+    if len(regret) <= MAX_FIGURE_ROWS:
+        written.append(regret_figure(regret, out_dir))
+        lines.append(f"![final relative regret]({written[-1].name})")
+    else:  # an overview grid, then one figure per plant and its task variants
+        written.append(overview_figure(regret, out_dir))
+        lines += [f"![final relative regret, overview]({written[-1].name})", ""]
+        for plant in plants.unique():
+            written.append(
+                regret_figure(regret[plants == plant], out_dir, f"relative_regret-{plant}")
+            )
+            lines += [f"![final relative regret, {plant}]({written[-1].name})", ""]
     samples = sample_table(store)
     if not samples.empty:
         curves = curve_table(store)
@@ -203,8 +224,8 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
             "",
         ]
         for env in curves["env"].unique():
-            figure = curve_figure(curves, store, regret, env, out_dir)
-            lines += [f"![learning curves, {env}]({figure.name})", ""]
+            written.append(curve_figure(curves, store, regret, env, out_dir))
+            lines += [f"![learning curves, {env}]({written[-1].name})", ""]
     budgets = budget_table(store)
     lines += [
         "",
@@ -225,4 +246,7 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in store.incomplete]
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines) + "\n")
+    for stale in {*out_dir.glob("relative_regret*.png"), *out_dir.glob("curves-*.png")}:
+        if stale not in written:  # a figure of an earlier report that this one replaced
+            stale.unlink()
     return path

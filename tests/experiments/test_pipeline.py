@@ -300,6 +300,21 @@ def test_failed_and_diverging_baselines_are_reported(tmp_path_factory, monkeypat
     assert matplotlib.image.imread(root / "rep" / "relative_regret.png").ndim == 3
 
 
+def test_large_reports_get_one_regret_figure_per_plant(sweep, tmp_path, monkeypatch):
+    from lqbench.experiments import report
+
+    out = tmp_path / "rep"
+    shutil.copytree(sweep / "rep", out)
+    assert (out / "relative_regret.png").exists()
+    monkeypatch.setattr(report, "MAX_FIGURE_ROWS", 1)
+    text = report.write_report(sweep / "runs" / "t", out).read_text()
+    for name in ("relative_regret-DoubleIntegrator.png", "relative_regret-overview.png"):
+        assert f"]({name})" in text
+        assert matplotlib.image.imread(out / name).ndim == 3
+    assert not (out / "relative_regret.png").exists()  # the figure it replaces is removed
+    assert (out / "curves-DoubleIntegrator-v0.png").exists()
+
+
 def test_subcommands_have_help(capsys):
     for command in ("run", "train", "evaluate", "report", "list-envs", "bench"):
         with pytest.raises(SystemExit) as exit_info:
