@@ -120,15 +120,8 @@ class LQG(Controller):
         Raises:
             ValueError: Malformed observation, state or episode_start.
         """
-        obs = np.asarray(observation, dtype=np.float64)
-        single = obs.ndim == 1
-        obs = np.atleast_2d(obs)
+        obs, single = self._observation_batch(observation)
         name = type(self).__name__
-        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
-            raise ValueError(
-                f"{name}.predict: observation must have shape ({self.obs_dim},) or "
-                f"(n_envs, {self.obs_dim}); found {np.shape(observation)}"
-            )
         batch = obs.shape[0]
         start = np.zeros(batch, dtype=bool)
         if state is None:

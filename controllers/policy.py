@@ -64,6 +64,23 @@ class Controller:
     def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
         raise NotImplementedError
 
+    def _observation_batch(self, observation: Any) -> tuple[NDArray[np.float64], bool]:
+        """``(obs, single)``: the observation(s) as a float64 batch ``(n_envs, obs_dim)`` and
+        whether a single observation was given.
+
+        Raises:
+            ValueError: Naming the controller, the expected and the found shape.
+        """
+        obs = np.asarray(observation, dtype=np.float64)
+        single = obs.ndim == 1
+        obs = np.atleast_2d(obs)
+        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
+            raise ValueError(
+                f"{type(self).__name__}.predict: observation must have shape "
+                f"({self.obs_dim},) or (n_envs, {self.obs_dim}); found {np.shape(observation)}"
+            )
+        return obs, single
+
     def predict(
         self,
         observation: NDArray[Any],
@@ -83,14 +100,7 @@ class Controller:
             ``(action, state)``: normalised actions of shape ``(m,)`` or ``(n_envs, m)``
             (float32, unclipped) and the next per-env time index.
         """
-        obs = np.asarray(observation, dtype=np.float64)
-        single = obs.ndim == 1
-        obs = np.atleast_2d(obs)
-        if obs.ndim != 2 or obs.shape[1] != self.obs_dim:
-            raise ValueError(
-                f"{type(self).__name__}.predict: observation must have shape "
-                f"({self.obs_dim},) or (n_envs, {self.obs_dim}); found {np.shape(observation)}"
-            )
+        obs, single = self._observation_batch(observation)
         batch = obs.shape[0]
         k = np.zeros(batch, dtype=np.int64) if state is None else np.asarray(state).copy()
         if k.shape != (batch,):
