@@ -178,11 +178,12 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
         "and noise). `E[J*]` is the exact expected optimal episode cost; `mean J` and "
         "`mean regret` are Monte Carlo over the evaluation episodes of every seed. The episode "
-        "interval is a 95% t-interval over the pooled per-episode regrets; the seed interval is "
-        "over the per-seed mean regrets (the spread of training outcomes). `exact regret` is "
-        "`E[J(K)] - E[J*]` in closed form for linear policies. Diverged episodes have infinite "
-        "cost and are counted, never dropped. Learned methods are measured at the stated "
-        "training budget.",
+        "interval is a 95% t-interval over the evaluation episodes of their regret averaged over "
+        "the seeds (every seed runs the same episodes, so the episode is the independent unit); "
+        "the seed interval is over the per-seed mean regrets (the spread of training outcomes). "
+        "`exact regret` is `E[J(K)] - E[J*]` in closed form for linear policies. Diverged "
+        "episodes have infinite cost and are counted, never dropped. Learned methods are "
+        "measured at the stated training budget.",
         "",
         "## Regret",
         "",
@@ -214,7 +215,8 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
             "",
             "Relative regret on the learning-curve episodes (seeds disjoint from training and "
             "from the final evaluation) against environment steps: mean over seeds, band the "
-            "95% t-interval of the pooled episodes, thin lines single seeds. Steps to reach a "
+            "95% t-interval over the curve episodes (their regret averaged over the seeds), "
+            "thin lines single seeds. Steps to reach a "
             "relative regret: the first evaluation point from which a seed's curve stays at or "
             "below it, median over seeds (not reached: at least half the seeds never do).",
             "",

@@ -138,12 +138,21 @@ def collect(runs_dir: Path) -> RunStore:
     )
 
 
+def per_episode_mean(episodes: pd.DataFrame) -> np.ndarray:
+    """The regret of each evaluation episode averaged over the seeds that ran it (an episode
+    diverged in any seed averages to ``inf``)."""
+    return episodes.groupby("episode_seed")["regret"].mean().to_numpy()
+
+
 def regret_table(store: RunStore) -> pd.DataFrame:
     """One row per (env, method): paired regret against the optimal controller.
 
-    The episode interval is the 95% t-interval of the pooled per-episode regrets
-    ``J_i(method) - J_i(optimal)``; the seed interval is the t-interval of the per-seed mean
-    regrets (training-seed variability, NaN with one seed). Relative regret is
+    Every seed is evaluated on the same episodes (seeds), so the independent unit is the
+    episode: the episode interval is the 95% t-interval, over the episodes, of the regret
+    ``J_i(method) - J_i(optimal)`` averaged over the seeds (pooling episode x seed pairs would
+    count each episode once per seed and shrink the interval by up to sqrt(seeds)); the seed
+    interval is the t-interval of the per-seed mean regrets (training-seed variability, NaN
+    with one seed). Relative regret is
     ``mean regret / E[J*]``; ``exact regret`` is ``E[J(K)] - E[J*]`` for a linear policy
     (NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make
     the mean infinite: counted, never dropped or capped). A (env, method) with a failed run
@@ -166,7 +175,7 @@ def regret_table(store: RunStore) -> pd.DataFrame:
             rows.append({**row, "status": f"failed ({len(failed)}/{len(runs)} seeds)"})
             continue
         g = store.episodes[(store.episodes["env"] == env) & (store.episodes["method"] == method)]
-        regret, lo, hi = mean_interval(g["regret"].to_numpy())
+        regret, lo, hi = mean_interval(per_episode_mean(g))
         _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
         exact = runs["exact_regret"].astype(float)
         rows.append(
@@ -193,14 +202,15 @@ def curve_table(store: RunStore) -> pd.DataFrame:
 
     ``relative regret`` is the mean over all seeds' curve episodes divided by ``E[J*]`` (equal
     to the mean of the per-seed means: every seed has the same episodes); the interval is
-    the 95% t-interval of those pooled episodes.
+    the 95% t-interval over the curve episodes of their regret averaged over the seeds (the
+    episode is the independent unit, as in ``regret_table``).
     """
     if store.curves.empty:
         return pd.DataFrame()
     optimal = store.runs.groupby("env")["optimal_cost"].first()
     rows = []
     for (env, method, steps), g in store.curves.groupby(["env", "method", "steps"], sort=False):
-        mean, lo, hi = mean_interval(g["regret"].to_numpy())
+        mean, lo, hi = mean_interval(per_episode_mean(g))
         rows.append(
             {
                 "env": env,

@@ -1,0 +1,91 @@
+"""Report tables on synthetic run stores: the intervals use the right independent unit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from lqbench.experiments.evaluation import mean_interval
+from lqbench.experiments.tables import RunStore, curve_table, regret_table
+
+ENV = "lqbench/DoubleIntegrator-v0"
+OPTIMAL = 10.0
+
+
+def _store(regrets: dict[str, np.ndarray], steps: int | None = None) -> RunStore:
+    """One env; ``regrets[method]`` has shape (seeds, episodes); every seed runs the same
+    episode seeds, as the evaluation protocol does."""
+    runs, episodes = [], []
+    for method, r in regrets.items():
+        for seed, row in enumerate(r):
+            runs.append(
+                {
+                    "env": ENV,
+                    "method": method,
+                    "seed": seed,
+                    "status": "ok",
+                    "budget": 0,
+                    "optimal_cost": OPTIMAL,
+                    "exact_regret": np.nan,
+                }
+            )
+            for i, value in enumerate(row):
+                episodes.append(
+                    {
+                        "env": ENV,
+                        "method": method,
+                        "seed": seed,
+                        "episode_seed": 1_000_000 + i,
+                        "J": OPTIMAL + value,
+                        "J_optimal": OPTIMAL,
+                        "regret": value,
+                        **({"steps": steps} if steps is not None else {}),
+                    }
+                )
+    frame = pd.DataFrame(episodes)
+    return RunStore(pd.DataFrame(runs), frame, frame if steps is not None else pd.DataFrame())
+
+
+def test_a_deterministic_controller_gets_the_same_interval_from_one_seed_or_five():
+    """Five seeds of a deterministic controller are five copies of the same episodes: the
+    interval must be that of the episodes, not sqrt(5) narrower."""
+    r = np.random.default_rng(0).exponential(2.0, size=50)
+    one = regret_table(_store({"C": r[None, :]})).iloc[0]
+    five = regret_table(_store({"C": np.tile(r, (5, 1))})).iloc[0]
+    mean, lo, hi = mean_interval(r)
+    for row in (one, five):
+        assert row["mean regret"] == pytest.approx(mean)
+        assert (row["regret low"], row["regret high"]) == pytest.approx((lo, hi))
+    assert five["seed low"] == pytest.approx(mean) == five["seed high"]  # no seed spread
+
+
+def test_episode_interval_is_over_episodes_of_the_seed_average():
+    rng = np.random.default_rng(1)
+    shared = rng.normal(5.0, 3.0, size=40)  # what the episode's noise does to every policy
+    r = shared[None, :] + rng.normal(0.0, 0.5, size=(4, 40))  # four trained policies
+    row = regret_table(_store({"PPO": r})).iloc[0]
+    mean, lo, hi = mean_interval(r.mean(axis=0))
+    assert row["mean regret"] == pytest.approx(mean)
+    assert (row["regret low"], row["regret high"]) == pytest.approx((lo, hi))
+    _, slo, shi = mean_interval(r.mean(axis=1))
+    assert (row["seed low"], row["seed high"]) == pytest.approx((slo, shi))
+    # the pooled episode x seed interval would be about sqrt(4) narrower here
+    _, plo, phi = mean_interval(r.ravel())
+    assert (hi - lo) > 1.7 * (phi - plo)
+
+
+def test_curve_interval_uses_the_same_unit():
+    r = np.tile(np.random.default_rng(2).exponential(1.0, size=30), (3, 1))
+    curves = curve_table(_store({"PPO": r}, steps=1000)).iloc[0]
+    mean, lo, hi = mean_interval(r[0])
+    assert curves["relative regret"] == pytest.approx(mean / OPTIMAL)
+    assert (curves["low"], curves["high"]) == pytest.approx((lo / OPTIMAL, hi / OPTIMAL))
+
+
+def test_a_diverged_episode_makes_the_mean_infinite_and_leaves_no_interval():
+    r = np.ones((2, 5))
+    r[1, 3] = np.inf
+    row = regret_table(_store({"SAC": r})).iloc[0]
+    assert row["mean regret"] == np.inf and np.isnan(row["regret low"])
+    assert row["diverged"] == pytest.approx(0.1)
