@@ -5,6 +5,7 @@ every number read from the run store.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -53,8 +54,31 @@ def _steps(x: float) -> str:
     return "not reached" if not np.isfinite(x) else f"{x:,.0f}"
 
 
-def shown_regret_table(table: pd.DataFrame) -> pd.DataFrame:
-    """The regret table with formatted numbers (the Markdown and LaTeX version)."""
+def saturated_envs(labels: list[str]) -> set[str]:
+    """The env labels (``env_label``) whose task clips the input: there the Riccati ``E[J*]``
+    is only a lower bound and the reference policy is the clipped LQR. An env that cannot be
+    built here (e.g. registered by a module this process has not imported) counts as not
+    saturated."""
+    import gymnasium as gym
+
+    import lqbench.envs  # noqa: F401  (registers the lqbench ids)
+
+    out = set()
+    for label in labels:
+        env_id, _, kwargs = label.partition(" ")
+        try:
+            env = gym.make(env_id, **(json.loads(kwargs) if kwargs else {}))
+        except (gym.error.Error, TypeError, ValueError):
+            continue
+        if getattr(getattr(env.unwrapped, "problem", None), "saturate", False):
+            out.add(label)
+        env.close()
+    return out
+
+
+def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -> pd.DataFrame:
+    """The regret table with formatted numbers (the Markdown and LaTeX version); ``E[J*]`` of
+    the ``saturated`` envs is marked as a lower bound."""
     t = table
     ok = t["status"] == "ok"
 
@@ -67,7 +91,10 @@ def shown_regret_table(table: pd.DataFrame) -> pd.DataFrame:
             "method": t["method"],
             "budget (steps)": t["budget (steps)"],
             "seeds": t["seeds"],
-            "E[J*]": t["E[J*]"].map(_g),
+            "E[J*]": [
+                _g(v) + (" (bound)" if env in saturated else "")
+                for v, env in zip(t["E[J*]"], t["env"], strict=True)
+            ],
             "mean J": col("mean J", _g),
             "mean regret": [
                 _g(v) if good else s
@@ -82,11 +109,6 @@ def shown_regret_table(table: pd.DataFrame) -> pd.DataFrame:
         },
         columns=REGRET_COLUMNS,
     )
-
-
-def markdown_table(table: pd.DataFrame) -> str:
-    """The regret table formatted for ``report.md``."""
-    return shown_regret_table(table).to_markdown(index=False)
 
 
 def shown_sample_table(table: pd.DataFrame) -> pd.DataFrame:
@@ -165,6 +187,7 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         raise FileNotFoundError(f"no finished run under {runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
+    saturated = saturated_envs(list(regret["env"].unique()))
     n_eval = (
         int(store.episodes.groupby(["env", "method", "seed"]).size().max())
         if not store.episodes.empty
@@ -183,11 +206,20 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         "the seed interval is over the per-seed mean regrets (the spread of training outcomes). "
         "`exact regret` is `E[J(K)] - E[J*]` in closed form for linear policies. Diverged "
         "episodes have infinite cost and are counted, never dropped. Learned methods are "
-        "measured at the stated training budget.",
+        "measured at the stated training budget. The reference is the optimal controller: LQR "
+        "when the state is observed, the LQG policy (time-varying Kalman filter, the exact "
+        "optimum) on partially observed tasks."
+        + (
+            " On saturated tasks (`E[J*]` marked `(bound)`) the input box makes the Riccati cost "
+            "only a lower bound: regret is measured against the clipped LQR policy, and "
+            "relative regret still divides by that bound."
+            if saturated
+            else ""
+        ),
         "",
         "## Regret",
         "",
-        _write_table(out_dir, "regret", regret, shown_regret_table(regret)),
+        _write_table(out_dir, "regret", regret, shown_regret_table(regret, saturated)),
         "",
         "Data: [regret.csv](regret.csv), [regret.tex](regret.tex).",
         "",

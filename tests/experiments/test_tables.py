@@ -89,3 +89,15 @@ def test_a_diverged_episode_makes_the_mean_infinite_and_leaves_no_interval():
     row = regret_table(_store({"SAC": r})).iloc[0]
     assert row["mean regret"] == np.inf and np.isnan(row["regret low"])
     assert row["diverged"] == pytest.approx(0.1)
+
+
+def test_saturated_tasks_mark_their_riccati_cost_as_a_bound():
+    from lqbench.experiments.report import saturated_envs, shown_regret_table
+
+    sat = "lqbench/DoubleIntegrator-Sat-v0"
+    labels = [sat, ENV, 'lqbench/DoubleIntegrator-v0 {"horizon": 50}', "lqbench/NoSuchPlant-v0"]
+    assert saturated_envs(labels) == {sat}
+    table = regret_table(_store({"LQR": np.zeros((1, 3))}))
+    table = pd.concat([table, table.assign(env=sat)], ignore_index=True)
+    shown = shown_regret_table(table, {sat})
+    assert list(shown["E[J*]"]) == ["10", "10 (bound)"]
