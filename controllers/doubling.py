@@ -40,6 +40,9 @@ def care_doubling(
     ``G_0 = 2 gamma A_g^{-1} G W_g^{-1}``, ``H_0 = 2 gamma W_g^{-1} H A_g^{-1}``, which maps the
     Hamiltonian's stable half-plane onto the unit disc (three solves in all).
 
+    Floating-point warnings on ill-conditioned shifts are left to the caller to silence
+    (``solve_care`` runs it under ``np.errstate(all="ignore")``).
+
     Returns:
         ``(P, converged)``.
     """
@@ -52,12 +55,11 @@ def care_doubling(
     eye = identity(A.shape[-1])
     Ag = A1 - gamma * eye
     c = 2 * gamma
-    with np.errstate(all="ignore"):
-        AgiG = lin(Ag, G)
-        AgtiH = lin(mT(Ag), H)
-        Wg_inv = lin(mT(Ag) + H @ AgiG, eye)
-        A0 = eye + c * mT(Wg_inv)
-        G0 = c * (AgiG @ Wg_inv)
-        H0 = c * (Wg_inv @ mT(AgtiH))
+    AgiG = lin(Ag, G)
+    AgtiH = lin(mT(Ag), H)
+    Wg_inv = lin(mT(Ag) + H @ AgiG, eye)
+    A0 = eye + c * mT(Wg_inv)
+    G0 = c * (AgiG @ Wg_inv)
+    H0 = c * (Wg_inv @ mT(AgtiH))
     P, converged, _ = sda(A0, 0.5 * (G0 + mT(G0)), 0.5 * (H0 + mT(H0)))
     return P, converged

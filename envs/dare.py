@@ -76,7 +76,8 @@ def sda(
         ``(X, converged, iterations)`` with ``converged`` of the batch shape; X symmetrised.
     """
     if A.ndim == 2:
-        return _sda_single(A, G, H, rtol=rtol, max_iter=max_iter)
+        with np.errstate(all="ignore"):
+            return _sda_single(A, G, H, rtol=rtol, max_iter=max_iter)
     n = A.shape[-1]
     eye = np.eye(n)
     rtol2 = rtol * rtol
@@ -103,24 +104,25 @@ def _sda_single(
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_], int]:
     """``sda`` for one problem with the fewest and cheapest calls (small n is dominated by call
     overhead): one solve gives ``W^{-1} [A, G]``, ``A_k`` and ``G_k`` are updated only when
-    ``H_k`` has not converged, and products use ``np.dot`` (a third cheaper to call than ``@``)."""
+    ``H_k`` has not converged, and products use ``np.dot`` (a third cheaper to call than ``@``).
+    Floating-point warnings of a diverging iteration are left to the caller to silence
+    (``sda`` does)."""
     n = A.shape[0]
     eye = identity(n)
     rtol2 = rtol * rtol
     converged = False
     dot = np.dot
-    with np.errstate(all="ignore"):
-        for k in range(1, max_iter + 1):  # noqa: B007  (k is returned)
-            V = solve(eye + dot(G, H), np.concatenate((A, G), axis=1))
-            WA = V[:, :n]
-            step = dot(dot(A.T, H), WA)
-            H = H + step
-            change = np.vdot(step, step)
-            converged = change <= rtol2 * np.vdot(H, H)
-            if converged or not math.isfinite(change):
-                break
-            G = G + dot(dot(A, V[:, n:]), A.T)
-            A = dot(A, WA)
+    for k in range(1, max_iter + 1):  # noqa: B007  (k is returned)
+        V = solve(eye + dot(G, H), np.concatenate((A, G), axis=1))
+        WA = V[:, :n]
+        step = dot(dot(A.T, H), WA)
+        H = H + step
+        change = np.vdot(step, step)
+        converged = change <= rtol2 * np.vdot(H, H)
+        if converged or not math.isfinite(change):
+            break
+        G = G + dot(dot(A, V[:, n:]), A.T)
+        A = dot(A, WA)
     H = 0.5 * (H + H.T)
     return H, np.bool_(converged and all_finite(H)), k
 
@@ -254,6 +256,13 @@ def solve_verified(
     """Run the chosen solver (``auto``: the methods of ``auto`` in turn), verify
     (``verify(P, method)``), and when every attempt fails verification polish the best finite
     candidate with Newton steps from its gain before giving up with the reason."""
+    # a solver or a verification that meets a diverging candidate overflows: that is decided
+    # by the checks (non-finite, residual), not reported as floating-point warnings
+    with np.errstate(all="ignore"):
+        return _solve_verified(method, solvers, refine, verify, data, discrete, auto)
+
+
+def _solve_verified(method, solvers, refine, verify, data, discrete, auto) -> NDArray:
     order = list(auto) if method == "auto" else [method]
     candidates: list[NDArray] = []
     error: Exception | None = None

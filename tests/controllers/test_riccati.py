@@ -54,6 +54,17 @@ def test_unstabilisable_pair_raises_riccati_error():
         solve_care(np.diag([1.0, -1.0]), np.array([[0.0], [1.0]]), np.eye(2), np.eye(1))
 
 
+@pytest.mark.parametrize("solver", [solve_dare, solve_care])
+def test_a_diverging_solve_fails_with_its_reason_and_no_floating_point_warnings(solver):
+    """No B at all: every iteration diverges; the user gets the reason, not overflow noise."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(RiccatiError, match="not stabilisable"):
+            solver(2.0 * np.eye(2), np.zeros((2, 1)), np.eye(2), np.eye(1))
+
+
 def test_malformed_inputs_name_the_matrix():
     with pytest.raises(ValueError, match=r"R must be positive definite"):
         solve_dare(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2)))
