@@ -18,7 +18,13 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import NDArray
 
-from lqbench.envs.dare import NEWTON_MAX_ITER, NEWTON_RTOL, check_initial_gain, gain_cost
+from lqbench.envs.dare import (
+    NEWTON_MAX_ITER,
+    NEWTON_RTOL,
+    check_initial_gain,
+    gain_cost,
+    without_scipy_warnings,
+)
 
 
 def care_newton_kleinman(
@@ -42,7 +48,11 @@ def care_newton_kleinman(
     K, P = K0, None
     for _ in range(max_iter):
         A_K = A - B @ K
-        P_new = scipy.linalg.solve_continuous_lyapunov(A_K.T, -gain_cost(Q, R, N, K))
+        P_new = without_scipy_warnings(
+            lambda A_K=A_K, K=K: scipy.linalg.solve_continuous_lyapunov(
+                A_K.T, -gain_cost(Q, R, N, K)
+            )
+        )
         P_new = 0.5 * (P_new + P_new.T)
         K = np.linalg.solve(R, B.T @ P_new + N.T)
         if P is not None and np.linalg.norm(P_new - P) <= rtol * np.linalg.norm(P_new):

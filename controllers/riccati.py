@@ -39,6 +39,7 @@ from lqbench.envs.dare import (
     initial_gain,
     solve_verified,
     stabilising_dare,
+    without_scipy_warnings,
 )
 from lqbench.envs.linalg import (
     RESIDUAL_RTOL,
@@ -197,7 +198,9 @@ def solve_care(
 
     solvers = {
         "doubling": doubling,
-        "schur": lambda: scipy.linalg.solve_continuous_are(A, B, Q, R, s=N),
+        "schur": lambda: without_scipy_warnings(
+            lambda: scipy.linalg.solve_continuous_are(A, B, Q, R, s=N)
+        ),
         "newton": lambda: care_newton_kleinman(
             A, B, Q, R, N, initial_gain(A, B, Q, R, N, K0, discrete=False, solve=doubling)
         ),

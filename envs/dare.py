@@ -14,6 +14,7 @@ References:
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from typing import Any
 
@@ -193,6 +194,14 @@ def gain_cost(Q: NDArray, R: NDArray, N: NDArray, K: NDArray) -> NDArray:
     return 0.5 * (QK + QK.T)
 
 
+def without_scipy_warnings(solve: Callable[[], NDArray]) -> NDArray:
+    """``solve()`` with SciPy's ill-conditioning warnings silenced: the verification that
+    follows decides whether the answer is accepted (and a failure says why)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
+        return solve()
+
+
 def check_initial_gain(M: NDArray, discrete: bool) -> None:
     lam = np.linalg.eigvals(M)
     if discrete and np.max(np.abs(lam)) >= 1.0:
@@ -227,7 +236,9 @@ def dare_hewer(
     K, P = K0, None
     for _ in range(max_iter):
         A_K = A - B @ K
-        P_new = scipy.linalg.solve_discrete_lyapunov(A_K.T, gain_cost(Q, R, N, K))
+        P_new = without_scipy_warnings(
+            lambda A_K=A_K, K=K: scipy.linalg.solve_discrete_lyapunov(A_K.T, gain_cost(Q, R, N, K))
+        )
         P_new = 0.5 * (P_new + P_new.T)
         K = dare_gain(P_new, A, B, R, N)
         if P is not None and np.linalg.norm(P_new - P) <= rtol * np.linalg.norm(P_new):
@@ -361,7 +372,9 @@ def stabilising_dare(
 
     solvers = {
         "doubling": doubling,
-        "schur": lambda: scipy.linalg.solve_discrete_are(A, B, Q, R, s=N),
+        "schur": lambda: without_scipy_warnings(
+            lambda: scipy.linalg.solve_discrete_are(A, B, Q, R, s=N)
+        ),
         "newton": lambda: dare_hewer(
             A, B, Q, R, N, initial_gain(A, B, Q, R, N, K0, discrete=True, solve=doubling)
         ),

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import control
 import numpy as np
 import pytest
@@ -163,7 +165,9 @@ def test_badly_scaled_input_is_verified_where_scipy_is_not(seed):
     P_scipy = scipy.linalg.solve_discrete_are(A, B, Q, R)
     assert dare_residual(P_scipy, A, B, Q, R, N) > RESIDUAL_RTOL  # SciPy did not check
     try:
-        P = solve_dare(A, B, Q, R)
+        with warnings.catch_warnings():  # nor warnings from the solvers it tried on the way
+            warnings.simplefilter("error")
+            P = solve_dare(A, B, Q, R)
     except RiccatiError:
         return
     assert dare_residual(P, A, B, Q, R, N) <= RESIDUAL_RTOL
