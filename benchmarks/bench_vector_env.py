@@ -59,6 +59,7 @@ def ppo_table(n_envs: int, timesteps: int) -> list[str]:
     import torch
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.logger import Logger
 
     from lqbench.envs.sb3_adapter import make_sb3_vec_env
 
@@ -70,6 +71,7 @@ def ppo_table(n_envs: int, timesteps: int) -> list[str]:
         ("DummyVecEnv", lambda: make_vec_env(env_id, n_envs, seed=0)),
     ]:
         model = PPO("MlpPolicy", make(), n_steps=256, batch_size=256, seed=0, device="cpu")
+        model.set_logger(Logger(None, []))  # no log folder in $TMPDIR
         start = time.perf_counter()
         model.learn(total_timesteps=timesteps)
         times[label] = time.perf_counter() - start

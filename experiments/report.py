@@ -137,17 +137,23 @@ def _write_table(out_dir: Path, stem: str, data: pd.DataFrame, shown: pd.DataFra
 
 def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     """A ``## Progress`` section: how many of the config's runs the store holds finished
-    (with the config's current resolved settings), and per method how many are still to run.
+    (with the config's current resolved settings), per method how many are still to run, and
+    the compute they need at each method's mean run time so far (training plus evaluation).
     """
     from lqbench.experiments.config import expand_runs, load_config
     from lqbench.experiments.runner import run_directory
-    from lqbench.experiments.store import config_hash, is_complete
+    from lqbench.experiments.store import COMPLETE_FILE, config_hash, read_json
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
     missing: dict[str, int] = {}
+    seconds: dict[str, list[float]] = {}
     for run in runs:
-        if not is_complete(run_directory(run, runs_dir.parent), config_hash(run.resolved())):
+        marker = read_json(run_directory(run, runs_dir.parent) / COMPLETE_FILE)
+        if isinstance(marker, dict) and marker.get("config_hash") == config_hash(run.resolved()):
+            spent = float(marker.get("train_seconds") or 0) + float(marker.get("eval_seconds") or 0)
+            seconds.setdefault(run.method.key, []).append(spent)
+        else:
             missing[run.method.key] = missing.get(run.method.key, 0) + 1
     done = len(runs) - sum(missing.values())
     lines = [
@@ -160,6 +166,16 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
         lines += [
             "",
             "Runs still to do: " + ", ".join(f"{k} {v}" for k, v in missing.items()) + ".",
+        ]
+        known = {k: v for k, v in missing.items() if k in seconds}
+        hours = sum(v * float(np.mean(seconds[k])) for k, v in known.items()) / 3600
+        unknown = sorted(set(missing) - set(known))
+        lines += [
+            "",
+            f"At each method's mean run time so far, they need about {hours:.1f} CPU-hours "
+            "(`--jobs N` divides the wall time by up to N)"
+            + (f"; no finished run yet to estimate {', '.join(unknown)}" if unknown else "")
+            + ".",
         ]
     return [*lines, ""]
 

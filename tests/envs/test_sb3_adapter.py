@@ -7,6 +7,7 @@ import pytest
 from stable_baselines3 import PPO, SAC, TD3
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
@@ -81,6 +82,7 @@ def test_sb3_agents_train_on_the_adapter(algo):
     small = {"policy_kwargs": {"net_arch": [32, 32]}, "batch_size": 32}
     kwargs = {"n_steps": 64} if algo is PPO else {"learning_starts": 200}
     model = algo("MlpPolicy", env, seed=0, device="cpu", **small, **kwargs)
+    model.set_logger(Logger(None, []))  # SB3's default logger would make a folder in $TMPDIR
     model.learn(total_timesteps=300)
     assert model.num_timesteps >= 300
     action, _ = model.predict(env.reset(), deterministic=True)

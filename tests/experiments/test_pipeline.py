@@ -358,3 +358,12 @@ def test_report_counts_the_runs_still_to_do(tmp_path):
     assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
     text = (out / "report.md").read_text()
     assert "2 of the 4 runs of" in text and "Runs still to do: DiscountedLQR 2." in text
+    assert "no finished run yet to estimate DiscountedLQR" in text
+    # a method with finished runs is estimated from their run times
+    (runs / "partial" / "lqbench/DoubleIntegrator-v0".split("/")[-1] / "LQR" / "seed1").joinpath(
+        "complete.json"
+    ).unlink()
+    assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
+    text = (out / "report.md").read_text()
+    assert "Runs still to do: LQR 1, DiscountedLQR 2." in text
+    assert "they need about 0.0 CPU-hours" in text
