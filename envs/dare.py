@@ -275,22 +275,22 @@ def solve_verified(
 
 def _solve_verified(method, solvers, refine, verify, data, discrete, auto) -> NDArray:
     order = list(auto) if method == "auto" else [method]
-    candidates: list[NDArray] = []
-    error: Exception | None = None
+    candidates: list[tuple[str, NDArray]] = []
+    reasons: list[str] = []  # every attempt's failure, for the message when all fail
     for name in order:
         try:
             P = solvers[name]()
-            candidates.append(P)
+            candidates.append((name, P))
             return verify(P, name)
         except (np.linalg.LinAlgError, ValueError) as exc:
-            error = RiccatiError(f"{name} method failed: {exc}")
-    for P in candidates:
+            reasons.append(f"{name} method failed: {exc}")
+    for name, P in candidates:
         if np.isfinite(P).all():
             try:
                 return verify(refine(0.5 * (P + P.T)), "newton")
-            except (np.linalg.LinAlgError, ValueError):
-                pass
-    raise failure(error, *data, discrete=discrete) from None
+            except (np.linalg.LinAlgError, ValueError) as exc:
+                reasons.append(f"Newton polishing of the {name} answer failed: {exc}")
+    raise failure(RiccatiError("; ".join(reasons)), *data, discrete=discrete) from None
 
 
 def dare_eigen(A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray) -> NDArray[np.float64]:

@@ -251,3 +251,20 @@ def test_batched_dare_reports_failures():
     assert np.all(np.isfinite(P[0])) and np.all(np.isnan(P[1]))
     with pytest.raises(ValueError, match=r"B must have shape \(2, 2, 1\)"):
         solve_dare_batched(A, B[:1].repeat(3, 0), np.eye(2), np.eye(1))
+
+
+def test_an_intractably_conditioned_dare_raises_with_every_attempt_where_scipy_returns_garbage():
+    """20 unstable random states and one input: the controllability matrix has a condition
+    number near 1e14 and no method finds a stabilising solution in double precision. SciPy
+    returns a P with residual 0.36; ours raises, saying what each attempt found."""
+    rng = np.random.default_rng(0)
+    A, B = rng.normal(size=(20, 20)), rng.normal(size=(20, 1))
+    Q, R, N = np.eye(20), np.eye(1), np.zeros((20, 1))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # SciPy warns about the conditioning, then answers
+        assert dare_residual(scipy.linalg.solve_discrete_are(A, B, Q, R), A, B, Q, R, N) > 0.1
+    with pytest.raises(RiccatiError) as info:
+        solve_dare(A, B, Q, R)
+    message = str(info.value)
+    for attempt in ("doubling method failed", "schur method failed", "Newton polishing"):
+        assert attempt in message
