@@ -180,6 +180,10 @@ def newton_step(
             M = M @ M
             if np.vdot(step, step) <= 1e-32 * np.vdot(D, D) or not np.isfinite(D).all():
                 break
+        # the series sums only when the gain of P stabilises, and then M = A_K^(2^j) -> 0;
+        # otherwise no correction applies and P is returned as it is, for verification to judge
+        if not np.vdot(M, M) < 1.0 or not all_finite(D):
+            return P
     P = P + D
     return 0.5 * (P + P.T)
 
