@@ -260,7 +260,10 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
     for i in range(len(envs)):
         for j in range(len(methods)):
             if text[i][j]:
-                light = not np.isfinite(grid[i, j]) or grid[i, j] < (top + np.log10(LINTHRESH)) / 2
+                # white text on the dark half of the scale; dark on the light half, on
+                # diverged cells (drawn at the top colour) and on blank (failed) ones
+                middle = (top + np.log10(LINTHRESH)) / 2
+                light = bool(np.isfinite(grid[i, j]) and grid[i, j] < middle)
                 ax.text(
                     j,
                     i,
@@ -273,7 +276,7 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
     ax.set_xticks(range(len(methods)), methods, rotation=40, ha="right", fontsize=8)
     ax.set_yticks(range(len(envs)), [e.split("/")[-1] for e in envs], fontsize=8)
     bar = fig.colorbar(image, ax=ax, fraction=0.04, pad=0.02)
-    bar.set_label("mean relative regret (colour: decade)", fontsize=8)
+    bar.set_label("mean relative regret", fontsize=8)
     bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _p: _percent(10.0**v)))
     bar.ax.tick_params(labelsize=7)
     ax.set_title("Final relative regret at the stated budgets: overview", fontsize=11)
