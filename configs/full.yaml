@@ -1,7 +1,8 @@
 # The whole benchmark: every registered task x every applicable method, 5 seeds.
-# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); measured on the
-# first 280 runs, it takes about 17 CPU-hours (8 to 9 hours with --jobs 2 on a shared 2-core
-# machine). The sweep resumes, so it may be produced over several sittings. Regret is measured at the stated budgets:
+# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); measured, it
+# takes about 16 CPU-hours (about 8 hours with --jobs 2 on a shared 2-core machine: 7.6 over the
+# first 639 runs, 8.0 estimated for the rest). The sweep resumes, so it may be produced over
+# several sittings. Regret is measured at the stated budgets:
 # PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
 # 5k, 370, 170, 300 and 370 steps/s on one core).
 name: full
