@@ -22,6 +22,8 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
 #: Linear range of the symmetric-log axes (relative regret).
 LINTHRESH = 1e-3
+#: log10 of the highest relative regret the overview grid's colour scale resolves (10^6 %).
+OVERVIEW_TOP = 4.0
 _DPI = 130
 
 
@@ -248,7 +250,10 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         # colour: log10 of the relative regret, with |r| < 0.1% (rounding, optimal) at the floor
         grid[i, j] = np.log10(max(abs(value), LINTHRESH)) if np.isfinite(value) else np.inf
     finite = grid[np.isfinite(grid)]
-    top = max(2.0, float(finite.max())) if finite.size else 2.0  # at least 100%; inf drawn at top
+    # colour scale from 0.1% to 10^6% at most (beyond, every policy has lost the plant and the
+    # decades no longer tell methods apart; the cell's number still gives the value); at least
+    # to 100%; diverged cells take the top colour
+    top = min(max(2.0, float(finite.max())), OVERVIEW_TOP) if finite.size else 2.0
     fig, ax = plt.subplots(figsize=(1.6 + 0.95 * len(methods), 1.4 + 0.32 * len(envs)))
     image = ax.imshow(
         np.where(np.isinf(grid), top, grid),
@@ -275,7 +280,7 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
                 )
     ax.set_xticks(range(len(methods)), methods, rotation=40, ha="right", fontsize=8)
     ax.set_yticks(range(len(envs)), [e.split("/")[-1] for e in envs], fontsize=8)
-    bar = fig.colorbar(image, ax=ax, fraction=0.04, pad=0.02)
+    bar = fig.colorbar(image, ax=ax, fraction=0.04, pad=0.02, extend="max")
     bar.set_label("mean relative regret", fontsize=8)
     bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _p: _percent(10.0**v)))
     bar.ax.tick_params(labelsize=7)
