@@ -47,7 +47,7 @@ from numpy.typing import ArrayLike, NDArray
 from lqbench.controllers.riccati import solve_dare
 from lqbench.envs import LQProblem
 from lqbench.envs.linalg import RiccatiError, uncontrollable_unstable_modes
-from lqbench.envs.validation import MatrixError, as_matrix, check_psd
+from lqbench.envs.validation import MatrixError, as_matrix, as_square, check_psd
 
 #: Relative tolerance of ``filter_gain``'s invertibility test on ``A``: ``1 / cond(A)`` below it
 #: means ``A`` is numerically singular and the predictor gain does not determine ``L``.
@@ -265,8 +265,7 @@ def predictor_gain(A: ArrayLike, L: ArrayLike) -> NDArray[np.float64]:
     Returns:
         (n, p) predictor-form gain, as returned by ``control.dlqe``.
     """
-    A = as_matrix("A", A)
-    A = as_matrix("A", A, (A.shape[0], A.shape[0]))
+    A = as_square("A", A)
     return A @ as_matrix("L", L, (A.shape[0], None))
 
 
@@ -286,8 +285,7 @@ def filter_gain(A: ArrayLike, L_predictor: ArrayLike) -> NDArray[np.float64]:
     Raises:
         MatrixError: If A is (numerically) singular or the shapes do not match.
     """
-    A = as_matrix("A", A)
-    A = as_matrix("A", A, (A.shape[0], A.shape[0]))
+    A = as_square("A", A)
     Lp = as_matrix("L_predictor", L_predictor, (A.shape[0], None))
     s = np.linalg.svd(A, compute_uv=False)
     if s[-1] <= SINGULAR_RTOL * max(s[0], np.finfo(float).tiny):

@@ -26,7 +26,7 @@ from lqbench.controllers.lqr import LQR
 from lqbench.controllers.policy import Controller
 from lqbench.envs import LQProblem
 from lqbench.envs.linear_env import resolve_observe
-from lqbench.envs.validation import MatrixError, as_matrix
+from lqbench.envs.validation import MatrixError, as_matrix, as_square
 
 
 class LQG(Controller):
@@ -181,9 +181,8 @@ def pole_placement_gain(A: ArrayLike, C: ArrayLike, poles: ArrayLike) -> NDArray
         MatrixError: Malformed A or C, wrong number of poles, poles outside the unit disc, or
             placement failed (``(A, C)`` not observable, or singular A with unreachable poles).
     """
-    A = as_matrix("A", A)
+    A = as_square("A", A)
     n = A.shape[0]
-    A = as_matrix("A", A, (n, n))
     C = as_matrix("C", C, (None, n))
     poles_arr = np.atleast_1d(np.asarray(poles, dtype=np.complex128))
     if poles_arr.shape != (n,) or not np.all(np.isfinite(poles_arr)):

@@ -25,6 +25,7 @@ from lqbench.envs.dare import (
     gain_cost,
     without_scipy_warnings,
 )
+from lqbench.envs.linalg import care_gain
 
 
 def care_newton_kleinman(
@@ -49,12 +50,10 @@ def care_newton_kleinman(
     for _ in range(max_iter):
         A_K = A - B @ K
         P_new = without_scipy_warnings(
-            lambda A_K=A_K, K=K: scipy.linalg.solve_continuous_lyapunov(
-                A_K.T, -gain_cost(Q, R, N, K)
-            )
+            scipy.linalg.solve_continuous_lyapunov, A_K.T, -gain_cost(Q, R, N, K)
         )
         P_new = 0.5 * (P_new + P_new.T)
-        K = np.linalg.solve(R, B.T @ P_new + N.T)
+        K = care_gain(P_new, B, R, N)
         if P is not None and np.linalg.norm(P_new - P) <= rtol * np.linalg.norm(P_new):
             return P_new
         P = P_new

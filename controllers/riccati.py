@@ -45,12 +45,13 @@ from lqbench.envs.linalg import (
     RESIDUAL_RTOL,
     TINY,
     RiccatiError,
+    care_gain,
     check_solution,
     dare_gain,
     is_stable,
     solve,
 )
-from lqbench.envs.validation import as_matrix, check_psd, check_symmetric
+from lqbench.envs.validation import as_matrix, as_square, check_psd, check_symmetric
 
 Method = Literal["auto", "schur", "doubling", "newton", "eigen"]
 METHODS = DARE_METHODS
@@ -72,10 +73,8 @@ __all__ = [
 def _lq_matrices(
     A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike, N: ArrayLike | None
 ) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
-    A = as_matrix("A", A)
+    A = as_square("A", A)
     n = A.shape[0]
-    if A.shape[1] != n:
-        as_matrix("A", A, (n, n))  # raises, naming the expected shape
     B = as_matrix("B", B, (n, None))
     m = B.shape[1]
     Q = check_symmetric("Q", as_matrix("Q", Q, (n, n)))
@@ -151,7 +150,7 @@ def verify_care(
         raise RiccatiError(
             f"CARE residual too large: relative residual {residual:.3g} > {RESIDUAL_RTOL:g}"
         )
-    K = solve(R, np.dot(B.T, P) + N.T)
+    K = care_gain(P, B, R, N)
     stable, abscissa = is_stable(A - np.dot(B, K), discrete=False, P=P)
     if not stable:
         raise RiccatiError(
@@ -198,9 +197,7 @@ def solve_care(
 
     solvers = {
         "doubling": doubling,
-        "schur": lambda: without_scipy_warnings(
-            lambda: scipy.linalg.solve_continuous_are(A, B, Q, R, s=N)
-        ),
+        "schur": lambda: without_scipy_warnings(scipy.linalg.solve_continuous_are, A, B, Q, R, s=N),
         "newton": lambda: care_newton_kleinman(
             A, B, Q, R, N, initial_gain(A, B, Q, R, N, K0, discrete=False, solve=doubling)
         ),
@@ -208,9 +205,7 @@ def solve_care(
     return solve_verified(
         method,
         solvers,
-        lambda P: care_newton_kleinman(
-            A, B, Q, R, N, np.linalg.solve(R, B.T @ P + N.T), max_iter=8
-        ),
+        lambda P: care_newton_kleinman(A, B, Q, R, N, care_gain(P, B, R, N), max_iter=8),
         lambda P, _name: verify_care(P, A, B, Q, R, N),
         (A, B, Q, R, N),
         discrete=False,
@@ -257,7 +252,7 @@ def lqr(*args: Any, method: Method = "auto") -> tuple[NDArray[np.float64], NDArr
     A, B, Q, R, *rest = _statespace(args, discrete=False, who="lqr")
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, rest[0] if rest else None)
     P = solve_care(A, B, Q, R, N, method=method)
-    return np.linalg.solve(R, B.T @ P + N.T), P
+    return care_gain(P, B, R, N), P
 
 
 def _batched_dare_residual(P, A, B, Q, R, N) -> NDArray[np.float64]:

@@ -13,14 +13,13 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from lqbench.envs.linalg import PBH_RTOL, is_detectable, is_stabilisable
-from lqbench.envs.validation import as_matrix
+from lqbench.envs.validation import as_matrix, as_square
 
 __all__ = ["controllability_rank", "is_detectable", "is_stabilisable", "observability_rank"]
 
 
 def _pair(A: ArrayLike, B: ArrayLike, names: str = "AB") -> tuple[np.ndarray, np.ndarray]:
-    A = as_matrix(names[0], A)
-    A = as_matrix(names[0], A, (A.shape[0], A.shape[0]))
+    A = as_square(names[0], A)
     return A, as_matrix(names[1], B, (A.shape[0], None))
 
 

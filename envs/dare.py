@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from lqbench.envs.linalg import (
     SMALL_N,
     RiccatiError,
+    care_gain,
     dare_gain,
     diagnose,
     is_stable,
@@ -198,12 +199,14 @@ def gain_cost(Q: NDArray, R: NDArray, N: NDArray, K: NDArray) -> NDArray:
     return 0.5 * (QK + QK.T)
 
 
-def without_scipy_warnings(solve: Callable[[], NDArray]) -> NDArray:
-    """``solve()`` with SciPy's ill-conditioning warnings silenced: the verification that
-    follows decides whether the answer is accepted (and a failure says why)."""
+def without_scipy_warnings(solver: Callable[..., NDArray], *args: Any, **kwargs: Any) -> NDArray:
+    """``solver(*args, **kwargs)`` with SciPy's ill-conditioning warnings silenced: the
+    verification that follows decides whether the answer is accepted (and a failure says why).
+    Used on the SciPy fallbacks only: ``warnings.catch_warnings`` costs several microseconds,
+    too much for the n = 4 doubling path."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", scipy.linalg.LinAlgWarning)
-        return solve()
+        return solver(*args, **kwargs)
 
 
 def check_initial_gain(M: NDArray, discrete: bool) -> None:
@@ -241,7 +244,7 @@ def dare_hewer(
     for _ in range(max_iter):
         A_K = A - B @ K
         P_new = without_scipy_warnings(
-            lambda A_K=A_K, K=K: scipy.linalg.solve_discrete_lyapunov(A_K.T, gain_cost(Q, R, N, K))
+            scipy.linalg.solve_discrete_lyapunov, A_K.T, gain_cost(Q, R, N, K)
         )
         P_new = 0.5 * (P_new + P_new.T)
         K = dare_gain(P_new, A, B, R, N)
@@ -337,7 +340,7 @@ def initial_gain(A, B, Q, R, N, K0, *, discrete: bool, solve: Callable[[], NDArr
     P = solve()
     if discrete:
         return dare_gain(P, A, B, R, N)
-    return np.linalg.solve(R, B.T @ P + N.T)
+    return care_gain(P, B, R, N)
 
 
 def stabilising_dare(
@@ -376,9 +379,7 @@ def stabilising_dare(
 
     solvers = {
         "doubling": doubling,
-        "schur": lambda: without_scipy_warnings(
-            lambda: scipy.linalg.solve_discrete_are(A, B, Q, R, s=N)
-        ),
+        "schur": lambda: without_scipy_warnings(scipy.linalg.solve_discrete_are, A, B, Q, R, s=N),
         "newton": lambda: dare_hewer(
             A, B, Q, R, N, initial_gain(A, B, Q, R, N, K0, discrete=True, solve=doubling)
         ),

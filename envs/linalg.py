@@ -31,6 +31,7 @@ from lqbench.envs.validation import (
     LAPACK_MAX_N,
     all_finite,
     as_matrix,
+    as_square,
     is_positive_definite,
     psd_factor,
 )
@@ -135,8 +136,7 @@ def is_stabilisable(A: ArrayLike, B: ArrayLike, *, discrete: bool = True) -> boo
     Raises:
         MatrixError: If A is not a finite square matrix or B has a different row count.
     """
-    A = as_matrix("A", A)
-    A = as_matrix("A", A, (A.shape[0], A.shape[0]))
+    A = as_square("A", A)
     B = as_matrix("B", B, (A.shape[0], None))
     return uncontrollable_unstable_modes(A, B, discrete=discrete).size == 0
 
@@ -181,6 +181,11 @@ def _dare_residual_and_gain(
 def dare_gain(P: NDArray, A: NDArray, B: NDArray, R: NDArray, N: NDArray) -> NDArray[np.float64]:
     """The optimal gain ``K = (R + B'PB)^{-1}(B'PA + N')`` for ``u = -K x``."""
     return solve(R + B.T @ P @ B, B.T @ P @ A + N.T)
+
+
+def care_gain(P: NDArray, B: NDArray, R: NDArray, N: NDArray) -> NDArray[np.float64]:
+    """The continuous-time optimal gain ``K = R^{-1}(B'P + N')`` for ``u = -K x``."""
+    return solve(R, np.dot(B.T, P) + N.T)
 
 
 def is_stable(M: NDArray, *, discrete: bool = True, P: NDArray | None = None) -> tuple[bool, float]:

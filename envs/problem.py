@@ -14,6 +14,7 @@ from lqbench.envs.linalg import RiccatiError, is_detectable, uncontrollable_unst
 from lqbench.envs.validation import (
     MatrixError,
     as_matrix,
+    as_square,
     check_psd,
     check_symmetric,
     psd_factor,
@@ -101,9 +102,8 @@ class LQProblem:
     def __post_init__(self) -> None:
         ctx = self.name or "LQProblem"
         set_ = object.__setattr__.__get__(self)
-        A = as_matrix("A", self.A, context=ctx)
+        A = as_square("A", self.A, context=ctx)
         n = A.shape[0]
-        A = as_matrix("A", A, (n, n), context=ctx)
         B = as_matrix("B", self.B, (n, None), context=ctx)
         m = B.shape[1]
         Q = _symmetric("Q", self.Q, n, ctx)

@@ -64,6 +64,15 @@ def as_matrix(
     return M
 
 
+def as_square(name: str, value: ArrayLike, *, context: str = "") -> NDArray[np.float64]:
+    """``as_matrix`` for a square matrix: its row count fixes the size, and a non-square one
+    raises the same ``MatrixError`` as ``as_matrix(name, value, (n, n))``."""
+    M = as_matrix(name, value, context=context)
+    if M.shape[0] != M.shape[1]:
+        as_matrix(name, M, (M.shape[0], M.shape[0]), context=context)  # raises, naming (n, n)
+    return M
+
+
 # One small matrix at a time, LAPACK's drivers are called directly: the same routines as
 # ``np.linalg`` without its per-call overhead, which dominates a whole Riccati solve at small n
 # (``gesv`` costs about 1 us against 4 us for ``np.linalg.solve`` on a 4 x 4 system, ``geev``
