@@ -262,12 +262,12 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         vmax=top,
         aspect="auto",
     )
+    # white text on the dark half of the scale; dark on the light half, on diverged cells
+    # (drawn at the top colour) and on blank (failed) ones
+    middle = (top + np.log10(LINTHRESH)) / 2
     for i in range(len(envs)):
         for j in range(len(methods)):
             if text[i][j]:
-                # white text on the dark half of the scale; dark on the light half, on
-                # diverged cells (drawn at the top colour) and on blank (failed) ones
-                middle = (top + np.log10(LINTHRESH)) / 2
                 light = bool(np.isfinite(grid[i, j]) and grid[i, j] < middle)
                 ax.text(
                     j,

@@ -142,15 +142,15 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     """
     from lqbench.experiments.config import expand_runs, load_config
     from lqbench.experiments.runner import run_directory
-    from lqbench.experiments.store import COMPLETE_FILE, config_hash, read_json
+    from lqbench.experiments.store import completion_marker, config_hash
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
     missing: dict[str, int] = {}
     seconds: dict[str, list[float]] = {}
     for run in runs:
-        marker = read_json(run_directory(run, runs_dir.parent) / COMPLETE_FILE)
-        if isinstance(marker, dict) and marker.get("config_hash") == config_hash(run.resolved()):
+        marker = completion_marker(run_directory(run, runs_dir.parent), config_hash(run.resolved()))
+        if marker is not None:
             spent = float(marker.get("train_seconds") or 0) + float(marker.get("eval_seconds") or 0)
             seconds.setdefault(run.method.key, []).append(spent)
         else:

@@ -106,10 +106,16 @@ def run_dir(runs_root: Path, config_name: str, env: EnvSpec, method: str, seed: 
     return runs_root / config_name / env_slug(env) / method / f"seed{seed}"
 
 
+def completion_marker(directory: Path, digest: str) -> dict[str, Any] | None:
+    """The run's completion marker when it finished with exactly this resolved config, else
+    None."""
+    marker = read_json(directory / COMPLETE_FILE)
+    return marker if isinstance(marker, dict) and marker.get("config_hash") == digest else None
+
+
 def is_complete(directory: Path, digest: str) -> bool:
     """True when the run finished with exactly this resolved config."""
-    marker = read_json(directory / COMPLETE_FILE)
-    return isinstance(marker, dict) and marker.get("config_hash") == digest
+    return completion_marker(directory, digest) is not None
 
 
 def is_trained(directory: Path, digest: str) -> bool:
