@@ -8,7 +8,7 @@ Ids are ``lqbench/<Plant><suffix>-v0`` for every plant of ``PLANTS`` and every v
 | `"nominal"` |           | noisy, infinite horizon (episodes truncate), unsaturated            |
 | `"finite"`  | `-Finite` | terminal weight ``FINITE_QF_FACTOR * P_inf``, time-aware observation |
 | `"po"`      | `-PO`     | partially observed: ``y = C x + v`` from the plant's sensors         |
-| `"sat"`     | `-Sat`    | inputs clipped to ``SAT_SIGMAS`` RMS sizes of the optimal input     |
+| `"sat"`     | `-Sat`    | inputs clipped to the tightest box the clipped LQR recovers from    |
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from typing import Any
 import gymnasium as gym
 
 from lqbench.envs.linear_env import LinearQuadraticEnv, Observe
-from lqbench.envs.plants import PLANTS, closed_loop_input_std
+from lqbench.envs.plants import PLANTS, saturated_box
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 
@@ -27,8 +27,22 @@ from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 VARIANTS = {"nominal": "", "finite": "-Finite", "po": "-PO", "sat": "-Sat"}
 #: Terminal weight of the finite-horizon variant, relative to the infinite-horizon value P_inf.
 FINITE_QF_FACTOR = 0.5
-#: Input box of the saturated variant: this many RMS sizes (over the episode) of each optimal input.
-SAT_SIGMAS = 1.0
+#: Input box of the saturated variant, in episode-RMS sizes of each optimal input
+#: (``saturated_box``): the smallest of 1, 1.25, 1.5, 2, 2.5, 3, 4, 5, 6, 8 with which the clipped
+#: LQR loses none of 20 000 design episodes (cost above ``SAT_LOST_FACTOR`` times the optimum's
+#: mean), for the plant's default arguments; ``benchmarks/sat_boxes.py`` recomputes the table.
+#: A bounded input cannot bring an unstable plant back from far out, so those need a wider box.
+SAT_MULTIPLE = {
+    "DoubleIntegrator": 2.0,
+    "MassSpringDamper": 1.0,
+    "MassSpringDamper6": 1.0,
+    "GraphLaplacian": 2.5,
+    "CartPole": 8.0,
+    "Quadrotor": 3.0,
+    "Spacecraft": 1.0,
+    "ShearBuilding": 1.0,
+    "Random": 4.0,
+}
 
 
 def _choose(kind: str, value: Any, valid: list[str]) -> str:
@@ -47,11 +61,11 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
       gains vary near the end); episodes terminate and charge ``x_T' Qf x_T``.
     * ``"po"``: the plant's sensors (``measure_outputs=True``: ``C`` and ``V > 0`` in the plant's
       docstring); the optimum is the LQG one.
-    * ``"sat"``: ``saturate=True`` with ``u_scale = SAT_SIGMAS * closed_loop_input_std(pb,
-      over_episode="mean")``: the box is one RMS size of each optimal input, so the optimal
-      unconstrained policy leaves it on a sizable fraction of steps (about a third for a
-      Gaussian stationary input). The Riccati cost (``optimal_cost``) is then only a lower
-      bound on any admissible policy's cost.
+    * ``"sat"``: ``saturate=True`` with ``u_scale = saturated_box(pb, SAT_MULTIPLE[plant])``:
+      the tightest box (in RMS sizes of each optimal input) from which the clipped LQR does
+      not lose the plant. Stable plants get one RMS size, so the optimal unconstrained policy
+      leaves the box on many steps; unstable ones a wider box. The Riccati cost
+      (``optimal_cost``) is then only a lower bound on any admissible policy's cost.
 
     Args:
         plant: A key of ``PLANTS``.
@@ -71,7 +85,7 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
     if variant == "finite":
         return pb.replace(Qf=FINITE_QF_FACTOR * pb.terminal_weight, name=f"{pb.name}-Finite")
     if variant == "sat":
-        box = SAT_SIGMAS * closed_loop_input_std(pb, over_episode="mean")
+        box = saturated_box(pb, SAT_MULTIPLE[plant])
         return pb.replace(saturate=True, u_scale=box, name=f"{pb.name}-Sat")
     return pb
 

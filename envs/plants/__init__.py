@@ -9,7 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from lqbench.envs.plants._common import U_SCALE_SIGMAS, closed_loop_input_std, with_nominal_u_scale
+from lqbench.envs.plants._common import (
+    SAT_LOST_FACTOR,
+    U_SCALE_SIGMAS,
+    clipped_lqr_costs,
+    closed_loop_input_std,
+    saturated_box,
+    with_nominal_u_scale,
+)
 from lqbench.envs.plants.cart_pole import cart_pole
 from lqbench.envs.plants.double_integrator import double_integrator
 from lqbench.envs.plants.graph_laplacian import graph_laplacian
@@ -35,8 +42,10 @@ PLANTS: dict[str, Callable[..., LQProblem]] = {
 
 __all__ = [
     "PLANTS",
+    "SAT_LOST_FACTOR",
     "U_SCALE_SIGMAS",
     "cart_pole",
+    "clipped_lqr_costs",
     "closed_loop_input_std",
     "double_integrator",
     "graph_laplacian",
@@ -44,6 +53,7 @@ __all__ = [
     "mass_spring_damper_6",
     "quadrotor",
     "random_system",
+    "saturated_box",
     "shear_building",
     "spacecraft",
     "with_nominal_u_scale",

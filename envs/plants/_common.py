@@ -9,9 +9,12 @@ from numpy.typing import NDArray
 
 from lqbench.envs.linalg import dare_gain
 from lqbench.envs.problem import LQProblem, ProblemError
+from lqbench.envs.validation import psd_factor
 
 #: ``u_scale`` default: this many closed-loop standard deviations of each optimal input.
 U_SCALE_SIGMAS = 3.5
+#: An episode is lost when the clipped LQR costs more than this many times the optimum's mean.
+SAT_LOST_FACTOR = 100.0
 
 
 def check_count(name: str, value: Any, plant: str, *, low: int = 1, high: int | None = None) -> int:
@@ -72,6 +75,56 @@ def closed_loop_input_std(problem: LQProblem, *, over_episode: str = "max") -> N
     if over_episode == "mean":
         return np.sqrt(mean_square.mean(axis=0))
     raise ValueError(f"over_episode must be 'max' or 'mean'; found {over_episode!r}")
+
+
+def clipped_lqr_costs(
+    problem: LQProblem, boxes: list[NDArray[np.float64]], *, episodes: int, seed: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.int64]]:
+    """Episode costs of the infinite-horizon LQR, unclipped and clipped to each box.
+
+    All policies run on the same ``episodes`` draws of ``x0`` and the process noise, from one
+    generator seeded ``seed`` (design episodes, independent of the env's streams), over the
+    problem's horizon with its terminal weight.
+
+    Returns:
+        ``(J_optimal, J_clipped, clipped_steps)``: ``(episodes,)`` costs of ``u = -K x``,
+        ``(len(boxes), episodes)`` costs of ``u = clip(-K x, -box, box)`` (a trajectory that
+        overflows costs ``inf``) and the number of steps of each clipped episode on which some
+        input was at the box.
+    """
+    pb = problem
+    K = dare_gain(pb.terminal_weight, pb.A, pb.B, pb.R, pb.N)
+    rng = np.random.default_rng(seed)
+    x0 = pb.x0_mean + rng.standard_normal((episodes, pb.n)) @ psd_factor(pb.x0_cov).T
+    w = rng.standard_normal((pb.horizon, episodes, pb.n)) @ psd_factor(pb.W).T
+    # one batch: row block 0 unclipped (box inf), then one block per box
+    lim = np.concatenate(
+        [np.full((episodes, pb.m), np.inf)] + [np.broadcast_to(b, (episodes, pb.m)) for b in boxes]
+    )
+    x = np.tile(x0, (len(boxes) + 1, 1))
+    J = np.zeros(len(x))
+    clipped = np.zeros(len(x), dtype=np.int64)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for k in range(pb.horizon):
+            u_free = -x @ K.T
+            u = np.clip(u_free, -lim, lim)
+            clipped += np.any(u != u_free, axis=1)
+            J += np.einsum("ij,jk,ik->i", x, pb.Q, x) + np.einsum("ij,jk,ik->i", u, pb.R, u)
+            J += 2.0 * np.einsum("ij,jk,ik->i", x, pb.N, u)
+            x = x @ pb.A.T + u @ pb.B.T + np.tile(w[k], (len(boxes) + 1, 1))
+        J += np.einsum("ij,jk,ik->i", x, pb.terminal_weight, x)
+    J = np.where(np.isnan(J), np.inf, J).reshape(len(boxes) + 1, episodes)
+    return J[0], J[1:], clipped.reshape(len(boxes) + 1, episodes)[1:]
+
+
+def saturated_box(problem: LQProblem, multiple: float) -> NDArray[np.float64]:
+    """``multiple`` episode-RMS sizes of each optimal input: the saturated variant's input box.
+
+    The RMS sizes are ``closed_loop_input_std(problem, over_episode="mean")``; an input the
+    optimum never uses gets a box of ``multiple``.
+    """
+    rms = closed_loop_input_std(problem, over_episode="mean")
+    return multiple * np.where(rms > 0, rms, 1.0)
 
 
 def with_nominal_u_scale(problem: LQProblem, u_scale: Any = None) -> LQProblem:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from lqbench.controllers import LQR
+from lqbench.controllers import LQR, optimal_cost
 from lqbench.envs import (
     PLANTS,
     VARIANTS,
@@ -19,7 +19,13 @@ from lqbench.envs import (
     random_system,
     shear_building,
 )
-from lqbench.envs.plants import closed_loop_input_std
+from lqbench.envs.plants import (
+    SAT_LOST_FACTOR,
+    clipped_lqr_costs,
+    closed_loop_input_std,
+    saturated_box,
+)
+from lqbench.envs.registration import SAT_MULTIPLE
 
 
 def _lqr_actions(problem, episodes, seed, **env_kwargs):
@@ -43,14 +49,62 @@ def test_optimal_policy_stays_in_the_nominal_box(plant):
     assert inside >= 0.99
 
 
+def _lqr_episode_costs(problem, episodes, seed):
+    """Episode costs J of the infinite-horizon LQR on the task's vector env, one per env."""
+    env = LinearQuadraticVectorEnv(problem, episodes)
+    policy = LQR.from_problem(problem)
+    obs, _ = env.reset(seed=seed)
+    J = np.zeros(episodes)
+    for _ in range(problem.horizon):
+        obs, _, _, _, info = env.step(policy.predict(obs)[0])
+        J += info["cost"]
+    return J + info["terminal_cost"]
+
+
 @pytest.mark.parametrize("plant", sorted(PLANTS))
-def test_saturated_variant_saturates_often_and_is_labelled(plant):
+def test_saturated_variant_has_the_documented_box(plant):
     pb = make_task(plant, "sat")
     assert pb.saturate and pb.name.endswith("-Sat")
+    np.testing.assert_array_equal(pb.u_scale, saturated_box(make_task(plant), SAT_MULTIPLE[plant]))
     rms = closed_loop_input_std(make_task(plant), over_episode="mean")
-    np.testing.assert_allclose(pb.u_scale, rms, rtol=1e-15)
-    a = _lqr_actions(pb, episodes=20, seed=3)
-    assert np.any(np.abs(a) > 1.0, axis=-1).mean() >= 0.1
+    np.testing.assert_allclose(pb.u_scale, SAT_MULTIPLE[plant] * rms, rtol=1e-15)
+
+
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_clipped_lqr_keeps_the_saturated_plant_and_the_box_binds(plant):
+    """On fresh episodes of the registered task the reference policy never loses the plant, and
+    the constraint is active: the unconstrained optimum leaves the box in many episodes."""
+    pb = make_task(plant, "sat")
+    J = _lqr_episode_costs(pb, episodes=1000, seed=4242)
+    assert np.all(J <= SAT_LOST_FACTOR * optimal_cost(pb))
+    a = _lqr_actions(pb, episodes=200, seed=4243)
+    assert np.any(np.abs(a) > 1.0, axis=-1).any(axis=1).mean() >= 0.1
+
+
+def test_design_rollouts_match_the_exact_optimum_and_clip_as_the_env():
+    """clipped_lqr_costs: unclipped costs agree with E[J*] (Monte Carlo interval) and a clipped
+    policy is charged what the saturated env charges it."""
+    pb = make_task("MassSpringDamper")
+    J_opt, J_clip, clipped = clipped_lqr_costs(pb, [np.full(1, np.inf)], episodes=4000, seed=1)
+    half = 1.96 * J_opt.std(ddof=1) / np.sqrt(len(J_opt))
+    assert abs(J_opt.mean() - optimal_cost(pb)) <= half
+    np.testing.assert_array_equal(J_clip[0], J_opt)
+    assert not clipped.any()
+    sat = make_task("MassSpringDamper", "sat")
+    J_env = _lqr_episode_costs(sat, episodes=4000, seed=2)
+    _, J_sat, clipped = clipped_lqr_costs(pb, [sat.u_scale], episodes=4000, seed=3)
+    se = np.hypot(J_env.std(ddof=1), J_sat.std(ddof=1)) / np.sqrt(4000)
+    assert abs(J_env.mean() - J_sat.mean()) <= 3.0 * se
+    assert J_sat.mean() > 1.5 * optimal_cost(pb)  # the box binds: far above the lower bound
+    assert clipped.any(axis=1).all()
+
+
+@pytest.mark.parametrize("plant", [p for p, c in SAT_MULTIPLE.items() if c > 1.0])
+def test_unstable_plants_need_the_wider_box(plant):
+    """With one RMS size, as on the stable plants, the clipped LQR loses some episodes."""
+    pb = make_task(plant)
+    J_opt, J_clip, _ = clipped_lqr_costs(pb, [saturated_box(pb, 1.0)], episodes=2000, seed=5)
+    assert np.any(~(J_clip[0] <= SAT_LOST_FACTOR * J_opt.mean()))
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
