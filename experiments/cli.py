@@ -91,15 +91,19 @@ def _list_envs(args: argparse.Namespace) -> int:
     from lqbench.controllers import optimal_cost
     from lqbench.envs import env_ids
 
-    print(f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}")
+    print(
+        f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}"
+        "  u_scale (input for action 1; clipped on -Sat)"
+    )
     for env_id in env_ids():
         pb = gym.make(env_id).unwrapped.problem
         horizon = f"{pb.horizon}{'' if pb.infinite_horizon else ' (fin)'}"
         # the unconstrained Riccati value only bounds a saturated task's optimum from below
-        note = " (lower bound)" if pb.saturate else ""
+        bound = "  (lower bound)" if pb.saturate else ""
+        scale = " ".join(f"{u:.3g}" for u in pb.u_scale)
         print(
             f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
-            f"{optimal_cost(pb):10.4g}{note}"
+            f"{optimal_cost(pb):10.4g}  {scale}{bound}"
         )
     return 0
 

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from lqbench.envs import make_task
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import load_config
 from lqbench.experiments.runner import run_sweep
@@ -327,6 +328,10 @@ def test_list_envs(capsys):
     assert main(["list-envs"]) == 0
     out = capsys.readouterr().out
     assert "lqbench/DoubleIntegrator-v0" in out and "E[J*]" in out
+    rows = {line.split()[0]: line for line in out.splitlines()[1:]}
+    sat = make_task("CartPole", "sat")
+    assert rows["lqbench/CartPole-Sat-v0"].endswith(f"  {sat.u_scale[0]:.3g}  (lower bound)")
+    assert rows["lqbench/CartPole-v0"].endswith(f"  {make_task('CartPole').u_scale[0]:.3g}")
 
 
 def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
