@@ -228,7 +228,8 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         + (
             " On saturated tasks (`E[J*]` marked `(bound)`) the input box makes the Riccati cost "
             "only a lower bound: regret is measured against the clipped LQR policy, and "
-            "relative regret still divides by that bound."
+            "relative regret still divides by that bound. The box is the tightest from which "
+            "the clipped LQR does not lose the plant (`lqbench list-envs` prints it)."
             if saturated
             else ""
         ),
