@@ -39,15 +39,16 @@ def plant_table(plant: str, episodes: int) -> tuple[float | None, list[str]]:
     kept_opt = np.zeros(len(boxes))
     steps = np.zeros(len(boxes))
     touched = np.zeros(len(boxes))
-    for chunk in range(episodes // CHUNK):
-        J_opt, J_clip, clipped = clipped_lqr_costs(pb, boxes, episodes=CHUNK, seed=SEED + chunk)
+    size = min(CHUNK, episodes)
+    for chunk in range(episodes // size):
+        J_opt, J_clip, clipped = clipped_lqr_costs(pb, boxes, episodes=size, seed=SEED + chunk)
         is_lost = ~(J_clip <= SAT_LOST_FACTOR * J_opt.mean())
         lost += is_lost.sum(axis=1)
         kept_cost += np.where(is_lost, 0.0, J_clip).sum(axis=1)
         kept_opt += np.where(is_lost, 0.0, J_opt).sum(axis=1)
         steps += clipped.sum(axis=1)
         touched += (clipped > 0).sum(axis=1)
-    total = CHUNK * (episodes // CHUNK)
+    total = size * (episodes // size)
     rows = []
     for i, c in enumerate(SAT_GRID):
         gap = kept_cost[i] / kept_opt[i] - 1.0 if kept_opt[i] > 0 else float("nan")

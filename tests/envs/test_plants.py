@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import importlib.util
+import itertools
+from pathlib import Path
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -221,3 +225,20 @@ def test_unknown_plant_keyword_is_rejected():
 
 def test_every_variant_is_listed():
     assert list(VARIANTS) == ["nominal", "finite", "po", "sat"]
+
+
+def test_design_script_tabulates_the_boxes():
+    """benchmarks/sat_boxes.py, on fewer episodes: a stable plant keeps one RMS size, and the
+    loss rate falls as the box grows."""
+    path = Path(__file__).parents[2] / "benchmarks" / "sat_boxes.py"
+    spec = importlib.util.spec_from_file_location("sat_boxes", path)
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    chosen, rows = script.plant_table("MassSpringDamper", 2000)
+    assert chosen == SAT_MULTIPLE["MassSpringDamper"] == 1.0
+    assert len(rows) == len(script.SAT_GRID)
+    chosen, rows = script.plant_table("Quadrotor", 1000)
+    lost = [float(row.split("|")[4]) for row in rows]
+    assert lost[0] > 0.1 and lost[-1] == 0.0
+    assert all(a >= b for a, b in itertools.pairwise(lost))
+    assert chosen is not None and chosen <= SAT_MULTIPLE["Quadrotor"]
