@@ -5,8 +5,8 @@ For every plant and every candidate multiple ``c`` of ``SAT_GRID``, the clipped 
 box ``saturated_box(pb, c)`` over the same design episodes (``clipped_lqr_costs``) and the table
 shows:
 
-* lost: the fraction of episodes whose cost exceeds ``SAT_LOST_FACTOR`` times the unclipped
-  optimum's mean;
+* lost: the fraction of episodes that lose the plant (``lost_episodes``: cost above
+  ``SAT_LOST_FACTOR`` times the unclipped optimum's mean);
 * gap: the clipped LQR's mean cost over the unclipped optimum's, minus 1 (paired, same
   episodes), over the episodes not lost;
 * clipped steps / episodes: how often the box is active.
@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 from lqbench.envs import PLANTS, make_task
-from lqbench.envs.plants import SAT_LOST_FACTOR, clipped_lqr_costs, saturated_box
+from lqbench.envs.plants import clipped_lqr_costs, lost_episodes, saturated_box
 from lqbench.envs.registration import SAT_MULTIPLE
 
 #: Candidate boxes, in episode-RMS sizes of each optimal input.
@@ -42,7 +42,7 @@ def plant_table(plant: str, episodes: int) -> tuple[float | None, list[str]]:
     size = min(CHUNK, episodes)
     for chunk in range(episodes // size):
         J_opt, J_clip, clipped = clipped_lqr_costs(pb, boxes, episodes=size, seed=SEED + chunk)
-        is_lost = ~(J_clip <= SAT_LOST_FACTOR * J_opt.mean())
+        is_lost = lost_episodes(J_opt, J_clip)
         lost += is_lost.sum(axis=1)
         kept_cost += np.where(is_lost, 0.0, J_clip).sum(axis=1)
         kept_opt += np.where(is_lost, 0.0, J_opt).sum(axis=1)

@@ -14,6 +14,7 @@ from lqbench.envs.plants._common import (
     U_SCALE_SIGMAS,
     clipped_lqr_costs,
     closed_loop_input_std,
+    lost_episodes,
     saturated_box,
     with_nominal_u_scale,
 )
@@ -49,6 +50,7 @@ __all__ = [
     "closed_loop_input_std",
     "double_integrator",
     "graph_laplacian",
+    "lost_episodes",
     "mass_spring_damper",
     "mass_spring_damper_6",
     "quadrotor",

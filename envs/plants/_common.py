@@ -117,6 +117,12 @@ def clipped_lqr_costs(
     return J[0], J[1:], clipped.reshape(len(boxes) + 1, episodes)[1:]
 
 
+def lost_episodes(J_optimal: NDArray[np.float64], J_clipped: NDArray[np.float64]) -> NDArray:
+    """Which clipped episodes lost the plant: cost above ``SAT_LOST_FACTOR`` times the unclipped
+    optimum's mean over the same episodes (``clipped_lqr_costs``), or not finite."""
+    return ~(J_clipped <= SAT_LOST_FACTOR * J_optimal.mean())
+
+
 def saturated_box(problem: LQProblem, multiple: float) -> NDArray[np.float64]:
     """``multiple`` episode-RMS sizes of each optimal input: the saturated variant's input box.
 

@@ -27,42 +27,33 @@ from lqbench.envs.plants import (
     SAT_LOST_FACTOR,
     clipped_lqr_costs,
     closed_loop_input_std,
+    lost_episodes,
     saturated_box,
 )
 from lqbench.envs.registration import SAT_MULTIPLE
 
 
-def _lqr_actions(problem, episodes, seed, **env_kwargs):
-    """Normalised LQR actions (episodes, T, m) on the task, one vector env episode per env."""
+def _lqr_rollout(problem, episodes, seed, **env_kwargs):
+    """The LQR on the task's vector env, one episode per env: its normalised actions
+    (episodes, T, m) and episode costs J (episodes,)."""
     env = LinearQuadraticVectorEnv(problem, episodes, **env_kwargs)
     policy = LQR.from_problem(problem, **env_kwargs)
     obs, _ = env.reset(seed=seed)
-    state, actions = None, []
+    state, actions, J = None, [], np.zeros(episodes)
     for _ in range(problem.horizon):
         a, state = policy.predict(obs, state)
         actions.append(a)
-        obs, *_ = env.step(a)
-    return np.stack(actions, axis=1)
+        obs, _, _, _, info = env.step(a)
+        J += info["cost"]
+    return np.stack(actions, axis=1), J + info["terminal_cost"]
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
 def test_optimal_policy_stays_in_the_nominal_box(plant):
     """u_scale is chosen so the LQR action is inside [-1, 1] on >= 99% of nominal steps."""
-    a = _lqr_actions(make_task(plant), episodes=100, seed=11)
+    a = _lqr_rollout(make_task(plant), episodes=100, seed=11)[0]
     inside = np.all(np.abs(a) <= 1.0, axis=-1).mean()
     assert inside >= 0.99
-
-
-def _lqr_episode_costs(problem, episodes, seed):
-    """Episode costs J of the infinite-horizon LQR on the task's vector env, one per env."""
-    env = LinearQuadraticVectorEnv(problem, episodes)
-    policy = LQR.from_problem(problem)
-    obs, _ = env.reset(seed=seed)
-    J = np.zeros(episodes)
-    for _ in range(problem.horizon):
-        obs, _, _, _, info = env.step(policy.predict(obs)[0])
-        J += info["cost"]
-    return J + info["terminal_cost"]
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
@@ -79,9 +70,8 @@ def test_clipped_lqr_keeps_the_saturated_plant_and_the_box_binds(plant):
     """On fresh episodes of the registered task the reference policy never loses the plant, and
     the constraint is active: the unconstrained optimum leaves the box in many episodes."""
     pb = make_task(plant, "sat")
-    J = _lqr_episode_costs(pb, episodes=1000, seed=4242)
+    a, J = _lqr_rollout(pb, episodes=1000, seed=4242)
     assert np.all(J <= SAT_LOST_FACTOR * optimal_cost(pb))
-    a = _lqr_actions(pb, episodes=200, seed=4243)
     assert np.any(np.abs(a) > 1.0, axis=-1).any(axis=1).mean() >= 0.1
 
 
@@ -95,7 +85,7 @@ def test_design_rollouts_match_the_exact_optimum_and_clip_as_the_env():
     np.testing.assert_array_equal(J_clip[0], J_opt)
     assert not clipped.any()
     sat = make_task("MassSpringDamper", "sat")
-    J_env = _lqr_episode_costs(sat, episodes=4000, seed=2)
+    J_env = _lqr_rollout(sat, episodes=4000, seed=2)[1]
     _, J_sat, clipped = clipped_lqr_costs(pb, [sat.u_scale], episodes=4000, seed=3)
     se = np.hypot(J_env.std(ddof=1), J_sat.std(ddof=1)) / np.sqrt(4000)
     assert abs(J_env.mean() - J_sat.mean()) <= 3.0 * se
@@ -108,7 +98,7 @@ def test_unstable_plants_need_the_wider_box(plant):
     """With one RMS size, as on the stable plants, the clipped LQR loses some episodes."""
     pb = make_task(plant)
     J_opt, J_clip, _ = clipped_lqr_costs(pb, [saturated_box(pb, 1.0)], episodes=2000, seed=5)
-    assert np.any(~(J_clip[0] <= SAT_LOST_FACTOR * J_opt.mean()))
+    assert lost_episodes(J_opt, J_clip[0]).any()
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
