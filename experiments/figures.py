@@ -20,6 +20,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
+from lqbench.experiments.tables import share_text
+
 #: Linear range of the symmetric-log axes (relative regret).
 LINTHRESH = 1e-3
 #: log10 of the highest relative regret the overview grid's colour scale resolves (10^6 %).
@@ -165,7 +167,11 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
     labels = []
     right = 1.0
     for yi, row in zip(y, regret.to_dict("records"), strict=True):
-        labels.append(f"{row['env'].split('/')[-1]}  {row['method']}")
+        lost = row.get("lost", 0.0)
+        labels.append(
+            f"{row['env'].split('/')[-1]}  {row['method']}"
+            + (f"  ({share_text(lost)} lost)" if row["status"] == "ok" and lost > 0 else "")
+        )
         if row["status"] != "ok":
             ax.annotate("failed", (0, yi), va="center", fontsize=8, color="C3")
             continue
@@ -174,7 +180,7 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
         if not np.isfinite(mean):
             ax.plot([1.0], [yi], ">", color="C3", transform=ax.get_yaxis_transform(), clip_on=False)
             ax.annotate(
-                f"diverged ({row['diverged']:.0%} of episodes)",
+                f"diverged ({share_text(row['diverged'])} of episodes)",
                 (0.98, yi),
                 xycoords=("axes fraction", "data"),
                 ha="right",

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from lqbench.envs.plants import SAT_LOST_FACTOR
 from lqbench.experiments.store import atomic_write
 from lqbench.experiments.tables import (
     THRESHOLDS,
@@ -19,6 +20,7 @@ from lqbench.experiments.tables import (
     curve_table,
     regret_table,
     sample_table,
+    share_text,
 )
 
 REGRET_COLUMNS = [
@@ -34,6 +36,7 @@ REGRET_COLUMNS = [
     "relative regret",
     "exact regret",
     "median regret",
+    "lost",
     "diverged",
 ]
 
@@ -105,7 +108,8 @@ def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -
             "relative regret": col("relative regret", _pct),
             "exact regret": col("exact regret", lambda x: "—" if np.isnan(x) else _g(x)),
             "median regret": col("median regret", _g),
-            "diverged": col("diverged", lambda x: f"{x:.0%}"),
+            "lost": col("lost", share_text),
+            "diverged": col("diverged", share_text),
         },
         columns=REGRET_COLUMNS,
     )
@@ -221,7 +225,10 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         "the seeds (every seed runs the same episodes, so the episode is the independent unit); "
         "the seed interval is over the per-seed mean regrets (the spread of training outcomes). "
         "`exact regret` is `E[J(K)] - E[J*]` in closed form for linear policies. Diverged "
-        "episodes have infinite cost and are counted, never dropped. Learned methods are "
+        "episodes have infinite cost and are counted, never dropped; `lost` episodes cost more "
+        f"than {SAT_LOST_FACTOR:g} × `E[J*]` or diverged (the policy did not bring the plant "
+        "back), so a finite mean far above `E[J*]` shows whether a few episodes or most of them "
+        "went astray. Learned methods are "
         "measured at the stated training budget. The reference is the optimal controller: LQR "
         "when the state is observed, the LQG policy (time-varying Kalman filter, the exact "
         "optimum) on partially observed tasks."

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from lqbench.envs.plants import lost_episodes
 from lqbench.experiments.evaluation import mean_interval, steps_to_reach
 from lqbench.experiments.store import (
     COMPLETE_FILE,
@@ -37,10 +38,16 @@ TABLE_COLUMNS = [
     "relative regret",
     "exact regret",
     "median regret",
+    "lost",
     "diverged",
 ]
 #: Relative regret thresholds of the sample-efficiency table.
 THRESHOLDS = (0.1, 0.01)
+
+
+def share_text(x: float) -> str:
+    """A fraction of episodes as text: ``0%`` only when there are none, ``<1%`` when some."""
+    return "0%" if x == 0 else "<1%" if x < 0.01 else f"{x:.0%}"
 
 
 @dataclass
@@ -155,8 +162,10 @@ def regret_table(store: RunStore) -> pd.DataFrame:
     with one seed). Relative regret is
     ``mean regret / E[J*]``; ``exact regret`` is ``E[J(K)] - E[J*]`` for a linear policy
     (NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make
-    the mean infinite: counted, never dropped or capped). A (env, method) with a failed run
-    has status ``failed`` and NaN numbers.
+    the mean infinite: counted, never dropped or capped); ``lost`` is the fraction whose cost
+    is above ``SAT_LOST_FACTOR`` times ``E[J*]`` or infinite (the policy did not bring the
+    plant back, ``lost_episodes``): a finite mean can be all lost episodes. A (env, method)
+    with a failed run has status ``failed`` and NaN numbers.
     """
     rows = []
     for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
@@ -191,6 +200,7 @@ def regret_table(store: RunStore) -> pd.DataFrame:
                 "relative regret": regret / optimal,
                 "exact regret": float(exact.iloc[0]) if exact.notna().all() else np.nan,
                 "median regret": float(np.median(g["regret"].to_numpy())),
+                "lost": float(np.mean(lost_episodes(np.array([optimal]), g["J"].to_numpy()))),
                 "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
             }
         )

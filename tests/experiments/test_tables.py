@@ -91,6 +91,30 @@ def test_a_diverged_episode_makes_the_mean_infinite_and_leaves_no_interval():
     assert row["diverged"] == pytest.approx(0.1)
 
 
+def test_lost_episodes_are_those_far_above_the_optimum_or_diverged():
+    """An episode is lost when its cost exceeds SAT_LOST_FACTOR x E[J*] (or is not finite):
+    a finite but exploded episode counts, one just under the factor does not."""
+    from lqbench.envs.plants import SAT_LOST_FACTOR
+
+    far = SAT_LOST_FACTOR * OPTIMAL  # regret that puts J just above the factor x E[J*]
+    r = np.zeros((2, 10))
+    r[0, 0] = far + 1.0  # lost, finite
+    r[1, 1] = far - OPTIMAL - 1.0  # J just under the factor: not lost
+    r[1, 2] = np.inf  # diverged, also lost
+    r[1, 3] = 1e12  # lost, finite
+    row = regret_table(_store({"PPO": r})).iloc[0]
+    assert row["lost"] == pytest.approx(3 / 20)
+    assert row["diverged"] == pytest.approx(1 / 20)
+    ok = regret_table(_store({"LQR": np.zeros((1, 5))})).iloc[0]
+    assert ok["lost"] == 0.0
+
+
+def test_shares_of_episodes_show_none_only_when_there_are_none():
+    from lqbench.experiments.tables import share_text
+
+    assert [share_text(x) for x in (0.0, 1e-3, 0.15, 1.0)] == ["0%", "<1%", "15%", "100%"]
+
+
 def test_saturated_tasks_mark_their_riccati_cost_as_a_bound():
     from lqbench.experiments.report import saturated_envs, shown_regret_table
 
