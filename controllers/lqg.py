@@ -14,6 +14,7 @@ Their exact expected cost is ``certainty_equivalence_cost(problem, policy.observ
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
@@ -196,7 +197,11 @@ def pole_placement_gain(A: ArrayLike, C: ArrayLike, poles: ArrayLike) -> NDArray
     unobservable = undetectable_modes(A, C)
     why = f"; unobservable unstable modes at {np.round(unobservable, 6)}" * bool(unobservable.size)
     try:
-        L = scipy.signal.place_poles(A.T, (C @ A).T, poles_real).gain_matrix.T
+        with warnings.catch_warnings():
+            # with several outputs the robust (YT) method may stop improving the conditioning
+            # before its tolerance and warn; the poles are placed regardless and checked below
+            warnings.filterwarnings("ignore", "Convergence was not reached", UserWarning)
+            L = scipy.signal.place_poles(A.T, (C @ A).T, poles_real).gain_matrix.T
     except (ValueError, np.linalg.LinAlgError) as exc:
         raise MatrixError(f"observer pole placement on (A, C) failed: {exc}{why}") from None
     placed = np.linalg.eigvals(A - L @ C @ A)

@@ -160,11 +160,15 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
         else:
             missing[run.method.key] = missing.get(run.method.key, 0) + 1
     done = len(runs) - sum(missing.values())
+    spent = sum(map(sum, seconds.values())) / 3600
     lines = [
         "## Progress",
         "",
-        f"{done} of the {len(runs)} runs of `{config}` are finished; the tables cover those. "
-        "The sweep resumes where it stopped (`lqbench run` skips finished runs).",
+        f"All {len(runs)} runs of `{config}` are finished; together they took {spent:.3g} "
+        "CPU-hours of training and evaluation."
+        if not missing
+        else f"{done} of the {len(runs)} runs of `{config}` are finished; the tables cover "
+        "those. The sweep resumes where it stopped (`lqbench run` skips finished runs).",
     ]
     if missing:
         lines += [

@@ -344,6 +344,22 @@ def test_lqg_bad_inputs_are_named():
         certainty_equivalence_cost(pb.replace(saturate=True), policy.observer.L)
 
 
+def test_pole_placement_with_several_outputs_places_the_poles_without_a_warning():
+    """With several outputs scipy's robust placement may stop its conditioning iterations
+    early and warn; the poles are placed all the same (and checked), so no warning leaks."""
+    import warnings
+
+    import gymnasium as gym
+
+    pb = gym.make("lqbench/MassSpringDamper6-PO-v0").unwrapped.problem
+    poles = np.linspace(0.1, 0.2, pb.n)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        L = pole_placement_gain(pb.A, pb.C, poles)
+    placed = np.sort(np.linalg.eigvals(pb.A - L @ pb.C @ pb.A).real)
+    np.testing.assert_allclose(placed, poles, atol=1e-8)
+
+
 def test_pole_placement_bad_inputs_are_named(di):
     pb = _po(1)
     with pytest.raises(MatrixError, match=r"observer_poles must be 4 finite numbers"):
