@@ -1,7 +1,7 @@
 # The whole benchmark: every registered task x every applicable method, 5 seeds.
 # Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); measured, it
-# takes about 16 CPU-hours (about 8 hours with --jobs 2 on a shared 2-core machine: 7.6 over the
-# first 639 runs, 8.0 estimated for the rest). The sweep resumes, so it may be produced over
+# takes 13.9 CPU-hours of training and evaluation summed over the 1295 runs (about 7 hours with
+# --jobs 2 on a shared 2-core machine). The sweep resumes, so it may be produced over
 # several sittings. Regret is measured at the stated budgets:
 # PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
 # 5k, 370, 170, 300 and 370 steps/s on one core).
