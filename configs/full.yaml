@@ -1,6 +1,6 @@
 # The whole benchmark: every registered task x every applicable method, 5 seeds.
 # Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); measured, it
-# takes 13.9 CPU-hours of training and evaluation summed over the 1295 runs (about 7 hours with
+# takes 14.3 CPU-hours of training and evaluation summed over the 1475 runs (about 7 hours with
 # --jobs 2 on a shared 2-core machine). The sweep resumes, so it may be produced over
 # several sittings. Regret is measured at the stated budgets:
 # PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
@@ -147,6 +147,7 @@ methods:
       - lqbench/Spacecraft-PO-v0
       - lqbench/ShearBuilding-PO-v0
       - lqbench/Random-PO-v0
+  - name: ZeroInput  # u = 0 on every task: what leaving the plant alone costs
   - name: PPO
     n_envs: 4
     total_timesteps: 100000

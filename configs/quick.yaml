@@ -9,6 +9,7 @@ methods:
   - name: LQR
   - name: DiscountedLQR  # the optimum of the agents' discounted objective (gamma 0.98)
     options: {gamma: 0.98}
+  - name: ZeroInput  # u = 0: what leaving the plant alone costs
   - name: PPO
     n_envs: 4
     total_timesteps: 40000

@@ -21,7 +21,7 @@ from lqbench.controllers.kalman import (
 )
 from lqbench.controllers.lqg import LQG, PolePlacementLQG, pole_placement_gain
 from lqbench.controllers.lqr import LQR, ContinuousLQR, DiscountedLQR
-from lqbench.controllers.policy import Controller, env_setup
+from lqbench.controllers.policy import Controller, ZeroInput, env_setup
 from lqbench.controllers.riccati import (
     care_finite_horizon,
     dlqr,
@@ -46,6 +46,7 @@ CONTROLLERS: dict[str, type[Controller]] = {
     "DiscountedLQR": DiscountedLQR,
     "LQG": LQG,
     "PolePlacementLQG": PolePlacementLQG,
+    "ZeroInput": ZeroInput,
 }
 
 __all__ = [
@@ -60,6 +61,7 @@ __all__ = [
     "PolePlacementLQG",
     "RiccatiError",
     "SteadyStateKalman",
+    "ZeroInput",
     "care_finite_horizon",
     "certainty_equivalence_cost",
     "controllability_rank",

@@ -1,4 +1,5 @@
-"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs."""
+"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs; the
+zero-input baseline."""
 
 from __future__ import annotations
 
@@ -112,3 +113,21 @@ class Controller:
         u = self._control(obs, k)
         action = (u / self.problem.u_scale).astype(np.float32)
         return (action[0] if single else action), k + 1
+
+
+class ZeroInput(Controller):
+    """The uncontrolled plant, ``u = 0``: the do-nothing baseline.
+
+    Its regret is what leaving the plant alone costs, so a learned policy at or above it has
+    learned nothing useful for the benchmark's cost. It is the linear policy ``K = 0`` (exact
+    cost ``linear_policy_cost(problem, 0)``, infinite on an infinite-horizon task whose plant is
+    not strictly stable) and acts on any observation: states or outputs, with or without
+    saturation.
+    """
+
+    def __init__(self, problem: LQProblem, *, observe: str = "state", time_aware: bool = False):
+        super().__init__(problem, observe=observe, time_aware=time_aware)
+        self.K = np.zeros((problem.m, problem.n))
+
+    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+        return np.zeros((obs.shape[0], self.problem.m))
