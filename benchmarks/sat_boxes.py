@@ -42,7 +42,7 @@ def plant_table(plant: str, episodes: int) -> tuple[float | None, list[str]]:
     size = min(CHUNK, episodes)
     for chunk in range(episodes // size):
         J_opt, J_clip, clipped = clipped_lqr_costs(pb, boxes, episodes=size, seed=SEED + chunk)
-        is_lost = lost_episodes(J_opt, J_clip)
+        is_lost = lost_episodes(J_clip, J_opt.mean())
         lost += is_lost.sum(axis=1)
         kept_cost += np.where(is_lost, 0.0, J_clip).sum(axis=1)
         kept_opt += np.where(is_lost, 0.0, J_opt).sum(axis=1)

@@ -167,10 +167,9 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
     labels = []
     right = 1.0
     for yi, row in zip(y, regret.to_dict("records"), strict=True):
-        lost = row.get("lost", 0.0)
         labels.append(
             f"{row['env'].split('/')[-1]}  {row['method']}"
-            + (f"  ({share_text(lost)} lost)" if row["status"] == "ok" and lost > 0 else "")
+            + (f"  ({share_text(row['lost'])} lost)" if row["lost"] > 0 else "")  # NaN: failed
         )
         if row["status"] != "ok":
             ax.annotate("failed", (0, yi), va="center", fontsize=8, color="C3")

@@ -187,6 +187,7 @@ def regret_table(store: RunStore) -> pd.DataFrame:
         regret, lo, hi = mean_interval(per_episode_mean(g))
         _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
         exact = runs["exact_regret"].astype(float)
+        J = g["J"].to_numpy()
         rows.append(
             {
                 **row,
@@ -200,8 +201,8 @@ def regret_table(store: RunStore) -> pd.DataFrame:
                 "relative regret": regret / optimal,
                 "exact regret": float(exact.iloc[0]) if exact.notna().all() else np.nan,
                 "median regret": float(np.median(g["regret"].to_numpy())),
-                "lost": float(np.mean(lost_episodes(np.array([optimal]), g["J"].to_numpy()))),
-                "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
+                "lost": float(np.mean(lost_episodes(J, optimal))),
+                "diverged": float(np.mean(~np.isfinite(J))),
             }
         )
     return pd.DataFrame(rows, columns=TABLE_COLUMNS)

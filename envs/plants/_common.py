@@ -117,10 +117,11 @@ def clipped_lqr_costs(
     return J[0], J[1:], clipped.reshape(len(boxes) + 1, episodes)[1:]
 
 
-def lost_episodes(J_optimal: NDArray[np.float64], J_clipped: NDArray[np.float64]) -> NDArray:
-    """Which clipped episodes lost the plant: cost above ``SAT_LOST_FACTOR`` times the unclipped
-    optimum's mean over the same episodes (``clipped_lqr_costs``), or not finite."""
-    return ~(J_clipped <= SAT_LOST_FACTOR * J_optimal.mean())
+def lost_episodes(J: NDArray[np.float64], optimal: float) -> NDArray[np.bool_]:
+    """Which episodes lost the plant: cost ``J`` above ``SAT_LOST_FACTOR`` times the optimal
+    expected cost ``optimal`` (``E[J*]``, or the unclipped optimum's mean over the same
+    episodes), or not finite."""
+    return ~(J <= SAT_LOST_FACTOR * optimal)
 
 
 def saturated_box(problem: LQProblem, multiple: float) -> NDArray[np.float64]:

@@ -24,7 +24,6 @@ from lqbench.envs import (
     shear_building,
 )
 from lqbench.envs.plants import (
-    SAT_LOST_FACTOR,
     clipped_lqr_costs,
     closed_loop_input_std,
     lost_episodes,
@@ -71,7 +70,7 @@ def test_clipped_lqr_keeps_the_saturated_plant_and_the_box_binds(plant):
     the constraint is active: the unconstrained optimum leaves the box in many episodes."""
     pb = make_task(plant, "sat")
     a, J = _lqr_rollout(pb, episodes=1000, seed=4242)
-    assert np.all(J <= SAT_LOST_FACTOR * optimal_cost(pb))
+    assert not lost_episodes(J, optimal_cost(pb)).any()
     assert np.any(np.abs(a) > 1.0, axis=-1).any(axis=1).mean() >= 0.1
 
 
@@ -98,7 +97,7 @@ def test_unstable_plants_need_the_wider_box(plant):
     """With one RMS size, as on the stable plants, the clipped LQR loses some episodes."""
     pb = make_task(plant)
     J_opt, J_clip, _ = clipped_lqr_costs(pb, [saturated_box(pb, 1.0)], episodes=2000, seed=5)
-    assert lost_episodes(J_opt, J_clip[0]).any()
+    assert lost_episodes(J_clip[0], J_opt.mean()).any()
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
