@@ -13,8 +13,7 @@ import numpy as np
 import scipy.linalg
 
 from lqbench.controllers import solve_care, solve_dare, solve_dare_batched
-from lqbench.controllers.riccati import care_residual
-from lqbench.envs.linalg import dare_residual
+from lqbench.lq.equations import care_residual, dare_residual
 
 
 def best_time(fn, args: tuple, repeats: int, **kwargs) -> tuple[float, object]:

@@ -1,5 +1,8 @@
-"""Riccati solvers, Kalman filters, exact costs and model-based controllers usable as SB3
-policies."""
+"""Model-based controllers usable as SB3 policies, their exact costs, and the state observers.
+
+The Riccati solvers and Kalman recursions live in ``lqbench.lq``; the public names are
+re-exported here (``solve_dare``, ``dlqr``, ``lqr``, ``RiccatiError``, ...), where users import
+them."""
 
 from __future__ import annotations
 
@@ -9,35 +12,29 @@ from lqbench.controllers.costs import (
     optimal_average_cost,
     optimal_cost,
 )
-from lqbench.controllers.kalman import (
-    KalmanFilter,
-    LinearObserver,
-    SteadyStateKalman,
-    error_covariances,
-    filter_gain,
-    kalman_gain,
-    kalman_recursion,
-    predictor_gain,
-)
+from lqbench.controllers.kalman import KalmanFilter, LinearObserver, error_covariances
 from lqbench.controllers.lqg import LQG, PolePlacementLQG, pole_placement_gain
 from lqbench.controllers.lqr import LQR, ContinuousLQR, DiscountedLQR
 from lqbench.controllers.policy import Controller, ZeroInput, env_setup
-from lqbench.controllers.riccati import (
+from lqbench.lq import (
+    RiccatiError,
+    SteadyStateKalman,
     care_finite_horizon,
+    controllability_rank,
     dlqr,
+    filter_gain,
+    is_detectable,
+    is_stabilisable,
+    kalman_gain,
+    kalman_recursion,
     lqr,
+    observability_rank,
+    predictor_gain,
     riccati_recursion,
     solve_care,
     solve_dare,
     solve_dare_batched,
 )
-from lqbench.controllers.structure import (
-    controllability_rank,
-    is_detectable,
-    is_stabilisable,
-    observability_rank,
-)
-from lqbench.envs.linalg import RiccatiError
 
 #: Controller class name -> class, for configs.
 CONTROLLERS: dict[str, type[Controller]] = {

@@ -28,15 +28,14 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.controllers.kalman import (
-    KalmanFilter,
-    error_covariances,
-    kalman_gain,
-    observer_gains,
-)
-from lqbench.controllers.riccati import dlqr, riccati_recursion
+from lqbench.controllers.kalman import KalmanFilter, error_covariances, observer_gains
 from lqbench.envs import LQProblem
-from lqbench.envs.validation import as_matrix
+from lqbench.lq.finite_horizon import riccati_recursion
+from lqbench.lq.kalman import kalman_gain
+from lqbench.lq.linalg import is_strictly_stable
+from lqbench.lq.lyapunov import policy_value_recursion
+from lqbench.lq.riccati import dlqr
+from lqbench.lq.validation import as_gains
 
 
 def _expected_cost(problem: LQProblem, P: NDArray[np.float64]) -> float:
@@ -130,8 +129,9 @@ def certainty_equivalence_cost(problem: LQProblem, L: ArrayLike) -> float:
         L: Stationary (n, p) or time-varying (T, n, p) **filter-form** observer gains.
 
     Returns:
-        ``E[J]``; ``inf`` on an infinite-horizon task when a stationary L gives an unstable
-        error (``rho((I - L C) A) >= 1``), since the cost of the infinite task diverges.
+        ``E[J]``; ``inf`` on an infinite-horizon task when a stationary L does not give a
+        strictly stable error (``rho((I - L C) A) >= 1 - MARGINAL_RTOL``), since the cost of
+        the infinite task diverges.
 
     Raises:
         ValueError: Malformed L or a saturated task.
@@ -139,9 +139,8 @@ def certainty_equivalence_cost(problem: LQProblem, L: ArrayLike) -> float:
     pb = problem
     _no_saturation(pb, "certainty_equivalence_cost")
     gains = observer_gains(pb, L)
-    if pb.infinite_horizon and np.asarray(L).ndim == 2:
-        rho = np.max(np.abs(np.linalg.eigvals((np.eye(pb.n) - gains[0] @ pb.C) @ pb.A)))
-        if rho >= 1.0:
+    if pb.infinite_horizon and np.ndim(L) == 2:
+        if not is_strictly_stable((np.eye(pb.n) - gains[0] @ pb.C) @ pb.A)[0]:
             return float("inf")
     K, P = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, pb.horizon)
     Sigma_post = error_covariances(pb, gains)[1]
@@ -157,7 +156,10 @@ def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
 
     Returns:
         ``E[J]``; ``inf`` on an infinite-horizon task when a stationary K does not stabilise
-        the plant (``rho(A - BK) >= 1``), since its cost over the infinite task diverges.
+        the plant strictly (``rho(A - BK) >= 1 - MARGINAL_RTOL``), since its cost over the
+        infinite task diverges (or, for a marginally stable loop, grows without bound
+        with the noise); the margin decides a marginal plant from its structure, the same way
+        on every machine.
 
     Raises:
         ValueError: Malformed K, a partially observed problem, or a saturated task (where the
@@ -166,30 +168,12 @@ def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
     pb = problem
     _require_fully_observed(pb, "linear_policy_cost")
     _no_saturation(pb, "linear_policy_cost")
-    K_arr = np.asarray(K, dtype=np.float64)
-    if K_arr.ndim == 3:
-        if K_arr.shape != (pb.horizon, pb.m, pb.n) or not np.all(np.isfinite(K_arr)):
-            raise ValueError(
-                f"time-varying K must be finite with shape (T, m, n) = "
-                f"({pb.horizon}, {pb.m}, {pb.n}); found shape {K_arr.shape}"
-            )
-        gains = K_arr
-    else:
-        K_arr = as_matrix("K", K_arr, (pb.m, pb.n))
-        if pb.infinite_horizon:
-            rho = np.max(np.abs(np.linalg.eigvals(pb.A - pb.B @ K_arr)))
-            if rho >= 1.0:
-                return float("inf")
-        gains = np.broadcast_to(K_arr, (pb.horizon, pb.m, pb.n))
-    P = np.empty((pb.horizon + 1, pb.n, pb.n))
-    P[pb.horizon] = pb.terminal_weight
+    gains = as_gains("K", K, pb.horizon, (pb.m, pb.n), context=pb.name)
+    if pb.infinite_horizon and np.ndim(K) != 3:
+        if not is_strictly_stable(pb.A - pb.B @ gains[0])[0]:
+            return float("inf")
+    P = policy_value_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, gains, pb.terminal_weight)
     with np.errstate(over="ignore", invalid="ignore"):
-        for k in range(pb.horizon - 1, -1, -1):
-            Kk = gains[k]
-            A_K = pb.A - pb.B @ Kk
-            Q_K = pb.Q + Kk.T @ pb.R @ Kk - pb.N @ Kk - Kk.T @ pb.N.T
-            Pk = Q_K + A_K.T @ P[k + 1] @ A_K
-            P[k] = 0.5 * (Pk + Pk.T)
         cost = _expected_cost(pb, P)
     # a cost recursion that overflows (gains violently unstable over the episode) is an
     # infinite expected cost, not a NaN

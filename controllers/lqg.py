@@ -22,12 +22,13 @@ import scipy.optimize
 import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.controllers.kalman import KalmanFilter, LinearObserver, undetectable_modes
+from lqbench.controllers.kalman import KalmanFilter, LinearObserver
 from lqbench.controllers.lqr import LQR
 from lqbench.controllers.policy import Controller
 from lqbench.envs import LQProblem
 from lqbench.envs.linear_env import resolve_observe
-from lqbench.envs.validation import MatrixError, as_matrix, as_square
+from lqbench.lq.structure import undetectable_modes
+from lqbench.lq.validation import MatrixError, as_matrix, as_square
 
 
 class LQG(Controller):

@@ -6,8 +6,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lqbench.controllers.policy import Controller
-from lqbench.controllers.riccati import dlqr, lqr, riccati_recursion
 from lqbench.envs import LQProblem
+from lqbench.lq import dlqr, lqr, riccati_recursion
 
 
 class LQR(Controller):

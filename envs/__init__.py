@@ -6,7 +6,6 @@ each with a single-env ``entry_point`` and a natively batched ``vector_entry_poi
 
 from __future__ import annotations
 
-from lqbench.envs.linalg import RiccatiError, is_detectable, is_stabilisable
 from lqbench.envs.linear_env import LinearQuadraticEnv, episode_streams
 from lqbench.envs.plants import (
     PLANTS,
@@ -29,8 +28,10 @@ from lqbench.envs.registration import (
     make_task,
     register_envs,
 )
-from lqbench.envs.validation import MatrixError
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv, spawn_seeds
+from lqbench.lq.equations import RiccatiError
+from lqbench.lq.structure import is_detectable, is_stabilisable
+from lqbench.lq.validation import MatrixError
 
 register_envs()
 

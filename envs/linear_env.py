@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from lqbench.envs.kernel import StepKernel, affine_columns, columns
 from lqbench.envs.problem import LQProblem
-from lqbench.envs.validation import psd_factor
+from lqbench.lq.validation import psd_factor
 
 Observe = Literal["state", "output"]
 

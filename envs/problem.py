@@ -9,9 +9,10 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.envs.dare import stabilising_dare
-from lqbench.envs.linalg import RiccatiError, is_detectable, uncontrollable_unstable_modes
-from lqbench.envs.validation import (
+from lqbench.lq.equations import RiccatiError
+from lqbench.lq.riccati import stabilising_dare
+from lqbench.lq.structure import is_detectable, uncontrollable_unstable_modes
+from lqbench.lq.validation import (
     MatrixError,
     as_matrix,
     as_square,

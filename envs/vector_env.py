@@ -22,7 +22,7 @@ from lqbench.envs.linear_env import (
 )
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.seeding import batched_streams, batched_streams_match
-from lqbench.envs.validation import psd_factor
+from lqbench.lq.validation import psd_factor
 
 __all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "spawn_seeds"]
 

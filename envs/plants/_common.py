@@ -7,9 +7,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from lqbench.envs.linalg import dare_gain
 from lqbench.envs.problem import LQProblem, ProblemError
-from lqbench.envs.validation import psd_factor
+from lqbench.lq.equations import dare_gain
+from lqbench.lq.validation import psd_factor
 
 #: ``u_scale`` default: this many closed-loop standard deviations of each optimal input.
 U_SCALE_SIGMAS = 3.5

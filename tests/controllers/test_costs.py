@@ -93,7 +93,7 @@ def test_diverging_gain_costs_inf_on_infinite_task(di):
 
 
 def test_bad_gain_shape_is_named(di):
-    with pytest.raises(ValueError, match=r"K must have shape \(1, 2\)"):
+    with pytest.raises(ValueError, match=r"K of DoubleIntegrator must have shape \(1, 2\)"):
         linear_policy_cost(di, np.zeros((2, 2)))
 
 

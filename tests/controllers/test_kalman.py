@@ -15,7 +15,7 @@ from lqbench.controllers import (
     predictor_gain,
 )
 from lqbench.envs import LQProblem, MatrixError
-from lqbench.envs.linalg import dare_residual
+from lqbench.lq.equations import dare_residual
 
 
 def _estimation_data(seed: int, n: int = 4, p: int = 2):

@@ -338,7 +338,7 @@ def test_lqg_bad_inputs_are_named():
         policy.predict(np.zeros((3, 2)), state=np.zeros((3, 2)))
     with pytest.raises(ValueError, match=r"episode_start must have 3 entries"):
         policy.predict(np.zeros((3, 2)), episode_start=np.ones(2, bool))
-    with pytest.raises(MatrixError, match=r"time-varying L must be finite with shape"):
+    with pytest.raises(MatrixError, match=r"time-varying L must be finite with shape \(T, 4, 2\)"):
         certainty_equivalence_cost(pb, np.zeros((3, 4, 2)))
     with pytest.raises(ValueError, match=r"needs an unsaturated task; found saturate=True"):
         certainty_equivalence_cost(pb.replace(saturate=True), policy.observer.L)

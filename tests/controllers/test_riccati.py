@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from lqbench.controllers import RiccatiError, dlqr, lqr, solve_care, solve_dare
-from lqbench.envs.linalg import dare_residual
+from lqbench.lq.equations import dare_residual
 from tests.problems import random_problem
 
 
@@ -66,8 +66,10 @@ def test_a_diverging_solve_fails_with_its_reason_and_no_floating_point_warnings(
 
 
 def test_malformed_inputs_name_the_matrix():
-    with pytest.raises(ValueError, match=r"R must be positive definite"):
-        solve_dare(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2)))
+    with pytest.raises(ValueError, match=r"R must be positive semidefinite; found smallest eig"):
+        solve_dare(np.eye(2), np.eye(2), np.eye(2), -np.eye(2))
+    with pytest.raises(ValueError, match=r"R must be positive definite; found smallest eig"):
+        solve_care(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2)))
     with pytest.raises(ValueError, match=r"Q must be symmetric"):
         dlqr(np.eye(2), np.eye(2), np.array([[1.0, 1.0], [0.0, 1.0]]), np.eye(2))
     with pytest.raises(ValueError, match=r"method must be one of"):

@@ -22,9 +22,8 @@ from lqbench.controllers import (
     solve_dare,
     solve_dare_batched,
 )
-from lqbench.controllers.riccati import care_residual
 from lqbench.envs import LQProblem
-from lqbench.envs.linalg import RESIDUAL_RTOL, dare_residual, verify_dare
+from lqbench.lq.equations import RESIDUAL_RTOL, care_residual, dare_residual, verify_solution
 
 METHODS = ["auto", "schur", "doubling", "newton"]
 DARE_ONLY = ["eigen"]
@@ -149,9 +148,9 @@ def test_verification_reports_the_residual_value():
     with pytest.raises(
         RiccatiError, match=r"residual too large: relative residual [0-9.e-]+ > 1e-08"
     ):
-        verify_dare(P * (1 + 1e-4), A, B, Q, R, N)
+        verify_solution(P * (1 + 1e-4), A, B, Q, R, N, discrete=True)
     with pytest.raises(RiccatiError, match="not symmetric"):
-        verify_dare(P + np.triu(np.ones_like(P), 1), A, B, Q, R, N)
+        verify_solution(P + np.triu(np.ones_like(P), 1), A, B, Q, R, N, discrete=True)
 
 
 @pytest.mark.parametrize("seed", [3, 4, 11, 19])
@@ -177,7 +176,11 @@ def test_badly_scaled_input_is_verified_where_scipy_is_not(seed):
     ("call", "match"),
     [
         (
-            lambda: solve_dare(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2))),
+            lambda: solve_dare(np.eye(2), np.eye(2), np.eye(2), -np.eye(2)),
+            "R must be positive semidefinite",
+        ),
+        (
+            lambda: solve_care(np.eye(2), np.eye(2), np.eye(2), np.zeros((2, 2))),
             "R must be positive definite",
         ),
         (

@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from lqbench.envs.linalg import is_stable, solve, spectrum
-from lqbench.envs.validation import (
+from lqbench.lq.linalg import is_stable, solve, spectrum
+from lqbench.lq.validation import (
     LAPACK_MAX_N,
     MatrixError,
     check_psd,

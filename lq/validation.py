@@ -166,3 +166,38 @@ def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
     """A factor ``L`` with ``L @ L.T == M`` for a symmetric PSD (possibly singular) matrix."""
     eigval, eigvec = np.linalg.eigh(M)
     return eigvec * np.sqrt(np.clip(eigval, 0.0, None))
+
+
+def as_gains(
+    name: str,
+    value: ArrayLike,
+    horizon: int,
+    shape: tuple[int, int],
+    *,
+    context: str = "",
+) -> NDArray[np.float64]:
+    """A stationary gain ``(rows, cols)`` or time-varying gains ``(horizon, rows, cols)`` as a
+    finite ``(horizon, rows, cols)`` array (a stationary gain is broadcast, not copied).
+
+    Args:
+        name: The argument's name (``K``, ``L``), used in error messages.
+        value: The gain(s).
+        horizon: Number of steps T.
+        shape: ``(rows, cols)`` of one gain.
+        context: Optional owner (e.g. the problem name) for messages.
+
+    Raises:
+        MatrixError: Naming the argument, the expected shape and the one found.
+    """
+    arr = np.asarray(value, dtype=np.float64) if not isinstance(value, np.ndarray) else value
+    if np.ndim(arr) == 3:
+        arr = np.asarray(arr, dtype=np.float64)
+        if arr.shape != (horizon, *shape) or not np.all(np.isfinite(arr)):
+            where = f" of {context}" if context else ""
+            raise MatrixError(
+                f"time-varying {name}{where} must be finite with shape (T, {shape[0]}, "
+                f"{shape[1]}) = ({horizon}, {shape[0]}, {shape[1]}); found shape {arr.shape}"
+                + ("" if arr.shape != (horizon, *shape) else " with non-finite entries")
+            )
+        return arr
+    return np.broadcast_to(as_matrix(name, arr, shape, context=context), (horizon, *shape))

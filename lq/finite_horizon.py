@@ -7,7 +7,7 @@ import numpy as np
 import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.envs.linalg import dare_gain
+from lqbench.lq.equations import dare_gain
 
 #: Tolerances of the continuous Riccati differential equation integrator (DOP853).
 RDE_RTOL = 1e-11
