@@ -15,7 +15,6 @@ Their exact expected cost is ``certainty_equivalence_cost(problem, policy.observ
 from __future__ import annotations
 
 import warnings
-from typing import Any
 
 import numpy as np
 import scipy.optimize
@@ -39,7 +38,8 @@ class LQG(Controller):
     ``optimal_cost(problem)``; on a fully observed problem it is ``LQR`` (same actions, bit for
     bit), and with ``observe="state"`` it treats the observed state as exact.
 
-    Recurrent state (``predict``'s ``state``): a float64 array (n_envs, n + m + 1) holding
+    Recurrent state (``predict``'s ``state``, the ``Controller`` layout with memory
+    ``[xhat[k-1|k-1], u[k-1]]``): a float64 array (n_envs, n + m + 1) holding
     ``[xhat[k-1|k-1], u[k-1], k]`` per env; the error covariance is indexed by ``k``. Where
     ``episode_start`` is True (or ``state`` is None) the estimate restarts from
     ``xhat[0|-1] = x0_mean`` with covariance ``x0_cov``.
@@ -85,80 +85,24 @@ class LQG(Controller):
         return KalmanFilter(pb, steady_state=self.steady_state_filter)
 
     @property
-    def state_dim(self) -> int:
-        """Width of the recurrent state: ``n + m + 1`` (estimate, previous input, time)."""
-        return self.problem.n + self.problem.m + 1
+    def memory_dim(self) -> int:
+        """``n + m``: the estimate ``xhat[k-1|k-1]`` and the applied input ``u[k-1]``."""
+        return self.problem.n + self.problem.m
 
-    def initial_state(self, n_envs: int) -> NDArray[np.float64]:
-        """Recurrent state of ``n_envs`` episodes about to start (all zeros, k = 0).
-
-        ``predict`` restarts an episode from ``x0_mean`` where ``episode_start`` is True; pass
-        this together with ``episode_start=np.ones(n_envs, bool)`` or simply ``state=None``.
-        """
-        return np.zeros((n_envs, self.state_dim))
-
-    def predict(
-        self,
-        observation: NDArray[Any],
-        state: NDArray[np.float64] | None = None,
-        episode_start: NDArray[np.bool_] | None = None,
-        deterministic: bool = True,
-    ) -> tuple[NDArray[np.float32], NDArray[np.float64]]:
-        """Actions for one observation ``(obs_dim,)`` or a batch ``(n_envs, obs_dim)``.
-
-        Args:
-            observation: ``y[k]`` (or ``x[k]`` with ``observe="state"``), optionally followed
-                by the time feature.
-            state: The array returned by the previous call, (n_envs, n + m + 1); None starts
-                every episode.
-            episode_start: Per-env flags; where True the filter restarts from ``x0_mean``.
-            deterministic: Ignored (the policy is deterministic).
-
-        Returns:
-            ``(action, state)``: normalised actions ``u / u_scale`` of shape ``(m,)`` or
-            ``(n_envs, m)`` (float32, unclipped) and the next recurrent state.
-
-        Raises:
-            ValueError: Malformed observation, state or episode_start.
-        """
-        obs, single = self._observation_batch(observation)
-        name = type(self).__name__
-        batch = obs.shape[0]
-        start = np.zeros(batch, dtype=bool)
-        if state is None:
-            memory = self.initial_state(batch)
-            start[:] = True
-        else:
-            memory = np.array(state, dtype=np.float64)
-            if memory.shape == (self.state_dim,):
-                memory = memory[None, :]
-            if memory.shape != (batch, self.state_dim):
-                raise ValueError(
-                    f"{name}.predict: state must have shape ({batch}, {self.state_dim}) "
-                    f"(estimate, previous input, time); found {np.shape(state)}"
-                )
-        if episode_start is not None:
-            flags = np.asarray(episode_start, dtype=bool).reshape(-1)
-            if flags.shape != (batch,):
-                raise ValueError(
-                    f"{name}.predict: episode_start must have {batch} entries; "
-                    f"found shape {np.shape(episode_start)}"
-                )
-            start |= flags
-        pb, n, m = self.problem, self.problem.n, self.problem.m
-        k = memory[:, -1].astype(np.int64)
-        k[start] = 0
-        x_prior = self.observer.time_update(memory[:, :n], memory[:, n : n + m])
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Time update from ``[xhat[k-1|k-1], u[k-1]]`` (at k = 0 the prior ``x0_mean``
+        instead), measurement update with ``y[k]``, ``u[k] = -K[k] xhat[k|k]``; the new memory
+        holds ``xhat[k|k]`` and the input the env applies."""
+        pb, n = self.problem, self.problem.n
+        start = k == 0
+        x_prior = self.observer.time_update(memory[:, :n], memory[:, n:])
         x_prior[start] = self.observer.initial_estimate(int(start.sum()))
-        y = obs[:, :-1] if self.time_aware else obs
-        x_post = self.observer.measurement_update(x_prior, y, k)
+        x_post = self.observer.measurement_update(x_prior, obs, k)
         K = self.gains[np.clip(k, 0, pb.horizon - 1)]
         u = -np.einsum("bij,bj->bi", K, x_post)
-        action = (u / pb.u_scale).astype(np.float32)
-        applied = np.clip(action, -1.0, 1.0) if pb.saturate else action
-        u_applied = pb.u_scale * applied.astype(np.float64)
-        next_state = np.hstack([x_post, u_applied, (k + 1)[:, None].astype(np.float64)])
-        return (action[0] if single else action), next_state
+        return u, np.hstack([x_post, self.applied_input(u)])
 
 
 def pole_placement_gain(A: ArrayLike, C: ArrayLike, poles: ArrayLike) -> NDArray[np.float64]:

@@ -43,9 +43,11 @@ class LQR(Controller):
             )
             self.K, self.P = self.gains[0], P[0]
 
-    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         K = self.gains[np.clip(k, 0, self.problem.horizon - 1)]
-        return -np.einsum("bij,bj->bi", K, obs)
+        return -np.einsum("bij,bj->bi", K, obs), memory
 
 
 class ContinuousLQR(Controller):
@@ -73,8 +75,10 @@ class ContinuousLQR(Controller):
         super().__init__(problem, observe=observe, time_aware=time_aware)
         self.K, self.P = lqr(model.Ac, model.Bc, model.Qc, model.Rc, model.Nc)
 
-    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
-        return -obs @ self.K.T
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return -obs @ self.K.T, memory
 
 
 class DiscountedLQR(Controller):
@@ -112,5 +116,7 @@ class DiscountedLQR(Controller):
         pb = problem
         self.K, self.P = dlqr(root * pb.A, root * pb.B, pb.Q, pb.R, pb.N)
 
-    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
-        return -obs @ self.K.T
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return -obs @ self.K.T, memory

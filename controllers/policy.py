@@ -1,5 +1,5 @@
-"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs; the
-zero-input baseline."""
+"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs with a
+per-env internal state carried in ``predict``'s ``state``; the zero-input baseline."""
 
 from __future__ import annotations
 
@@ -32,18 +32,47 @@ def env_setup(env: Any) -> tuple[LQProblem, str, bool]:
 
 
 class Controller:
-    """A model-based policy with SB3's ``predict`` signature.
+    """A model-based policy with SB3's ``predict`` signature and a per-env memory.
 
-    Subclasses implement ``_control(obs, k) -> u`` on a batch of observations (float64,
-    time column removed) at time indices ``k`` and return physical inputs; ``predict`` handles
-    shapes, the time index carried in ``state`` and the conversion to normalised actions
-    ``a = u / u_scale`` (not clipped).
+    **Internal state.** ``predict``'s ``state`` is a float64 array of shape
+    ``(n_envs, state_dim)``, ``state_dim = memory_dim + 1``, one row per env:
+
+    ``[ memory (memory_dim columns) | k ]``
+
+    ``k`` is the time index within the episode, owned by the base class; the memory columns
+    belong to the subclass. Where ``state`` is None or ``episode_start`` is True, the row
+    restarts as ``[initial_memory(1) | 0]``; otherwise it is the row the previous call
+    returned. ``predict`` checks shapes, drops the trailing time feature of time-aware
+    observations, calls the subclass and converts its physical inputs to normalised actions
+    ``a = u / u_scale`` (float32, not clipped).
+
+    **Hooks** for subclasses (all batched over envs):
+
+    * ``memory_dim`` (int): width of the memory; 0 (the default) for a memoryless law.
+    * ``initial_memory(batch) -> (batch, memory_dim)``: the memory at an episode start
+      (default zeros): a prior estimate, a cold-start plan, prior parameter estimates.
+    * ``_control(obs, k, memory) -> (u, memory)``: physical inputs ``(batch, m)`` for the
+      observations ``(batch, p or n)`` at time indices ``k`` (int64, 0 at an episode start),
+      and the memory the next call receives. ``applied_input(u)`` gives the input the env
+      will actually apply (float32 action rounding, clipping on a saturated task), which an
+      estimator needs for its model. Examples:
+
+      - LQG: memory ``[xhat[k|k], u[k]]``; a time update, then a measurement update.
+      - MPC with warm start: memory the last optimal input sequence (horizon H: ``H * m``
+        columns); the solver starts from it shifted by one step, returns ``u = U[0]`` and
+        the new sequence.
+      - Adaptive (certainty-equivalence) control: memory the parameter estimate, its
+        covariance and the previous ``(x, u)``; at ``k > 0`` a recursive least-squares update
+        with ``(x[k-1], u[k-1]) -> x[k]``, then the gain of the current estimate.
 
     Args:
         problem: The ``LQProblem`` the controller is designed for.
         observe: What the observation holds: ``"state"`` or ``"output"``.
         time_aware: Whether the observation ends with the time feature ``k / T``.
     """
+
+    #: Width of the subclass's memory in ``predict``'s state (the time index comes after it).
+    memory_dim: int = 0
 
     def __init__(self, problem: LQProblem, *, observe: str = "state", time_aware: bool = False):
         self.problem = problem
@@ -62,8 +91,85 @@ class Controller:
         problem, observe, time_aware = env_setup(env)
         return cls(problem, observe=observe, time_aware=time_aware, **options)
 
-    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
+    # -- hooks -------------------------------------------------------------------------------
+
+    def initial_memory(self, batch: int) -> NDArray[np.float64]:
+        """The memory of ``batch`` episodes about to start, shape ``(batch, memory_dim)``."""
+        return np.zeros((batch, self.memory_dim))
+
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``(u, memory)``: physical inputs (batch, m) and the next memory (batch, memory_dim)."""
         raise NotImplementedError
+
+    # -- public ------------------------------------------------------------------------------
+
+    @property
+    def state_dim(self) -> int:
+        """Width of ``predict``'s state: ``memory_dim + 1`` (memory, then the time index)."""
+        return self.memory_dim + 1
+
+    def initial_state(self, n_envs: int) -> NDArray[np.float64]:
+        """``predict``'s state for ``n_envs`` episodes about to start: ``[initial_memory | 0]``.
+
+        Passing it is the same as passing ``state=None`` (or ``episode_start`` all True).
+        """
+        return np.hstack([self.initial_memory(n_envs), np.zeros((n_envs, 1))])
+
+    def applied_input(self, u: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The physical input the env applies when this controller asks for ``u``:
+        ``u_scale * a`` with the float32 action ``a = u / u_scale``, clipped to [-1, 1] on a
+        saturated task."""
+        action = self._action(u)
+        applied = np.clip(action, -1.0, 1.0) if self.problem.saturate else action
+        return self.problem.u_scale * applied.astype(np.float64)
+
+    def predict(
+        self,
+        observation: NDArray[Any],
+        state: NDArray[np.float64] | None = None,
+        episode_start: NDArray[np.bool_] | None = None,
+        deterministic: bool = True,
+    ) -> tuple[NDArray[np.float32], NDArray[np.float64]]:
+        """Actions for one observation ``(obs_dim,)`` or a batch ``(n_envs, obs_dim)``.
+
+        Args:
+            observation: The env's observation(s), optionally followed by the time feature.
+            state: The array returned by the previous call, ``(n_envs, state_dim)`` (or
+                ``(state_dim,)`` with a single observation); None starts every episode.
+            episode_start: Per-env flags; where True the episode restarts (memory from
+                ``initial_memory``, time index 0).
+            deterministic: Ignored (model-based policies are deterministic).
+
+        Returns:
+            ``(action, state)``: normalised actions ``u / u_scale`` of shape ``(m,)`` or
+            ``(n_envs, m)`` (float32, unclipped) and the next state ``(n_envs, state_dim)``.
+
+        Raises:
+            ValueError: Malformed observation, state or episode_start, naming the controller,
+                the expected and the found shape.
+        """
+        obs, single = self._observation_batch(observation)
+        memory = self._state_batch(state, episode_start, obs.shape[0])
+        k = memory[:, -1].astype(np.int64)
+        if self.time_aware:
+            obs = obs[:, :-1]
+        u, next_memory = self._control(obs, k, memory[:, :-1])
+        if next_memory.shape != (obs.shape[0], self.memory_dim):
+            raise ValueError(
+                f"{type(self).__name__}._control must return a memory of shape "
+                f"({obs.shape[0]}, {self.memory_dim}); returned {next_memory.shape}"
+            )
+        action = self._action(u)
+        next_state = np.hstack([next_memory, (k + 1)[:, None].astype(np.float64)])
+        return (action[0] if single else action), next_state
+
+    # -- helpers -----------------------------------------------------------------------------
+
+    def _action(self, u: NDArray[np.float64]) -> NDArray[np.float32]:
+        """Normalised float32 actions ``u / u_scale`` (not clipped)."""
+        return (u / self.problem.u_scale).astype(np.float32)
 
     def _observation_batch(self, observation: Any) -> tuple[NDArray[np.float64], bool]:
         """``(obs, single)``: the observation(s) as a float64 batch ``(n_envs, obs_dim)`` and
@@ -82,37 +188,38 @@ class Controller:
             )
         return obs, single
 
-    def predict(
-        self,
-        observation: NDArray[Any],
-        state: NDArray[np.int64] | None = None,
-        episode_start: NDArray[np.bool_] | None = None,
-        deterministic: bool = True,
-    ) -> tuple[NDArray[np.float32], NDArray[np.int64]]:
-        """Actions for one observation ``(obs_dim,)`` or a batch ``(n_envs, obs_dim)``.
+    def _state_batch(self, state: Any, episode_start: Any, batch: int) -> NDArray[np.float64]:
+        """A fresh ``(batch, state_dim)`` copy of ``state`` with every starting row reset.
 
-        Args:
-            observation: The env's observation(s).
-            state: Per-env time index returned by the previous call (None: episode start).
-            episode_start: Per-env flags; where True the time index restarts at 0.
-            deterministic: Ignored (model-based policies are deterministic).
-
-        Returns:
-            ``(action, state)``: normalised actions of shape ``(m,)`` or ``(n_envs, m)``
-            (float32, unclipped) and the next per-env time index.
+        Raises:
+            ValueError: ``state`` or ``episode_start`` of the wrong shape.
         """
-        obs, single = self._observation_batch(observation)
-        batch = obs.shape[0]
-        k = np.zeros(batch, dtype=np.int64) if state is None else np.asarray(state).copy()
-        if k.shape != (batch,):
-            k = np.zeros(batch, dtype=np.int64)
+        name = type(self).__name__
+        start = np.zeros(batch, dtype=bool)
+        if state is None:
+            memory = np.empty((batch, self.state_dim))
+            start[:] = True
+        else:
+            memory = np.array(state, dtype=np.float64)
+            if memory.shape == (self.state_dim,):
+                memory = memory[None, :]
+            if memory.shape != (batch, self.state_dim):
+                raise ValueError(
+                    f"{name}.predict: state must have shape ({batch}, {self.state_dim}) "
+                    f"(memory, then time index: the array the previous call returned, or "
+                    f"None); found {np.shape(state)}"
+                )
         if episode_start is not None:
-            k[np.asarray(episode_start, dtype=bool).reshape(-1)[:batch]] = 0
-        if self.time_aware:
-            obs = obs[:, :-1]
-        u = self._control(obs, k)
-        action = (u / self.problem.u_scale).astype(np.float32)
-        return (action[0] if single else action), k + 1
+            flags = np.asarray(episode_start, dtype=bool).reshape(-1)
+            if flags.shape != (batch,):
+                raise ValueError(
+                    f"{name}.predict: episode_start must have {batch} entries; "
+                    f"found shape {np.shape(episode_start)}"
+                )
+            start |= flags
+        if start.any():
+            memory[start] = self.initial_state(int(start.sum()))
+        return memory
 
 
 class ZeroInput(Controller):
@@ -129,5 +236,7 @@ class ZeroInput(Controller):
         super().__init__(problem, observe=observe, time_aware=time_aware)
         self.K = np.zeros((problem.m, problem.n))
 
-    def _control(self, obs: NDArray[np.float64], k: NDArray[np.int64]) -> NDArray[np.float64]:
-        return np.zeros((obs.shape[0], self.problem.m))
+    def _control(
+        self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return np.zeros((obs.shape[0], self.problem.m)), memory

@@ -107,7 +107,7 @@ def test_lqr_predict_single_and_batched_agree(di):
     policy = LQR.from_problem(di)
     obs = np.random.default_rng(0).normal(size=(5, 2)).astype(np.float32)
     batched, state = policy.predict(obs)
-    assert batched.shape == (5, 1) and batched.dtype == np.float32 and state.shape == (5,)
+    assert batched.shape == (5, 1) and batched.dtype == np.float32 and state.shape == (5, 1)
     single, _ = policy.predict(obs[2])
     np.testing.assert_array_equal(single, batched[2])
     np.testing.assert_allclose(batched, -(obs @ policy.K.T) / di.u_scale, rtol=1e-6)

@@ -84,4 +84,4 @@ def test_zero_input_acts_zero_on_any_observation(env_id):
     obs, _ = env.reset(seed=3)
     action, state = policy.predict(np.stack([obs, 2 * obs]))
     assert action.shape == (2, env.unwrapped.problem.m) and not action.any()
-    np.testing.assert_array_equal(state, [1, 1])
+    np.testing.assert_array_equal(state, [[1], [1]])  # time index only, no memory

@@ -33,8 +33,9 @@ class Detuned(LQR):
 class Saturating(LQR):
     """Exposes the LQR gain but acts through tanh: not a linear policy."""
 
-    def _control(self, obs, k):
-        return np.tanh(super()._control(obs, k))
+    def _control(self, obs, k, memory):
+        u, memory = super()._control(obs, k, memory)
+        return np.tanh(u), memory
 
 
 def test_paired_monte_carlo_regret_matches_the_exact_regret():
