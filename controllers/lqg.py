@@ -9,7 +9,8 @@ observer:
   ``LQG(steady_state_filter=True)`` the stationary Kalman gain from step 0 (slightly worse);
 * ``PolePlacementLQG``: a Luenberger observer with prescribed error poles, blind to the noise.
 
-Their exact expected cost is ``certainty_equivalence_cost(problem, policy.observer.L)``.
+Their exact expected cost is ``certainty_equivalence_cost(problem, policy.observer.L)``, which
+each states as ``policy.exact_cost(problem)``.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import scipy.optimize
 import scipy.signal
 from numpy.typing import ArrayLike, NDArray
 
+from lqbench.controllers.costs import certainty_equivalence_cost
 from lqbench.controllers.kalman import KalmanFilter, LinearObserver, undetectable_modes
 from lqbench.controllers.lqr import LQR
 from lqbench.controllers.policy import Controller
@@ -43,6 +45,9 @@ class LQG(Controller):
     ``[xhat[k-1|k-1], u[k-1], k]`` per env; the error covariance is indexed by ``k``. Where
     ``episode_start`` is True (or ``state`` is None) the estimate restarts from
     ``xhat[0|-1] = x0_mean`` with covariance ``x0_cov``.
+
+    Exact cost (``exact_cost``): ``certainty_equivalence_cost(problem, observer.L)``, for the
+    time-varying filter ``optimal_cost(problem)``; None on a saturated task.
 
     Args:
         problem: The ``LQProblem`` (V positive definite unless fully observed; ``(A, C)``
@@ -103,6 +108,30 @@ class LQG(Controller):
         K = self.gains[np.clip(k, 0, pb.horizon - 1)]
         u = -np.einsum("bij,bj->bi", K, x_post)
         return u, np.hstack([x_post, self.applied_input(u)])
+
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        """``certainty_equivalence_cost(problem, observer.L)`` (``linear_policy_cost`` of the
+        gains when it observes the state); None on a saturated task or where ``problem``'s
+        model, cost, horizon, input box or ``x0_mean`` differ from the design's (the
+        formula needs the LQ-optimal gains of ``problem`` and an observer started from its
+        mean; the noise covariances and ``x0_cov`` may differ)."""
+        if self.observe == "state":
+            return self._state_feedback_cost(problem, self.gains)
+        if problem.saturate or not _same_design(self.problem, problem):
+            return None
+        return certainty_equivalence_cost(problem, self.observer.L)
+
+
+#: What the control gains and the observer's model are computed from (the observer feeds back
+#: the input as the design's env applies it, and starts from the design's ``x0_mean``).
+DESIGN_FIELDS = (
+    "A", "B", "C", "Q", "R", "N", "terminal_weight", "horizon", "u_scale", "saturate", "x0_mean",
+)  # fmt: skip
+
+
+def _same_design(design: LQProblem, task: LQProblem) -> bool:
+    """Whether ``task`` agrees with the design in every one of ``DESIGN_FIELDS``."""
+    return all(np.array_equal(getattr(design, f), getattr(task, f)) for f in DESIGN_FIELDS)
 
 
 def pole_placement_gain(A: ArrayLike, C: ArrayLike, poles: ArrayLike) -> NDArray[np.float64]:

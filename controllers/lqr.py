@@ -16,7 +16,8 @@ class LQR(Controller):
     Infinite-horizon tasks use the stationary gain of the DARE (``dlqr``); finite-horizon tasks
     the time-varying gains of the Riccati recursion from ``Qf``, indexed by the time carried in
     ``predict``'s state. On a fully observed, unsaturated task this policy attains
-    ``optimal_cost(problem)`` exactly.
+    ``optimal_cost(problem)`` exactly; ``exact_cost(problem)`` is ``linear_policy_cost`` of its
+    gains (None on a saturated task, where the env clips).
 
     Args:
         problem: The problem to control (must be observed through its state).
@@ -49,6 +50,10 @@ class LQR(Controller):
         K = self.gains[np.clip(k, 0, self.problem.horizon - 1)]
         return -np.einsum("bij,bj->bi", K, obs), memory
 
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        """``linear_policy_cost`` of its gains (``optimal_cost`` on the design problem)."""
+        return self._state_feedback_cost(problem, self.gains)
+
 
 class ContinuousLQR(Controller):
     """The continuous-time LQR design ``K_c`` (from ``lqr`` on the continuous model) applied at
@@ -79,6 +84,10 @@ class ContinuousLQR(Controller):
         self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         return -obs @ self.K.T, memory
+
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        """``linear_policy_cost(problem, K)``."""
+        return self._state_feedback_cost(problem, self.K)
 
 
 class DiscountedLQR(Controller):
@@ -120,3 +129,7 @@ class DiscountedLQR(Controller):
         self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         return -obs @ self.K.T, memory
+
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        """``linear_policy_cost(problem, K)``."""
+        return self._state_feedback_cost(problem, self.K)

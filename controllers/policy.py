@@ -1,5 +1,6 @@
-"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs with a
-per-env internal state carried in ``predict``'s ``state``; the zero-input baseline."""
+"""Base class of every controller: SB3's ``PolicyPredictor`` protocol on lqbench envs, a
+per-env internal state carried in ``predict``'s ``state``, and the controller's own statement of
+its exact expected cost; the zero-input baseline."""
 
 from __future__ import annotations
 
@@ -8,7 +9,12 @@ from typing import Any, Self
 import numpy as np
 from numpy.typing import NDArray
 
+from lqbench.controllers.costs import linear_policy_cost
 from lqbench.envs import LinearQuadraticEnv, LQProblem
+
+#: The hooks that make up a controller's law. A subclass that overrides one of them has a
+#: different law, so the exact cost stated by an ancestor no longer applies to it.
+CONTROL_LAW_HOOKS = ("predict", "initial_memory", "_control")
 
 
 def env_setup(env: Any) -> tuple[LQProblem, str, bool]:
@@ -31,8 +37,13 @@ def env_setup(env: Any) -> tuple[LQProblem, str, bool]:
     return base.problem, base.observe, base.time_aware
 
 
+def _defining_class(cls: type, name: str) -> type:
+    """The class in ``cls``'s MRO whose body defines ``name``."""
+    return next(klass for klass in cls.__mro__ if name in vars(klass))
+
+
 class Controller:
-    """A model-based policy with SB3's ``predict`` signature and a per-env memory.
+    """A model-based policy with SB3's ``predict`` signature, a per-env memory and an exact cost.
 
     **Internal state.** ``predict``'s ``state`` is a float64 array of shape
     ``(n_envs, state_dim)``, ``state_dim = memory_dim + 1``, one row per env:
@@ -64,6 +75,8 @@ class Controller:
       - Adaptive (certainty-equivalence) control: memory the parameter estimate, its
         covariance and the previous ``(x, u)``; at ``k > 0`` a recursive least-squares update
         with ``(x[k-1], u[k-1]) -> x[k]``, then the gain of the current estimate.
+    * ``_exact_cost(problem) -> float | None``: the exact expected episode cost of this law on
+      ``problem``, None (the default) where no closed form is known. ``exact_cost`` calls it.
 
     Args:
         problem: The ``LQProblem`` the controller is designed for.
@@ -103,6 +116,10 @@ class Controller:
         """``(u, memory)``: physical inputs (batch, m) and the next memory (batch, memory_dim)."""
         raise NotImplementedError
 
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        """The exact expected episode cost of this law on ``problem``; None: no closed form."""
+        return None
+
     # -- public ------------------------------------------------------------------------------
 
     @property
@@ -124,6 +141,35 @@ class Controller:
         action = self._action(u)
         applied = np.clip(action, -1.0, 1.0) if self.problem.saturate else action
         return self.problem.u_scale * applied.astype(np.float64)
+
+    def exact_cost(self, problem: LQProblem | None = None) -> float | None:
+        """Exact expected episode cost ``E[J]`` of this controller on a task, if it has one.
+
+        Each controller states its own closed form (``_exact_cost``): ``linear_policy_cost``
+        for a linear state feedback, ``certainty_equivalence_cost`` for an observer-based one.
+        No cost is stated (None) where no closed form exists: a saturated task that clips the
+        input, a task differing from the design in a way the formula does not cover, a law
+        without a closed form, or a subclass that overrides a hook of the control law
+        (``CONTROL_LAW_HOOKS``) without stating its own ``_exact_cost``.
+
+        Args:
+            problem: The task the controller runs on; default the one it was designed for.
+
+        Returns:
+            ``E[J]`` (``inf`` where the closed form says the infinite-horizon cost diverges),
+            or None.
+
+        Raises:
+            TypeError: If ``problem`` is not an ``LQProblem``.
+        """
+        problem = self.problem if problem is None else problem
+        if not isinstance(problem, LQProblem):
+            raise TypeError(f"problem must be an LQProblem; found {type(problem).__name__}")
+        cls = type(self)
+        owner = _defining_class(cls, "_exact_cost")
+        if not all(issubclass(owner, _defining_class(cls, h)) for h in CONTROL_LAW_HOOKS):
+            return None
+        return self._exact_cost(problem)
 
     def predict(
         self,
@@ -221,6 +267,42 @@ class Controller:
             memory[start] = self.initial_state(int(start.sum()))
         return memory
 
+    def _state_feedback_cost(self, problem: LQProblem, gains: Any) -> float | None:
+        """Exact cost on ``problem`` of a law that is the state feedback ``u_k = -K_k x_k``.
+
+        ``gains``: stationary (m, n) or time-varying (T_design, m, n), in the design's
+        physical units. The law as ``predict`` applies it on ``problem``: the time index is
+        clipped to the design horizon, and the env scales the action by its own ``u_scale``,
+        so the effective gains are ``(u_scale_task / u_scale_design) K_{min(k, T_design - 1)}``;
+        then ``linear_policy_cost`` (on the problem with ``C = I, V = 0``: the law sees the
+        state, so the outputs do not matter). A zero gain (``u = 0``) also acts on outputs
+        and stays inside any input box, so it keeps its cost on partially observed and
+        saturated tasks.
+
+        Returns:
+            ``E[J]``, or None: other sizes than the design's, nonzero gains on a saturated
+            task (the env clips) or on outputs.
+        """
+        design = self.problem
+        K = np.asarray(gains, dtype=np.float64)
+        if (problem.n, problem.m) != (design.n, design.m):
+            return None
+        zero = not np.any(K)
+        if not zero and (problem.saturate or self.observe != "state"):
+            return None
+        if K.ndim == 3:
+            if np.all(K == K[0]):
+                K = K[0]  # stationary: the exact cost then checks closed-loop stability
+            else:
+                K = K[np.minimum(np.arange(problem.horizon), design.horizon - 1)]
+        ratio = problem.u_scale / design.u_scale
+        if np.any(ratio != 1.0):
+            K = ratio[:, None] * K
+        task = problem.replace(saturate=False) if problem.saturate else problem
+        if not task.fully_observed:
+            task = task.replace(C=np.eye(task.n), V=np.zeros((task.n, task.n)))
+        return linear_policy_cost(task, K)
+
 
 class ZeroInput(Controller):
     """The uncontrolled plant, ``u = 0``: the do-nothing baseline.
@@ -229,7 +311,7 @@ class ZeroInput(Controller):
     learned nothing useful for the benchmark's cost. It is the linear policy ``K = 0`` (exact
     cost ``linear_policy_cost(problem, 0)``, infinite on an infinite-horizon task whose plant is
     not strictly stable) and acts on any observation: states or outputs, with or without
-    saturation.
+    saturation (it has the same exact cost on all of them).
     """
 
     def __init__(self, problem: LQProblem, *, observe: str = "state", time_aware: bool = False):
@@ -240,3 +322,6 @@ class ZeroInput(Controller):
         self, obs: NDArray[np.float64], k: NDArray[np.int64], memory: NDArray[np.float64]
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         return np.zeros((obs.shape[0], self.problem.m)), memory
+
+    def _exact_cost(self, problem: LQProblem) -> float | None:
+        return self._state_feedback_cost(problem, self.K)
