@@ -77,55 +77,37 @@ def reference_policy(env: gym.Env) -> Any:
     return LQR.from_env(env) if observe == "state" else LQG.from_env(env)
 
 
-def linear_gains(policy: Any) -> NDArray[np.float64] | None:
-    """The gains of a model-based policy that is a linear state feedback ``u_k = -K_k x_k``.
-
-    A controller exposing time-varying ``gains`` of shape (T, m, n) or a stationary ``K`` of
-    shape (m, n) qualifies if it observes the state and its first action on random states is
-    indeed ``-K_0 x / u_scale`` (an exposed gain that is not the whole policy, e.g. the
-    control gain of an output-feedback controller, does not).
-
-    Returns:
-        ``(T, m, n)`` time-varying or ``(m, n)`` stationary gains (also when time-varying
-        gains are all equal) in physical units, or None.
-    """
-    gains = getattr(policy, "gains", None)
-    if gains is None:
-        gains = getattr(policy, "K", None)
-    problem = getattr(policy, "problem", None)
-    if gains is None or problem is None or getattr(policy, "observe", "state") != "state":
-        return None
-    gains = np.asarray(gains, dtype=np.float64)
-    if gains.shape not in ((problem.m, problem.n), (problem.horizon, problem.m, problem.n)):
-        return None
-    if gains.ndim == 3 and np.all(gains == gains[0]):
-        gains = gains[0]  # stationary: the exact cost then checks closed-loop stability
-    K0 = gains if gains.ndim == 2 else gains[0]
-    x = np.random.default_rng(0).standard_normal((4, problem.n))
-    obs = np.hstack([x, np.zeros((4, 1))]) if getattr(policy, "time_aware", False) else x
-    action, _ = policy.predict(obs, state=None, episode_start=np.ones(4, dtype=bool))
-    u = np.asarray(action, dtype=np.float64) * problem.u_scale
-    # the policy returns float32 actions: agreement to float32 precision
-    if not np.allclose(u, -x @ K0.T, rtol=1e-5, atol=1e-5 * float(np.abs(u).max() + 1e-30)):
-        return None
-    return gains
-
-
 def exact_cost(policy: Any, problem: Any) -> float | None:
-    """Exact expected episode cost of a linear state-feedback policy, None for any other.
+    """The exact expected episode cost a policy states for a task, None if it states none.
 
-    ``linear_policy_cost(problem, K)``; None where it has no closed form (not a linear policy,
-    a partially observed or saturated task).
+    A controller states its own closed form (``Controller.exact_cost``: linear state
+    feedback, certainty-equivalence output feedback, None where no closed form exists); a
+    policy without an ``exact_cost`` method (a learned one) states none.
+
+    Args:
+        policy: Anything with SB3's ``predict``.
+        problem: The ``LQProblem`` of the task it runs on.
     """
-    from lqbench.controllers import linear_policy_cost
+    stated = getattr(policy, "exact_cost", None)
+    return stated(problem) if callable(stated) else None
 
-    gains = linear_gains(policy)
-    if gains is None:
+
+def exact_regret(cost: float | None, optimal: float, problem: Any) -> float | None:
+    """Exact regret ``E[J] - E[J*]`` from a stated exact cost, where it means what the paired
+    regret estimates.
+
+    None without a stated cost, and on a saturated task: there ``E[J*]`` is only a lower bound
+    and paired regret is measured against the clipped Riccati policy, whose cost has no
+    closed form.
+
+    Args:
+        cost: The policy's exact cost (``exact_cost``) or None.
+        optimal: ``optimal_cost(problem)``.
+        problem: The task's ``LQProblem``.
+    """
+    if cost is None or problem.saturate:
         return None
-    try:
-        return linear_policy_cost(problem, gains)
-    except ValueError:
-        return None
+    return cost - optimal
 
 
 def steps_to_reach(

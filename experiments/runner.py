@@ -24,6 +24,7 @@ from lqbench.experiments.config import ExperimentConfig, RunSpec, expand_runs
 from lqbench.experiments.evaluation import (
     episode_costs,
     exact_cost,
+    exact_regret,
     mean_interval,
     reference_policy,
 )
@@ -140,7 +141,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
 
     Paired episodes of the method and ``reference_policy`` on the evaluation seeds; writes
     ``episodes.csv`` (episode_seed, J, J_optimal, regret) and last ``complete.json`` (the
-    config hash, the exact optimal cost, the exact cost of a linear policy, timings, library
+    config hash, the exact optimal cost, the exact cost the policy states, timings, library
     versions). A model-based controller that cannot be built for the env is stored as a
     failed run with the reason.
     """
@@ -199,7 +200,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
             **marker,
             "status": "ok",
             "exact_cost": exact,
-            "exact_regret": None if exact is None else exact - marker["optimal_cost"],
+            "exact_regret": exact_regret(exact, marker["optimal_cost"], problem),
             "eval_seconds": time.perf_counter() - start,
         },
     )

@@ -7,11 +7,13 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 
+from lqbench.controllers import CONTROLLERS
 from lqbench.envs.plants import lost_episodes
-from lqbench.experiments.evaluation import mean_interval, steps_to_reach
+from lqbench.experiments.evaluation import exact_cost, exact_regret, mean_interval, steps_to_reach
 from lqbench.experiments.store import (
     COMPLETE_FILE,
     CONFIG_FILE,
@@ -102,9 +104,36 @@ def _settings(method: dict, learned: bool) -> str:
     return ", ".join(parts)
 
 
+def stated_exact_regret(resolved: dict, optimal: float) -> float | None:
+    """The exact regret a model-based run's controller states, rebuilt from its resolved config.
+
+    For runs stored without one (written before every controller stated its exact cost): the
+    closed form depends on the config alone (env and controller options), never on the run's
+    episodes. None for a controller that states no cost, or whose env or controller no
+    longer builds (an id since withdrawn, a controller registered only where the run was
+    made).
+    """
+    env, method = resolved["env"], resolved["method"]
+    cls = CONTROLLERS.get(method["name"])
+    if cls is None:
+        return None
+    try:
+        probe = gym.make(env["id"], **env["kwargs"])
+        policy = cls.from_env(probe, **method["options"])
+    except (gym.error.Error, ValueError, TypeError):
+        return None
+    problem = probe.unwrapped.problem
+    return exact_regret(exact_cost(policy, problem), optimal, problem)
+
+
 def collect(runs_dir: Path) -> RunStore:
-    """Read every finished run under ``runs_dir`` (sorted by path, so deterministic)."""
+    """Read every finished run under ``runs_dir`` (sorted by path, so deterministic).
+
+    A finished model-based run stored without an exact regret gets the one its controller
+    states (``stated_exact_regret``), computed once per env and controller settings.
+    """
     runs, episodes, curves, incomplete = [], [], [], []
+    stated: dict[str, float | None] = {}
     for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
         directory = config_file.parent
         complete = read_json(directory / COMPLETE_FILE)
@@ -118,6 +147,13 @@ def collect(runs_dir: Path) -> RunStore:
             "method": method["label"] or method["name"],
             "seed": resolved["seed"],
         }
+        learned = "curve" in resolved
+        exact = complete.get("exact_regret")
+        if exact is None and not learned and complete["status"] == "ok":
+            which = json.dumps([resolved["env"], method["name"], method["options"]], sort_keys=True)
+            if which not in stated:
+                stated[which] = stated_exact_regret(resolved, complete["optimal_cost"])
+            exact = stated[which]
         runs.append(
             {
                 **key,
@@ -126,10 +162,10 @@ def collect(runs_dir: Path) -> RunStore:
                 "budget": method["total_timesteps"],
                 "trained": complete.get("trained_timesteps", 0),
                 "optimal_cost": complete["optimal_cost"],
-                "exact_regret": complete.get("exact_regret"),
+                "exact_regret": exact,
                 "train_seconds": complete.get("train_seconds", 0.0),
-                "learned": "curve" in resolved,
-                "settings": _settings(method, "curve" in resolved),
+                "learned": learned,
+                "settings": _settings(method, learned),
             }
         )
         if complete["status"] != "ok":
@@ -159,12 +195,12 @@ def regret_table(store: RunStore) -> pd.DataFrame:
     ``J_i(method) - J_i(optimal)`` averaged over the seeds (pooling episode x seed pairs would
     count each episode once per seed and shrink the interval by up to sqrt(seeds)); the seed
     interval is the t-interval of the per-seed mean regrets (training-seed variability, NaN
-    with one seed). Relative regret is
-    ``mean regret / E[J*]``; ``exact regret`` is ``E[J(K)] - E[J*]`` for a linear policy
-    (NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make
-    the mean infinite: counted, never dropped or capped); ``lost`` is the fraction whose cost
-    is above ``SAT_LOST_FACTOR`` times ``E[J*]`` or infinite (the policy did not bring the
-    plant back, ``lost_episodes``): a finite mean can be all lost episodes. A (env, method)
+    with one seed). Relative regret is ``mean regret / E[J*]``; ``exact regret`` is
+    ``E[J] - E[J*]`` for a controller that states its exact cost (``Controller.exact_cost``;
+    NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make the
+    mean infinite: counted, never dropped or capped); ``lost`` is the fraction whose cost is
+    above ``SAT_LOST_FACTOR`` times ``E[J*]`` or infinite (the policy did not bring the plant
+    back, ``lost_episodes``): a finite mean can be all lost episodes. A (env, method)
     with a failed run has status ``failed`` and NaN numbers.
     """
     rows = []

@@ -1,5 +1,5 @@
-"""Paired regret against theory: exact regret of linear policies, detection of linear policies,
-samples to reach a relative regret."""
+"""Paired regret against theory: exact regret of linear policies, the exact costs policies
+state, samples to reach a relative regret."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from lqbench.experiments.config import EnvSpec
 from lqbench.experiments.evaluation import (
     episode_costs,
     exact_cost,
-    linear_gains,
+    exact_regret,
     reference_policy,
     steps_to_reach,
 )
@@ -65,15 +65,22 @@ def test_copied_envs_reproduce_fresh_envs():
     )
 
 
-def test_linear_gains_detects_linear_state_feedback():
+def test_exact_cost_is_the_cost_the_policy_states():
     env = make_env(DI)
+    problem = env.unwrapped.problem
     lqr = LQR.from_env(env)
-    assert linear_gains(lqr) is not None
-    np.testing.assert_array_equal(linear_gains(lqr), lqr.K)  # stationary on this task
-    # a gain that is not the whole policy does not count, nor does a policy without a gain
-    assert linear_gains(Saturating.from_env(env)) is None
-    assert exact_cost(Saturating.from_env(env), env.unwrapped.problem) is None
-    assert linear_gains(object()) is None
+    assert exact_cost(lqr, problem) == linear_policy_cost(problem, lqr.K)  # stationary here
+    # a gain that is not the whole policy does not count, nor does a policy stating no cost
+    assert exact_cost(Saturating.from_env(env), problem) is None
+    assert exact_cost(object(), problem) is None
+    # exact regret: the stated cost less E[J*], none without a cost or against a bound
+    optimal = optimal_cost(problem)
+    assert exact_regret(exact_cost(lqr, problem), optimal, problem) == pytest.approx(
+        0.0, abs=1e-12 * optimal
+    )
+    assert exact_regret(None, optimal, problem) is None
+    saturated = problem.replace(saturate=True)
+    assert exact_regret(exact_cost(lqr, problem), optimal, saturated) is None
 
 
 @pytest.mark.parametrize(

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 import pytest
 
+from lqbench.controllers import certainty_equivalence_cost
 from lqbench.experiments.evaluation import mean_interval
 from lqbench.experiments.tables import RunStore, curve_table, regret_table
 
@@ -125,3 +127,47 @@ def test_saturated_tasks_mark_their_riccati_cost_as_a_bound():
     table = pd.concat([table, table.assign(env=sat)], ignore_index=True)
     shown = shown_regret_table(table, {sat})
     assert list(shown["E[J*]"]) == ["10", "10 (bound)"]
+
+
+def _stored_run(root, env_id: str, name: str, options: dict, exact_regret, learned=False):
+    """A finished run in the store layout, its completion marker holding ``exact_regret``."""
+    from lqbench.controllers import optimal_cost
+    from lqbench.experiments.store import write_json
+
+    label = name + "".join(f"-{k}" for k in options)
+    directory = root / env_id.split("/")[1] / label / "seed0"
+    directory.mkdir(parents=True)
+    method = {"name": name, "label": label, "options": options, "total_timesteps": 0}
+    resolved = {"env": {"id": env_id, "kwargs": {}}, "method": method, "seed": 0}
+    if learned:
+        method.update(policy="MlpPolicy", n_envs=1, hyperparams={})
+        resolved["curve"] = {}
+    write_json(directory / "config.json", resolved)
+    optimal = optimal_cost(gym.make(env_id).unwrapped.problem)
+    complete = {"status": "ok", "optimal_cost": optimal, "exact_regret": exact_regret}
+    write_json(directory / "complete.json", complete)
+    pd.DataFrame(
+        {"episode_seed": [1], "J": [optimal], "J_optimal": [optimal], "regret": [0.0]}
+    ).to_csv(directory / "episodes.csv", index=False)
+    return label
+
+
+def test_runs_stored_without_an_exact_cost_get_the_one_their_controller_states(tmp_path):
+    """A store written before controllers stated their exact costs: each model-based run's
+    controller, rebuilt from its resolved config, states it; stored values are kept."""
+    from lqbench.controllers import LQG, optimal_cost
+    from lqbench.experiments.tables import collect
+
+    po, sat = "lqbench/DoubleIntegrator-PO-v0", "lqbench/DoubleIntegrator-Sat-v0"
+    steady = _stored_run(tmp_path, po, "LQG", {"steady_state_filter": True}, None)
+    kept = _stored_run(tmp_path, po, "PolePlacementLQG", {}, 123.0)
+    clipped = _stored_run(tmp_path, sat, "LQR", {}, None)
+    agent = _stored_run(tmp_path, po, "PPO", {}, None, learned=True)
+    unknown = _stored_run(tmp_path, po, "NoSuchController", {}, None)
+    runs = collect(tmp_path).runs.set_index("method")["exact_regret"]
+    pb = gym.make(po).unwrapped.problem
+    L = LQG(pb, steady_state_filter=True).observer.L
+    assert runs[steady] == certainty_equivalence_cost(pb, L) - optimal_cost(pb) > 0
+    assert runs[kept] == 123.0
+    for label in (clipped, agent, unknown):  # a bound, a learned policy, nothing to build
+        assert runs[label] is None or np.isnan(runs[label])
