@@ -9,7 +9,14 @@ from gymnasium.utils.env_checker import check_env as gym_check_env
 from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 import lqbench.envs  # noqa: F401
-from lqbench.envs import LinearQuadraticEnv, env_ids, make_plant_env
+from lqbench.envs import (
+    LinearQuadraticEnv,
+    LinearQuadraticVectorEnv,
+    LQProblem,
+    double_integrator,
+    env_ids,
+    make_plant_env,
+)
 
 
 def _rollout(env, actions, seed):
@@ -54,8 +61,65 @@ def test_noise_does_not_depend_on_actions(di):
         X, _ = _rollout(LinearQuadraticEnv(di), a, seed=7)
         w.append(X[1:] - X[:-1] @ di.A.T - (di.u_scale * a.astype(np.float64)) @ di.B.T)
     np.testing.assert_allclose(w[0], w[1], atol=1e-12)
-    # and it is real noise with covariance W: its sample covariance is close to W
-    assert np.abs(w[0]).max() > 0
+
+
+#: Noise vectors per covariance test: 5-sigma bounds of about 3.5% of sqrt(W_ii W_jj) per entry.
+NOISE_SAMPLES = 40_000
+
+
+def _correlated_noise_problem() -> LQProblem:
+    """A stable plant whose W has strong correlations and unequal scales, so a wrong factor
+    (W^2, L'L instead of LL', rows of L permuted) moves the covariance far beyond sampling
+    error."""
+    G = np.array([[1.0, 0.0, 0.0], [0.8, 0.5, 0.0], [-0.6, 0.3, 0.2]])
+    return LQProblem(0.5 * np.eye(3), np.ones((3, 1)), np.eye(3), np.eye(1), W=G @ G.T)
+
+
+def _noise_of_single_env(problem: LQProblem) -> np.ndarray:
+    """NOISE_SAMPLES process-noise vectors of one long zero-input episode of the single env:
+    w[k] = x[k+1] - A x[k]."""
+    pb = problem.replace(horizon=NOISE_SAMPLES)
+    env = LinearQuadraticEnv(pb)
+    env.reset(seed=2024)
+    zero = np.zeros(pb.m, np.float32)
+    X = [env.state]
+    for _ in range(pb.horizon):
+        env.step(zero)
+        X.append(env.state)
+    X = np.array(X)
+    return X[1:] - X[:-1] @ pb.A.T
+
+
+def _noise_of_vector_env(problem: LQProblem) -> np.ndarray:
+    """NOISE_SAMPLES process-noise vectors of 400 zero-input episodes of 100 steps, side by side."""
+    pb, E = problem.replace(horizon=100), 400
+    venv = LinearQuadraticVectorEnv(pb, E)
+    venv.reset(seed=2024)
+    zero = np.zeros((E, pb.m), np.float32)
+    w = []
+    for _ in range(pb.horizon):
+        x = venv.states
+        venv.step(zero)
+        w.append(venv.states - x @ pb.A.T)
+    return np.concatenate(w)
+
+
+@pytest.mark.parametrize("make_problem", [double_integrator, _correlated_noise_problem])
+@pytest.mark.parametrize("noise_of", [_noise_of_single_env, _noise_of_vector_env])
+def test_process_noise_has_mean_zero_and_covariance_W(make_problem, noise_of):
+    """The n = NOISE_SAMPLES noise vectors are i.i.d. N(0, W), so (mean known) the sample
+    covariance S = w'w / n is Wishart: E[S_ij] = W_ij, Var(S_ij) = (W_ij^2 + W_ii W_jj) / n,
+    and the sample mean has Var = W_ii / n. Every entry must lie within 5 standard deviations
+    (a false alarm has probability below 1e-5 for the few entries tested)."""
+    pb = make_problem()
+    w = noise_of(pb)
+    n, W = len(w), pb.W
+    assert n == NOISE_SAMPLES
+    z_mean = w.mean(axis=0) / np.sqrt(np.diag(W) / n)
+    S = w.T @ w / n
+    z_cov = (S - W) / np.sqrt((W**2 + np.outer(np.diag(W), np.diag(W))) / n)
+    assert np.abs(z_mean).max() <= 5.0, z_mean
+    assert np.abs(z_cov).max() <= 5.0, (S, W, z_cov)
 
 
 def test_same_seed_same_episode_and_different_seed_differs(di):
