@@ -1,4 +1,5 @@
-"""Every registered task: determinism, exact paired regret, LQR cost against theory."""
+"""Every registered task: determinism, common random numbers and exact paired regret, the optimal
+cost against theory."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import numpy as np
 import pytest
 import scipy.stats
 
-from lqbench.controllers import LQR, optimal_cost
+from lqbench.controllers import LQG, LQR, optimal_cost
 from lqbench.envs import PLANTS, VARIANTS, env_id, env_ids
 
 FULLY_OBSERVED = [i for i in env_ids() if not i.endswith("-PO-v0")]
@@ -51,12 +52,107 @@ def test_steps_are_deterministic_given_the_seed(env_id_):
     assert not np.array_equal(other, runs[0][0][1:])
 
 
-@pytest.mark.parametrize("env_id_", FULLY_OBSERVED)
-def test_paired_regret_of_the_optimal_controller_is_exactly_zero(env_id_):
+def _optimal_policy(venv):
+    """The task's optimal policy: LQR on the state, LQG (time-varying Kalman filter) on outputs."""
+    if venv.observe == "state":
+        return LQR.from_problem(venv.problem, time_aware=venv.time_aware)
+    return LQG.from_problem(venv.problem, observe="output", time_aware=venv.time_aware)
+
+
+class _Exploring:
+    """A policy plus uniform action noise from its own generator: the optimal policy's
+    actions changed by up to half the box on every step, as an exploring learner's are."""
+
+    def __init__(self, policy, seed: int) -> None:
+        self.policy, self.rng = policy, np.random.default_rng(seed)
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        a, state = self.policy.predict(obs, state)
+        return (a + self.rng.uniform(-0.5, 0.5, a.shape)).astype(np.float32), state
+
+
+def _trajectories(env_id_, seeds, policy_for):
+    """One vector env of len(seeds) envs (env i reset with seeds[i]) under ``policy_for(venv)``:
+    the states (E, T+1, n), physical inputs applied (E, T, m), observations (E, T+1, d) and J."""
+    venv = gym.make_vec(env_id_, num_envs=len(seeds)).unwrapped
+    pb, policy = venv.problem, policy_for(venv)
+    obs, _ = venv.reset(seed=list(seeds))
+    X, U, Y, J, state = [venv.states], [], [obs], np.zeros(len(seeds)), None
+    for _ in range(pb.horizon):
+        a, state = policy.predict(obs, state)
+        a = np.asarray(a, np.float32).astype(np.float64)
+        U.append(pb.u_scale * (np.clip(a, -1.0, 1.0) if pb.saturate else a))
+        obs, _, _, _, info = venv.step(a)
+        X.append(venv.states)
+        Y.append(obs)
+        J += info["cost"]
+    X, U, Y = (np.stack(v, axis=1) for v in (X, U, Y))
+    return X, U, Y, J + info["terminal_cost"]
+
+
+def _process_noise(pb, X, U):
+    """w[k] = x[k+1] - A x[k] - B u[k] recovered from a trajectory, and a bound on its rounding
+    error: the env and this recomputation each sum n + m products (error at most
+    (n + m) eps sum |G_j z_j|, Higham's gamma bound) and round x[k+1] and w[k] once more."""
+    x, x_next = X[:, :-1], X[:, 1:]
+    w = x_next - x @ pb.A.T - U @ pb.B.T
+    size = np.abs(x) @ np.abs(pb.A).T + np.abs(U) @ np.abs(pb.B).T + np.abs(x_next)
+    return w, 2 * (pb.n + pb.m + 2) * np.finfo(float).eps * size
+
+
+def _sensor_noise(pb, X, Y):
+    """v[k] = y[k] - C x[k] recovered from a trajectory, and a bound on its rounding error: the
+    observation is rounded to float32 (relative error eps32 / 2) and C x sums n products."""
+    y = Y[..., : pb.p].astype(np.float64)
+    v = y - X @ pb.C.T
+    err = np.finfo(np.float32).eps * np.abs(y)
+    return v, err + 2 * (pb.n + 1) * np.finfo(float).eps * (np.abs(X) @ np.abs(pb.C).T)
+
+
+@pytest.mark.parametrize("env_id_", env_ids())
+def test_the_noise_realisation_does_not_depend_on_the_actions(env_id_):
+    """Common random numbers, what makes paired regret exact: the optimal policy and a policy
+    with other actions (the optimum plus exploration noise), run on the same seeds, start from
+    the same x0 (bit for bit) and receive the same process noise w[k] and sensor noise v[k]
+    (recovered from each trajectory, to the rounding of that recovery: float64 for w, the
+    float32 observation for v), while different seeds give different noise."""
     seeds = list(range(1_000_000, 1_000_008))
-    J_opt = _episode_costs(env_id_, seeds)
-    J_again = _episode_costs(env_id_, seeds)
-    np.testing.assert_array_equal(J_again - J_opt, np.zeros(len(seeds)))
+    X_a, U_a, Y_a, _ = _trajectories(env_id_, seeds, _optimal_policy)
+    X_b, U_b, Y_b, _ = _trajectories(env_id_, seeds, lambda v: _Exploring(_optimal_policy(v), 1))
+    pb = gym.make(env_id_).unwrapped.problem
+    assert np.abs(U_a - U_b).max() > 0.1 * pb.u_scale.min()  # the actions do differ
+    np.testing.assert_array_equal(X_a[:, 0], X_b[:, 0])
+    np.testing.assert_array_equal(Y_a[:, 0], Y_b[:, 0])
+    (w_a, err_a), (w_b, err_b) = _process_noise(pb, X_a, U_a), _process_noise(pb, X_b, U_b)
+    assert np.all(np.abs(w_a - w_b) <= err_a + err_b)
+    assert np.abs(w_a[0] - w_a[1]).max() > 1e3 * (err_a[0] + err_a[1]).max()  # other seed
+    if not pb.fully_observed:
+        (v_a, err_a), (v_b, err_b) = _sensor_noise(pb, X_a, Y_a), _sensor_noise(pb, X_b, Y_b)
+        assert np.all(np.abs(v_a - v_b) <= err_a + err_b)
+        assert np.abs(v_a[0] - v_a[1]).max() > 1e3 * (err_a[0] + err_a[1]).max()
+
+
+@pytest.mark.parametrize("env_id_", env_ids())
+def test_paired_regret_of_the_optimal_controller_is_exactly_zero(env_id_):
+    """The optimal controller scored twice through different code paths: built from a fresh
+    ``make_vec`` task and stepped in one batched vector env, and built ``from_env`` and
+    stepped in separate single envs (``gym.make``, all wrappers) reset with the same seeds.
+    Both see the same episodes, so their paired regret is exactly zero, episode by episode."""
+    seeds = list(range(1_000_000, 1_000_008))
+    J_vector = _trajectories(env_id_, seeds, _optimal_policy)[-1]
+    envs = [gym.make(env_id_) for _ in seeds]
+    reference = LQR if envs[0].unwrapped.observe == "state" else LQG
+    policy = reference.from_env(envs[0])
+    obs = np.stack([env.reset(seed=s)[0] for env, s in zip(envs, seeds, strict=True)])
+    J_single, state = np.zeros(len(seeds)), None
+    for _ in range(envs[0].unwrapped.problem.horizon):
+        actions, state = policy.predict(obs, state)
+        steps = [env.step(a) for env, a in zip(envs, actions, strict=True)]
+        obs = np.stack([step[0] for step in steps])
+        J_single += [step[4]["cost"] for step in steps]
+    J_single += [step[4]["terminal_cost"] for step in steps]
+    assert np.all(np.isfinite(J_vector))
+    np.testing.assert_array_equal(J_vector - J_single, np.zeros(len(seeds)))
 
 
 @pytest.mark.parametrize("env_id_", OPTIMUM_IDS)
@@ -75,15 +171,12 @@ PARTIALLY_OBSERVED = [i for i in env_ids() if i.endswith("-PO-v0")]
 
 @pytest.mark.parametrize("env_id_", PARTIALLY_OBSERVED)
 def test_lqg_is_the_exact_optimum_of_every_partially_observed_task(env_id_):
-    """Paired regret of the LQG against itself is exactly 0, and E[J*] (closed form, LQG) lies
-    in the t-interval of 400 LQG episodes at familywise level 99% (Bonferroni over the ids)."""
-    from lqbench.controllers import LQG
-
+    """E[J*] (closed form, LQG) lies in the t-interval of 400 LQG episodes at familywise level
+    99% (Bonferroni over the ids)."""
     problem = gym.make(env_id_).unwrapped.problem
-    seeds = list(range(3000, 3400))
-    J = _episode_costs(env_id_, seeds, LQG.from_problem(problem, observe="output"))
-    J_again = _episode_costs(env_id_, seeds, LQG.from_problem(problem, observe="output"))
-    np.testing.assert_array_equal(J_again - J, np.zeros(len(seeds)))
+    J = _episode_costs(
+        env_id_, list(range(3000, 3400)), LQG.from_problem(problem, observe="output")
+    )
     level = 1.0 - 0.01 / len(PARTIALLY_OBSERVED)
     half = scipy.stats.t.ppf(0.5 + level / 2, len(J) - 1) * J.std(ddof=1) / np.sqrt(len(J))
     exact = optimal_cost(problem)
