@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import importlib.util
 import itertools
+import re
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pytest
 import scipy.linalg
@@ -16,6 +18,8 @@ from lqbench.envs import (
     VARIANTS,
     LinearQuadraticVectorEnv,
     cart_pole,
+    env_id,
+    env_ids,
     graph_laplacian,
     make_plant_env,
     make_task,
@@ -23,12 +27,7 @@ from lqbench.envs import (
     random_system,
     shear_building,
 )
-from lqbench.envs.plants import (
-    clipped_lqr_costs,
-    closed_loop_input_std,
-    lost_episodes,
-    saturated_box,
-)
+from lqbench.envs.plants import clipped_lqr_costs, lost_episodes, saturated_box
 from lqbench.envs.registration import SAT_MULTIPLE
 
 
@@ -56,12 +55,21 @@ def test_optimal_policy_stays_in_the_nominal_box(plant):
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
-def test_saturated_variant_has_the_documented_box(plant):
+def test_saturated_box_is_its_multiple_of_the_optimal_inputs_rms(plant):
+    """The -Sat box is SAT_MULTIPLE[plant] episode-RMS sizes of each optimal input (README).
+    Checked by rollout of the LQR on 400 nominal episodes: the per-episode mean square of each
+    physical input u_i (episodes i.i.d.) averages to (u_scale_i / SAT_MULTIPLE)^2 within 5
+    standard errors (familywise false-alarm rate below 1e-4 over all plants and inputs)."""
     pb = make_task(plant, "sat")
     assert pb.saturate and pb.name.endswith("-Sat")
-    np.testing.assert_array_equal(pb.u_scale, saturated_box(make_task(plant), SAT_MULTIPLE[plant]))
-    rms = closed_loop_input_std(make_task(plant), over_episode="mean")
-    np.testing.assert_allclose(pb.u_scale, SAT_MULTIPLE[plant] * rms, rtol=1e-15)
+    nominal = make_task(plant)
+    a = _lqr_rollout(nominal, episodes=400, seed=77)[0]
+    mean_square = ((a.astype(np.float64) * nominal.u_scale) ** 2).mean(axis=1)  # (episodes, m)
+    estimate = mean_square.mean(axis=0)
+    stderr = mean_square.std(axis=0, ddof=1) / np.sqrt(len(mean_square))
+    target = (pb.u_scale / SAT_MULTIPLE[plant]) ** 2
+    assert np.all(stderr > 0)  # every input is used by the optimum
+    assert np.all(np.abs(estimate - target) <= 5.0 * stderr), (estimate, target, stderr)
 
 
 @pytest.mark.parametrize("plant", sorted(PLANTS))
@@ -212,17 +220,51 @@ def test_unknown_plant_keyword_is_rejected():
         make_task("CartPole", mas=1.0)
 
 
-def test_every_variant_is_listed():
-    assert list(VARIANTS) == ["nominal", "finite", "po", "sat"]
+#: What the task of each id suffix is (README's table of ids), read off the registered env.
+SUFFIX_MEANING = {
+    "": lambda pb, env: (
+        pb.infinite_horizon and pb.fully_observed and not pb.saturate and not env.time_aware
+    ),
+    "-Finite": lambda pb, env: not pb.infinite_horizon and env.time_aware and not pb.saturate,
+    "-PO": lambda pb, env: not pb.fully_observed and env.observe == "output" and not pb.saturate,
+    "-Sat": lambda pb, env: pb.saturate and pb.infinite_horizon and pb.fully_observed,
+}
+
+
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_each_variant_suffix_registers_the_task_of_that_variant(plant):
+    """VARIANTS maps each variant to its id suffix: every id of the plant carries one of the
+    README's suffixes and builds the task that suffix stands for and no other, each variant's
+    id (``env_id``) builds that variant's task (``make_task``), and the README lists each id."""
+    readme = (Path(__file__).parents[2] / "README.md").read_text()
+    assert sorted(VARIANTS.values()) == sorted(SUFFIX_MEANING)
+    ids = [i for i in env_ids() if re.fullmatch(rf"lqbench/{plant}(-[A-Za-z]+)?-v\d+", i)]
+    assert len(ids) == len(VARIANTS)
+    for variant, suffix in VARIANTS.items():
+        name = env_id(plant, variant)
+        assert name in ids and re.fullmatch(rf"lqbench/{plant}{suffix}-v\d+", name), name
+        env = gym.make(name).unwrapped
+        holds = {s for s, means in SUFFIX_MEANING.items() if means(env.problem, env)}
+        assert holds == {suffix}, (name, holds)
+        task = make_task(plant, variant)
+        np.testing.assert_array_equal(env.problem.terminal_weight, task.terminal_weight)
+        np.testing.assert_array_equal(env.problem.u_scale, task.u_scale)
+        assert re.search(rf"`lqbench/<Plant>{suffix}-v\d+`", readme), suffix
+
+
+def _sat_boxes_script():
+    """benchmarks/sat_boxes.py, the design script of the saturated boxes, as a module."""
+    path = Path(__file__).parents[2] / "benchmarks" / "sat_boxes.py"
+    spec = importlib.util.spec_from_file_location("sat_boxes", path)
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    return script
 
 
 def test_design_script_tabulates_the_boxes():
     """benchmarks/sat_boxes.py, on fewer episodes: a stable plant keeps one RMS size, and the
     loss rate falls as the box grows."""
-    path = Path(__file__).parents[2] / "benchmarks" / "sat_boxes.py"
-    spec = importlib.util.spec_from_file_location("sat_boxes", path)
-    script = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(script)
+    script = _sat_boxes_script()
     chosen, rows = script.plant_table("MassSpringDamper", 2000)
     assert chosen == SAT_MULTIPLE["MassSpringDamper"] == 1.0
     assert len(rows) == len(script.SAT_GRID)
@@ -231,3 +273,24 @@ def test_design_script_tabulates_the_boxes():
     assert lost[0] > 0.1 and lost[-1] == 0.0
     assert all(a >= b for a, b in itertools.pairwise(lost))
     assert chosen is not None and chosen <= SAT_MULTIPLE["Quadrotor"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("plant", sorted(PLANTS))
+def test_saturated_multiple_is_the_tightest_grid_box_that_loses_no_design_episode(plant):
+    """What SAT_MULTIPLE means (README): the smallest multiple of the design grid with which
+    the clipped LQR loses none of the 20 000 design episodes. On those episodes (the design
+    script's seeds) the chosen box loses none and the next smaller grid box loses some."""
+    script = _sat_boxes_script()
+    pb, grid, chosen = make_task(plant), list(script.SAT_GRID), SAT_MULTIPLE[plant]
+    smaller = grid[: grid.index(chosen)][-1:]
+    boxes = [saturated_box(pb, c) for c in [chosen, *smaller]]
+    lost = np.zeros(len(boxes), dtype=np.int64)
+    for chunk in range(script.EPISODES // script.CHUNK):
+        J_opt, J_clip, _ = clipped_lqr_costs(
+            pb, boxes, episodes=script.CHUNK, seed=script.SEED + chunk
+        )
+        lost += lost_episodes(J_clip, J_opt.mean()).sum(axis=1)
+    assert lost[0] == 0, f"{plant}: box {chosen} loses {lost[0]} design episodes"
+    if smaller:
+        assert lost[1] > 0, f"{plant}: the smaller grid box {smaller[0]} loses none"
