@@ -94,10 +94,13 @@ def test_regret_table_against_theory(sweep):
     for method in ("PPO", "TD3"):
         row = table.loc[method]
         assert np.isnan(row["exact regret"])  # not a linear policy
-        assert row["seeds"] == 2 and 0.0 <= row["diverged"] <= 1.0
-        if row["diverged"] == 0:
-            assert row["regret low"] <= row["mean regret"] <= row["regret high"]
-            assert row["relative regret"] == pytest.approx(row["mean regret"] / row["E[J*]"])
+        assert row["seeds"] == 2
+        # SB3 returns actions inside the box (PPO clips them, TD3 squashes them with tanh): a
+        # force of at most u_scale on the double integrator for 200 steps keeps x, and so J,
+        # finite, so no episode diverges whatever the agent learned
+        assert row["diverged"] == 0.0
+        assert row["regret low"] <= row["mean regret"] <= row["regret high"]
+        assert row["relative regret"] == pytest.approx(row["mean regret"] / row["E[J*]"])
 
 
 def test_run_store_layout_and_pairing(sweep):
