@@ -25,10 +25,25 @@ def test_precomputed_words_serve_pcg64_only():
         gens[0].bit_generator.seed_seq.generate_state(2)
 
 
-def test_large_finite_actions_are_accepted(di):
-    from lqbench.envs import LinearQuadraticVectorEnv
+def test_large_finite_actions_are_accepted_and_applied(di):
+    """Actions whose sum overflows (the vector env's one-reduction finiteness check fails) but
+    whose entries are all finite are neither rejected nor altered: each env steps exactly as the
+    single env with its seed steps on that action (u_scale is tiny so that u stays finite)."""
+    from lqbench.envs import LinearQuadraticEnv, LinearQuadraticVectorEnv, spawn_seeds
 
-    venv = LinearQuadraticVectorEnv(di, 2)
+    pb = di.replace(u_scale=1e-300)
+    actions = np.full((2, 1), 1e308)
+    with np.errstate(over="ignore"):
+        assert not np.isfinite(actions.sum())  # the case under test
+    venv = LinearQuadraticVectorEnv(pb, 2)
     venv.reset(seed=0)
-    with np.errstate(over="ignore", invalid="ignore"):
-        venv.step(np.full((2, 1), 1e308))  # their sum overflows, yet every entry is finite
+    with np.errstate(over="ignore"):
+        obs, _, _, _, info = venv.step(actions)
+    assert np.all(np.isfinite(venv.states)) and np.all(np.isfinite(info["cost"]))
+    for i, seed in enumerate(spawn_seeds(0, 2)):
+        env = LinearQuadraticEnv(pb)
+        env.reset(seed=seed)
+        single_obs, _, _, _, single_info = env.step(actions[i])
+        np.testing.assert_array_equal(venv.states[i], env.state)
+        np.testing.assert_array_equal(obs[i], single_obs)
+        assert info["cost"][i] == single_info["cost"]
