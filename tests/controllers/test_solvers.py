@@ -156,21 +156,29 @@ def test_verification_reports_the_residual_value():
 
 @pytest.mark.parametrize("seed", [3, 4, 11, 19])
 def test_badly_scaled_input_is_verified_where_scipy_is_not(seed):
-    """SciPy returns an unverified answer here; ours returns a verified one or raises."""
+    """A = S^-1 G S, B = S^-1 b with S = diag(10^U(-6, 6)): a diagonal change of coordinates of
+    a random (G, b), well posed by construction: (A, B) is stabilisable exactly when (G, b) is
+    (PBH rank test, checked in the well-scaled coordinates) and Q > 0 makes it detectable, so a
+    unique stabilising solution exists. SciPy returns an answer that fails verification; ours
+    must return a verified one."""
     rng = np.random.default_rng(seed)
     S = np.diag(10.0 ** rng.uniform(-6, 6, 4))
-    A = np.linalg.solve(S, rng.normal(size=(4, 4)) @ S)
-    B = np.linalg.solve(S, rng.normal(size=(4, 1)))
+    G, b = rng.normal(size=(4, 4)), rng.normal(size=(4, 1))
+    A, B = np.linalg.solve(S, G @ S), np.linalg.solve(S, b)
     Q, R, N = np.diag(10.0 ** rng.uniform(-6, 6, 4)), np.eye(1), np.zeros((4, 1))
+    unstable = [lam for lam in np.linalg.eigvals(G) if abs(lam) >= 1.0]
+    assert unstable  # an unstable mode, so a stabilising solution is a real requirement
+    for lam in unstable:
+        s_min = np.linalg.svd(np.hstack([lam * np.eye(4) - G, b]), compute_uv=False)[-1]
+        assert s_min > 1e-3 * np.linalg.norm(G, 2)  # (G, b) controllable at lam, robustly
     P_scipy = scipy.linalg.solve_discrete_are(A, B, Q, R)
     assert dare_residual(P_scipy, A, B, Q, R, N) > RESIDUAL_RTOL  # SciPy did not check
-    try:
-        with warnings.catch_warnings():  # nor warnings from the solvers it tried on the way
-            warnings.simplefilter("error")
-            P = solve_dare(A, B, Q, R)
-    except RiccatiError:
-        return
+    with warnings.catch_warnings():  # nor warnings from the solvers it tried on the way
+        warnings.simplefilter("error")
+        P = solve_dare(A, B, Q, R)
     assert dare_residual(P, A, B, Q, R, N) <= RESIDUAL_RTOL
+    K, _ = dlqr(A, B, Q, R)
+    assert np.max(np.abs(np.linalg.eigvals(G - (S @ B) @ K @ np.linalg.inv(S)))) < 1
 
 
 @pytest.mark.parametrize(
