@@ -11,11 +11,28 @@ from lqbench.envs.linalg import dare_residual
 from tests.problems import random_problem
 
 
-def test_graph_laplacian_average_cost_matches_published_value():
-    """Unstable graph-Laplacian system (Dean et al., 2019): tr(P W) = 0.13729."""
+def test_graph_laplacian_average_cost_matches_its_closed_form():
+    """The unstable graph-Laplacian system (spectral radius 1.024) of Dean, Mania, Matni,
+    Recht and Tu, "On the Sample Complexity of the Linear Quadratic Regulator" (Found. Comput.
+    Math. 20, 2020): A = 1.01 I + 0.01 (adjacency of the path on 3 nodes), B = R = W = I,
+    Q = 1e-3 I. A is symmetric and every other matrix a multiple of I, so the DARE decouples
+    along A's eigenvectors: A = U diag(a) U', P = U diag(p) U', p_k the positive root of the
+    scalar DARE (b = r = 1) p^2 + (1 - a^2 - q) p - q = 0, and a_k = 1.01 + 0.02 cos(k pi / 4),
+    k = 1, 2, 3 (tridiagonal Toeplitz). The average optimal cost tr(P W) = sum_k p_k; the
+    figure 0.13729 is that closed form rounded to five digits."""
     A = np.array([[1.01, 0.01, 0.0], [0.01, 1.01, 0.01], [0.0, 0.01, 1.01]])
-    P = solve_dare(A, np.eye(3), 1e-3 * np.eye(3), np.eye(3))
-    assert np.trace(P) == pytest.approx(0.13729, abs=5e-6)
+    q = 1e-3
+    a = 1.01 + 0.02 * np.cos(np.arange(1, 4) * np.pi / 4)
+    np.testing.assert_allclose(np.linalg.eigvalsh(A), np.sort(a), rtol=1e-15)
+    c = 1.0 - a**2 - q
+    p = (-c + np.sqrt(c**2 + 4.0 * q)) / 2.0
+    assert np.sum(p) == pytest.approx(0.13729, abs=5e-6)  # half a unit in the last digit
+    P = solve_dare(A, np.eye(3), q * np.eye(3), np.eye(3))
+    # each p_k is a simple root of a well-separated quadratic (discriminant >= 4q): the answer
+    # is accurate to a few rounding errors, far inside 1e-12
+    assert np.trace(P) == pytest.approx(np.sum(p), rel=1e-12)
+    _, U = np.linalg.eigh(A)
+    np.testing.assert_allclose(U.T @ P @ U, np.diag(np.sort(p)), atol=1e-12 * p.max())
 
 
 @pytest.mark.parametrize("seed", range(5))
