@@ -4,7 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: report test lint bench full clean
+.PHONY: report test test-all lint bench full clean
 
 # Reinstall only when the project metadata or the pinned versions change.
 $(STAMP): pyproject.toml constraints.txt
@@ -16,10 +16,16 @@ $(STAMP): pyproject.toml constraints.txt
 report: $(STAMP)
 	$(BIN)/lqbench run configs/quick.yaml --report-dir reports/quick --jobs 2
 
+# Lint and the fast tests. pytest exits 5 when it collects nothing: not a failure here.
 test: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
-	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/python -m pytest -q -m "not slow" || test $$? -eq 5
+
+# Every test: `test`, then those marked slow (training, long sweeps). `make test test-all`
+# runs each test once.
+test-all: test
+	$(BIN)/python -m pytest -q -m slow || test $$? -eq 5
 
 lint: $(STAMP)
 	$(BIN)/ruff check --fix .

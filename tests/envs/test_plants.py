@@ -261,6 +261,7 @@ def _sat_boxes_script():
     return script
 
 
+@pytest.mark.slow
 def test_design_script_tabulates_the_boxes():
     """benchmarks/sat_boxes.py, on fewer episodes: a stable plant keeps one RMS size, and the
     loss rate falls as the box grows."""

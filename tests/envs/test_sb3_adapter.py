@@ -76,6 +76,7 @@ def test_lqr_evaluates_on_the_adapter_and_vecnormalize_wraps_it():
     assert norm.reset().shape == (4, 4)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", [PPO, SAC, TD3])
 def test_sb3_agents_train_on_the_adapter(algo):
     env = make_sb3_vec_env("lqbench/DoubleIntegrator-v0", 2 if algo is PPO else 1, seed=0)

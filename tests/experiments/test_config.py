@@ -71,7 +71,15 @@ def _ppo(**changes):
     return method
 
 
-@pytest.mark.parametrize("path", sorted((ROOT / "configs").glob("*.yaml")))
+def _shipped_configs() -> list:
+    # validating full.yaml builds every agent of the whole benchmark (about 170): slow
+    return [
+        pytest.param(path, marks=[pytest.mark.slow] if path.name == "full.yaml" else [])
+        for path in sorted((ROOT / "configs").glob("*.yaml"))
+    ]
+
+
+@pytest.mark.parametrize("path", _shipped_configs())
 def test_shipped_configs_are_valid(path):
     cfg = load_config(path)
     assert cfg.methods and any(not m.learned for m in cfg.methods)

@@ -56,11 +56,14 @@ def _assert_same_tables(a, b):
 
 @pytest.fixture(scope="module")
 def sweep(tmp_path_factory):
+    """The tiny config's sweep, run once for the module: it trains PPO and TD3 on two seeds, so
+    every test that uses it is marked slow (``make test-all``)."""
     root = _fresh(tmp_path_factory, "sweep")
     assert main(_argv(root)) == 0
     return root
 
 
+@pytest.mark.slow
 def test_report_files_exist_and_parse(sweep):
     rep = sweep / "rep"
     text = (rep / "report.md").read_text()
@@ -83,6 +86,7 @@ def test_report_files_exist_and_parse(sweep):
     )
 
 
+@pytest.mark.slow
 def test_regret_table_against_theory(sweep):
     table = pd.read_csv(sweep / "rep" / "regret.csv").set_index("method")
     assert list(table.index) == ["LQR", "PPO", "TD3"]
@@ -103,6 +107,7 @@ def test_regret_table_against_theory(sweep):
         assert row["relative regret"] == pytest.approx(row["mean regret"] / row["E[J*]"])
 
 
+@pytest.mark.slow
 def test_run_store_layout_and_pairing(sweep):
     runs = sweep / "runs" / RUN[0] / RUN[1]
     run = runs / "PPO" / "seed1"
@@ -132,6 +137,7 @@ def test_run_store_layout_and_pairing(sweep):
     assert resolved["seed"] == 1 and resolved["method"]["normalize"]["gamma"] == 0.99
 
 
+@pytest.mark.slow
 def test_evaluation_uses_the_frozen_normalisation(sweep):
     """The stored evaluation table is reproduced from the stored model and VecNormalize
     statistics; without the statistics the same model scores differently."""
@@ -153,6 +159,7 @@ def test_evaluation_uses_the_frozen_normalisation(sweep):
     assert not np.array_equal(raw, J)
 
 
+@pytest.mark.slow
 def test_learning_curve(sweep):
     run = sweep / "runs" / RUN[0] / RUN[1] / "PPO" / "seed0"
     curve = pd.read_csv(run / "learning_curve.csv")
@@ -169,6 +176,7 @@ def test_learning_curve(sweep):
     assert list(td3["steps"]) == [0, 128, 160]
 
 
+@pytest.mark.slow
 def test_finished_runs_are_not_recomputed(sweep, tmp_path):
     markers = sorted((sweep / "runs").glob("**/complete.json"))
     before = {p: p.stat().st_mtime_ns for p in markers}
@@ -178,6 +186,7 @@ def test_finished_runs_are_not_recomputed(sweep, tmp_path):
     assert {p: p.stat().st_mtime_ns for p in markers} == before
 
 
+@pytest.mark.slow
 def test_a_changed_config_reruns_what_it_changes(tmp_path_factory, sweep):
     root = _fresh(tmp_path_factory, "changed")
     shutil.copytree(sweep / "runs", root / "runs")
@@ -194,6 +203,7 @@ def test_a_changed_config_reruns_what_it_changes(tmp_path_factory, sweep):
     assert td3["steps"].iloc[-1] == 96
 
 
+@pytest.mark.slow
 def test_killed_sweep_resumes_to_the_same_tables(tmp_path_factory, sweep, monkeypatch):
     """Crash in the middle of training one run (leaving a partial run directory), then in the
     middle of evaluating another; each rerun completes the sweep, and the final tables equal
@@ -235,6 +245,7 @@ def test_killed_sweep_resumes_to_the_same_tables(tmp_path_factory, sweep, monkey
     _assert_same_tables(root, sweep)
 
 
+@pytest.mark.slow
 def test_parallel_jobs_give_the_sequential_results(tmp_path_factory, sweep):
     """Two pool processes, a fresh store: bit-identical result files (the same seeds give the
     same results, whatever process trains them)."""
@@ -243,6 +254,7 @@ def test_parallel_jobs_give_the_sequential_results(tmp_path_factory, sweep):
     _assert_same_tables(root, sweep)
 
 
+@pytest.mark.slow
 def test_train_then_evaluate_subcommands(tmp_path_factory, sweep, capsys):
     root = _fresh(tmp_path_factory, "stages")
     common = [str(root / "cfg.yaml"), "--runs-dir", str(root / "runs"), "--method", "PPO"]
@@ -260,6 +272,7 @@ def test_train_then_evaluate_subcommands(tmp_path_factory, sweep, capsys):
     assert set(pd.read_csv(root / "rep" / "regret.csv")["method"]) == {"PPO"}
 
 
+@pytest.mark.slow
 def test_different_seeds_give_different_agents(sweep):
     runs = sweep / "runs" / RUN[0] / RUN[1] / "PPO"
     a, b = (pd.read_csv(runs / f"seed{k}" / "episodes.csv") for k in (0, 1))
@@ -304,6 +317,7 @@ def test_failed_and_diverging_baselines_are_reported(tmp_path_factory, monkeypat
     assert matplotlib.image.imread(root / "rep" / "relative_regret.png").ndim == 3
 
 
+@pytest.mark.slow
 def test_large_reports_get_one_regret_figure_per_plant(sweep, tmp_path, monkeypatch):
     from lqbench.experiments import report
 
