@@ -1,4 +1,5 @@
-"""Experiment configs, training, paired regret evaluation, the run store, reports and the CLI."""
+"""Experiment configs, learners, training, paired regret evaluation, the run store, reports and
+the CLI."""
 
 from __future__ import annotations
 
@@ -21,15 +22,33 @@ from lqbench.experiments.evaluation import (
     reference_policy,
     steps_to_reach,
 )
+from lqbench.experiments.learners import (
+    LEARNERS,
+    BaseLearner,
+    EnvFactory,
+    LearnCallback,
+    Learner,
+    LearnerError,
+    Policy,
+    learner_class,
+    register_learner,
+)
 from lqbench.experiments.report import write_report
 from lqbench.experiments.runner import RunResult, evaluate_run, execute_run, run_sweep, train_run
 
 __all__ = [
+    "LEARNERS",
+    "BaseLearner",
     "ConfigError",
+    "EnvFactory",
     "EnvSpec",
     "EvaluationSpec",
     "ExperimentConfig",
+    "LearnCallback",
+    "Learner",
+    "LearnerError",
     "MethodSpec",
+    "Policy",
     "RunResult",
     "RunSpec",
     "episode_costs",
@@ -37,10 +56,12 @@ __all__ = [
     "exact_cost",
     "execute_run",
     "expand_runs",
+    "learner_class",
     "linear_gains",
     "load_config",
     "mean_interval",
     "reference_policy",
+    "register_learner",
     "resolve_method",
     "run_sweep",
     "steps_to_reach",

@@ -1,18 +1,45 @@
-"""SB3 algorithms from config entries: classes, signatures, schedules, action noise."""
+"""The SB3 learner: stable-baselines3 and sb3-contrib algorithms (PPO, SAC, TD3, A2C, DDPG,
+RecurrentPPO) behind the ``Learner`` protocol.
+
+Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise),
+the algorithm's constructor keywords from it, the training ``VecEnv`` (``VecNormalize``,
+``VecFrameStack``), the policy a trained model evaluates as (frozen normalisation, the same
+frame stack), and ``SB3Learner``, which checks, resolves, trains, saves and loads.
+"""
 
 from __future__ import annotations
 
-import collections.abc
+import dataclasses
 import inspect
-import re
+import pickle
 import types
 import typing
+from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
+import sb3_contrib
+import stable_baselines3
+import torch
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize, unwrap_vec_normalize
 
-from lqbench.experiments.config import LEARNED_METHODS, ActionNoiseSpec, MethodSpec
+from lqbench.experiments.learners import SB3_ALGORITHMS, EnvFactory, LearnCallback
+from lqbench.experiments.specs import (
+    ActionNoiseSpec,
+    ConfigError,
+    MethodSpec,
+    NormalizeSpec,
+    apply_override,
+    check_keywords,
+    closest,
+    linear_schedule_start,
+    method_parts,
+)
+from lqbench.experiments.store import MODEL_FILE, NORMALIZE_FILE, TENSORBOARD_DIR, atomic_file
 
 #: Constructor keywords that the pipeline sets itself (or a method field sets), never
 #: ``hyperparams``.
@@ -32,20 +59,12 @@ SCHEDULED = ("learning_rate", "clip_range", "clip_range_vf")
 #: Action noise kinds of ``ActionNoiseSpec.kind``.
 NOISE_KINDS = ("normal", "ornstein-uhlenbeck")
 
-_LINEAR = re.compile(r"lin_([-+0-9.eE]+)")
-
 
 def algorithm_class(name: str) -> type[Any]:
     """The SB3 (or sb3-contrib) algorithm class of a config method name (``PPO``, ...)."""
-    if name not in LEARNED_METHODS:
-        raise ValueError(f"unknown learned method {name!r}; valid: {list(LEARNED_METHODS)}")
-    if name == "RecurrentPPO":
-        import sb3_contrib
-
-        return sb3_contrib.RecurrentPPO
-    import stable_baselines3
-
-    return getattr(stable_baselines3, name)
+    if name not in SB3_ALGORITHMS:
+        raise ValueError(f"unknown SB3 algorithm {name!r}; valid: {list(SB3_ALGORITHMS)}")
+    return sb3_contrib.RecurrentPPO if name == "RecurrentPPO" else getattr(stable_baselines3, name)
 
 
 def algorithm_parameters(name: str) -> dict[str, inspect.Parameter]:
@@ -76,59 +95,13 @@ class LinearSchedule:
 
 def parse_schedule(value: Any) -> LinearSchedule | None:
     """``LinearSchedule(x)`` for the string ``lin_<x>``, None for anything else."""
-    if not isinstance(value, str):
-        return None
-    match = _LINEAR.fullmatch(value)
-    if match is None:
-        return None
-    try:
-        return LinearSchedule(float(match.group(1)))
-    except ValueError:
-        return None
-
-
-def value_matches(value: Any, annotation: Any) -> bool:
-    """Whether a YAML value fits a constructor annotation (lenient where it cannot tell).
-
-    Numbers follow YAML (an int is a valid float, a bool is not a number); a ``Callable``
-    (a schedule) accepts ``lin_<x>``; lists stand for tuples.
-    """
-    if annotation is inspect.Parameter.empty or annotation is Any:
-        return True
-    origin = typing.get_origin(annotation)
-    if origin in (typing.Union, types.UnionType):
-        return any(value_matches(value, a) for a in typing.get_args(annotation))
-    if annotation is type(None):
-        return value is None
-    is_number = isinstance(value, int | float) and not isinstance(value, bool)
-    if annotation is float:
-        return is_number
-    if annotation is int:
-        return isinstance(value, int) and not isinstance(value, bool)
-    if annotation in (bool, str):
-        return isinstance(value, annotation)
-    if origin is collections.abc.Callable or annotation is collections.abc.Callable:
-        return parse_schedule(value) is not None
-    if origin is dict or annotation is dict:
-        return isinstance(value, dict)
-    if origin in (list, tuple) or annotation in (list, tuple):
-        return isinstance(value, list)
-    if origin is type:
-        return False  # classes cannot come from YAML
-    return not isinstance(annotation, type) or isinstance(value, annotation)
-
-
-def describe_annotation(annotation: Any) -> str:
-    """A short readable form of an annotation for error messages."""
-    text = str(annotation) if not isinstance(annotation, type) else annotation.__name__
-    return text.replace("collections.abc.Callable[[float], float]", "schedule (lin_<x>)")
+    initial = linear_schedule_start(value)
+    return None if initial is None else LinearSchedule(initial)
 
 
 def _policy_kwargs(policy_kwargs: dict[str, Any]) -> dict[str, Any]:
     """A fresh copy (SB3 adds keys to the dict it is given) with ``activation_fn`` names such
     as ``Tanh`` or ``ReLU`` turned into ``torch.nn`` classes."""
-    import torch
-
     out = dict(policy_kwargs)
     act = out.get("activation_fn")
     if isinstance(act, str):
@@ -144,8 +117,6 @@ def _policy_kwargs(policy_kwargs: dict[str, Any]) -> dict[str, Any]:
 
 def make_action_noise(spec: ActionNoiseSpec, n_actions: int) -> Any:
     """SB3 action noise of standard deviation ``sigma`` on each of ``n_actions`` inputs."""
-    from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
-
     mean, sigma = np.zeros(n_actions), spec.sigma * np.ones(n_actions)
     if spec.kind == "normal":
         return NormalActionNoise(mean, sigma)
@@ -199,3 +170,262 @@ def build_agent(
         tensorboard_log=tensorboard_log,
         **kwargs,
     )
+
+
+def make_training_env(
+    env_factory: EnvFactory,
+    n_envs: int,
+    seed: int,
+    normalize: NormalizeSpec | None,
+    frame_stack: int = 1,
+) -> Any:
+    """The SB3 ``VecEnv`` an agent trains on: ``n_envs`` envs of ``env_factory.vector_env``,
+    env ``i`` seeded ``seed + i``, under ``VecNormalize`` (training mode) when ``normalize``
+    is given, then ``VecFrameStack`` of ``frame_stack`` observations when it exceeds 1."""
+    venv = env_factory.vector_env(n_envs, seed)
+    if normalize is not None:
+        venv = VecNormalize(
+            venv,
+            norm_obs=normalize.norm_obs,
+            norm_reward=normalize.norm_reward,
+            clip_obs=normalize.clip_obs,
+            clip_reward=normalize.clip_reward,
+            gamma=0.99 if normalize.gamma is None else normalize.gamma,
+            epsilon=normalize.epsilon,
+        )
+    if frame_stack > 1:
+        venv = VecFrameStack(venv, frame_stack)
+    return venv
+
+
+class NormalizedPolicy:
+    """A trained model behind frozen ``VecNormalize`` observation statistics and, when it was
+    trained on stacked frames, the same frame stack.
+
+    ``predict`` normalises raw env observations as training did, stacks the last
+    ``frame_stack`` of them as SB3's ``VecFrameStack`` does (zeros before the episode's first
+    observation; a row restarts where ``episode_start`` is True) and queries the model
+    deterministically; rewards are never involved, so evaluation scores ``J`` from the env's
+    ``info`` exactly as for any other policy.
+
+    Args:
+        model: An SB3 model.
+        normalizer: The ``VecNormalize`` whose ``obs_rms`` the model trained under, or None.
+        frame_stack: Number of stacked observations the model expects (1: none).
+    """
+
+    def __init__(self, model: Any, normalizer: Any = None, frame_stack: int = 1):
+        self.model = model
+        self.normalizer = normalizer
+        self.frame_stack = frame_stack
+        self._frames: np.ndarray | None = None
+
+    def _stack(self, observation: np.ndarray, episode_start: np.ndarray | None) -> np.ndarray:
+        obs = np.atleast_2d(observation)
+        d = obs.shape[-1]
+        if self._frames is None or self._frames.shape[0] != obs.shape[0]:
+            self._frames = np.zeros((obs.shape[0], d * self.frame_stack), dtype=obs.dtype)
+        elif episode_start is not None:
+            self._frames[np.asarray(episode_start, dtype=bool).reshape(-1)] = 0
+        self._frames = np.roll(self._frames, -d, axis=-1)
+        self._frames[:, -d:] = obs
+        stacked = self._frames.copy()
+        return stacked[0] if np.ndim(observation) == 1 else stacked
+
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]:
+        """SB3's ``predict`` on raw observations."""
+        if self.normalizer is not None:
+            observation = self.normalizer.normalize_obs(observation)
+        if self.frame_stack > 1:
+            if state is None and episode_start is None:
+                self._frames = None  # a new batch of episodes
+            observation = self._stack(observation, episode_start)
+        return self.model.predict(
+            observation, state=state, episode_start=episode_start, deterministic=deterministic
+        )
+
+
+class _Reporter(BaseCallback):
+    """Reports SB3's progress to a ``LearnCallback``: at the start, after every vectorised
+    step and at the end, with the current model behind the current normalisation statistics
+    (which evaluation does not update)."""
+
+    def __init__(self, callback: LearnCallback, frame_stack: int):
+        super().__init__()
+        self.callback, self.frame_stack = callback, frame_stack
+
+    def _policy(self) -> NormalizedPolicy:
+        normalizer = unwrap_vec_normalize(self.training_env)
+        return NormalizedPolicy(self.model, normalizer, self.frame_stack)
+
+    def _on_training_start(self) -> None:
+        self.callback(self.num_timesteps, self._policy())
+
+    def _on_step(self) -> bool:
+        self.callback(self.num_timesteps, self._policy())
+        return True
+
+    def _on_training_end(self) -> None:
+        self.callback(self.num_timesteps, self._policy(), final=True)
+
+
+def _default_policy(name: str) -> str:
+    return "MlpLstmPolicy" if name == "RecurrentPPO" else "MlpPolicy"
+
+
+class SB3Learner:
+    """An SB3 or sb3-contrib algorithm as a learner: the config names the algorithm.
+
+    ``hyperparams`` are the algorithm's constructor keywords (checked against its signature);
+    the method's ``policy``, ``n_envs``, ``normalize`` (``VecNormalize``, saved with the model
+    and frozen at evaluation), ``frame_stack`` (``VecFrameStack``) and ``action_noise`` set up
+    the rest. A run directory holds ``model.zip`` and, when normalised, ``vecnormalize.pkl``;
+    TensorBoard logs go to ``<log_dir>/tensorboard``.
+
+    Args:
+        method: A resolved method whose name is one of ``SB3_ALGORITHMS``.
+    """
+
+    def __init__(self, method: MethodSpec):
+        self.method = method
+        self.model: Any = None
+        self.normalizer: VecNormalize | None = None
+
+    @classmethod
+    def validate(cls, method: MethodSpec, where: str, envs: Sequence[EnvFactory]) -> None:
+        """Check the entry and its overrides (reserved keywords, schedules, the algorithm's
+        keywords and their types, action noise), then, on each env, the policy name and the
+        frame stack, and build the agent once (no training), so a bad policy name or policy
+        keyword fails here rather than after other runs have trained.
+
+        Raises:
+            ConfigError: Naming the key path, the expected and the found value.
+        """
+        algorithm = algorithm_class(method.name)
+        params = {k: p.annotation for k, p in algorithm_parameters(method.name).items()}
+        for part_where, part in method_parts(method, where):
+            for hp, value in part.hyperparams.items():
+                if RESERVED.get(hp):
+                    raise ConfigError(
+                        f"{part_where}.hyperparams.{hp}: not a hyperparameter here: {RESERVED[hp]}"
+                    )
+                if isinstance(value, str) and value.startswith("lin_") and hp not in SCHEDULED:
+                    raise ConfigError(
+                        f"{part_where}.hyperparams.{hp}: a linear schedule {value!r} is only "
+                        f"accepted for {list(SCHEDULED)}"
+                    )
+            check_keywords(
+                part.hyperparams, params, f"{part_where}.hyperparams", algorithm.__name__
+            )
+            noise = part.action_noise
+            if noise is not None and noise.kind not in NOISE_KINDS:
+                raise ConfigError(
+                    f"{part_where}.action_noise.kind: expected one of {list(NOISE_KINDS)}; "
+                    f"found {noise.kind!r}{closest(noise.kind, list(NOISE_KINDS))}"
+                )
+            if noise is not None and "action_noise" not in inspect.signature(algorithm).parameters:
+                raise ConfigError(f"{part_where}.action_noise: {method.name} takes no action noise")
+        for factory in envs:
+            resolved = cls.resolve(apply_override(method, factory.spec.id))
+            cls._check_resolved(resolved, f"{where} on {factory.spec.id}", factory)
+
+    @classmethod
+    def _check_resolved(cls, method: MethodSpec, where: str, factory: EnvFactory) -> None:
+        aliases = sorted(getattr(algorithm_class(method.name), "policy_aliases", {}))
+        if method.policy not in aliases:
+            raise ConfigError(
+                f"{where}: policy: unknown {method.name} policy {method.policy!r}"
+                f"{closest(method.policy, aliases)} (valid: {aliases})"
+            )
+        if method.frame_stack < 1:
+            raise ConfigError(
+                f"{where}: frame_stack: expected an integer >= 1; found {method.frame_stack}"
+            )
+        venv = make_training_env(factory, method.n_envs, 0, method.normalize, method.frame_stack)
+        try:
+            build_agent(method, venv, seed=0)
+        except (TypeError, ValueError, AssertionError) as exc:
+            raise ConfigError(
+                f"{where}: cannot build the agent: {type(exc).__name__}: {exc}"
+            ) from None
+        finally:
+            venv.close()
+
+    @classmethod
+    def resolve(cls, method: MethodSpec) -> MethodSpec:
+        """Fills the algorithm's default policy (``MlpLstmPolicy`` for RecurrentPPO, else
+        ``MlpPolicy``) and the discount of ``VecNormalize``'s return (the algorithm's
+        ``gamma``); a normalisation with nothing to normalise becomes ``None``."""
+        normalize = method.normalize
+        if normalize is not None and not normalize.enabled:
+            normalize = None
+        if normalize is not None and normalize.gamma is None:
+            default = float(algorithm_defaults(method.name).get("gamma", 0.99))
+            gamma = method.hyperparams.get("gamma", default)
+            normalize = dataclasses.replace(normalize, gamma=float(gamma))
+        return dataclasses.replace(
+            method, policy=method.policy or _default_policy(method.name), normalize=normalize
+        )
+
+    @classmethod
+    def from_method(cls, method: MethodSpec) -> SB3Learner:
+        """The learner of a resolved method."""
+        return cls(method)
+
+    def learn(
+        self,
+        env_factory: EnvFactory,
+        budget: int,
+        seed: int,
+        callback: LearnCallback | None = None,
+        log_dir: Path | None = None,
+    ) -> None:
+        """Train for ``budget`` environment steps (SB3 completes the rollout it is in).
+
+        Seeding: the algorithm (torch, exploration, action noise) and the training envs
+        (``seed + i`` for env ``i`` of ``n_envs``) are seeded from ``seed`` here and nowhere
+        else.
+        """
+        torch.set_num_threads(1)  # small MLPs: one thread is fastest and keeps runs reproducible
+        method = self.method
+        venv = make_training_env(
+            env_factory, method.n_envs, seed, method.normalize, method.frame_stack
+        )
+        logs = None if log_dir is None else str(log_dir / TENSORBOARD_DIR)
+        model = build_agent(method, venv, seed, tensorboard_log=logs)
+        callbacks = [] if callback is None else [_Reporter(callback, method.frame_stack)]
+        model.learn(total_timesteps=budget, callback=callbacks, tb_log_name="run")
+        venv.close()
+        self.model, self.normalizer = model, unwrap_vec_normalize(venv)
+
+    def policy(self) -> NormalizedPolicy:
+        """The model behind its normalisation statistics and frame stack."""
+        if self.model is None:
+            raise RuntimeError(f"{self.method.key}: no model yet (call learn or load first)")
+        return NormalizedPolicy(self.model, self.normalizer, self.method.frame_stack)
+
+    def save(self, directory: Path) -> None:
+        """``model.zip`` and, when normalised, ``vecnormalize.pkl``, each written atomically."""
+        with atomic_file(directory / MODEL_FILE) as tmp:
+            self.model.save(tmp)
+        if self.normalizer is not None:
+            with atomic_file(directory / NORMALIZE_FILE) as tmp:
+                self.normalizer.save(tmp)
+
+    def load(self, directory: Path) -> None:
+        """The model and its normalisation statistics, frozen (neither observation nor reward
+        statistics change at evaluation)."""
+        torch.set_num_threads(1)  # as in training: the same arithmetic in every process
+        self.model = algorithm_class(self.method.name).load(directory / MODEL_FILE, device="cpu")
+        self.normalizer = None
+        if (directory / NORMALIZE_FILE).exists():
+            with open(directory / NORMALIZE_FILE, "rb") as f:
+                self.normalizer = pickle.load(f)
+            self.normalizer.training = False
+            self.normalizer.norm_reward = False

@@ -14,14 +14,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-from lqbench.experiments.config import ConfigError
+from lqbench.experiments.specs import ConfigError, closest
 
 log = logging.getLogger("lqbench")
 
 
 def _select(args: argparse.Namespace):
     """The config and the runs selected by ``--env``, ``--method`` and ``--seed``."""
-    from lqbench.experiments.checks import closest
     from lqbench.experiments.config import expand_runs, load_config
 
     cfg = load_config(args.config)
@@ -109,8 +108,6 @@ def _list_envs(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from lqbench.experiments.checks import closest
-
     folder = Path(args.dir)
     scripts = {p.stem.removeprefix("bench_"): p for p in sorted(folder.glob("bench_*.py"))}
     if not scripts:

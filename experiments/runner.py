@@ -20,13 +20,15 @@ from typing import Literal
 import numpy as np
 import pandas as pd
 
-from lqbench.experiments.config import ExperimentConfig, RunSpec, expand_runs
+from lqbench.experiments.config import expand_runs
 from lqbench.experiments.evaluation import (
     episode_costs,
     exact_cost,
     mean_interval,
     reference_policy,
 )
+from lqbench.experiments.learners import EnvFactory, make_env
+from lqbench.experiments.specs import ExperimentConfig, RunSpec
 from lqbench.experiments.store import (
     COMPLETE_FILE,
     CONFIG_FILE,
@@ -43,6 +45,7 @@ from lqbench.experiments.store import (
     run_dir,
     write_json,
 )
+from lqbench.experiments.training import load_policy, train
 
 log = logging.getLogger("lqbench")
 
@@ -105,7 +108,6 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
     and last ``trained.json``.
     """
     from lqbench.controllers import optimal_cost
-    from lqbench.experiments.training import make_env, train
 
     directory = run_directory(run, runs_root)
     train_hash = config_hash(run.resolved_training())
@@ -145,7 +147,6 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     failed run with the reason.
     """
     from lqbench.controllers import CONTROLLERS, optimal_cost
-    from lqbench.experiments.training import env_factory, load_policy, make_env
 
     directory = run_directory(run, runs_root)
     digest = config_hash(run.resolved())
@@ -186,7 +187,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
             )
     ev = run.evaluation
     seeds = np.arange(ev.seed, ev.seed + ev.episodes)
-    factory = env_factory(run.env)
+    factory = EnvFactory(run.env)
     J = episode_costs(policy, factory, seeds)
     J_opt = episode_costs(reference_policy(probe), factory, seeds)
     regret = J - J_opt

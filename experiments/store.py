@@ -18,7 +18,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from lqbench.experiments.config import EnvSpec
+from lqbench.experiments.specs import EnvSpec
 
 #: Files of a run directory: the resolved config, the training marker (learned methods), the
 #: model and its VecNormalize statistics, the learning curve (summary and per episode), the

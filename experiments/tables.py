@@ -12,6 +12,7 @@ import pandas as pd
 
 from lqbench.envs.plants import lost_episodes
 from lqbench.experiments.evaluation import mean_interval, steps_to_reach
+from lqbench.experiments.specs import method_key
 from lqbench.experiments.store import (
     COMPLETE_FILE,
     CONFIG_FILE,
@@ -90,7 +91,7 @@ def _settings(method: dict, learned: bool) -> str:
     if not learned:
         options = sorted(method["options"].items())
         return ", ".join(f"{k}={_compact(v)}" for k, v in options) or "(no options)"
-    parts = [method["policy"], f"n_envs={method['n_envs']}"]
+    parts = [p for p in (method["policy"], f"n_envs={method['n_envs']}") if p]
     norm = method.get("normalize")
     if norm:
         what = "+".join(k[5:] for k in ("norm_obs", "norm_reward") if norm[k])
@@ -115,7 +116,7 @@ def collect(runs_dir: Path) -> RunStore:
         method = resolved["method"]
         key = {
             "env": env_label(resolved["env"]),
-            "method": method["label"] or method["name"],
+            "method": method_key(method["name"], method["label"]),
             "seed": resolved["seed"],
         }
         runs.append(

@@ -16,7 +16,7 @@ from lqbench.experiments.evaluation import (
     reference_policy,
     steps_to_reach,
 )
-from lqbench.experiments.training import env_factory, make_env
+from lqbench.experiments.learners import EnvFactory, make_env
 
 DI = EnvSpec("lqbench/DoubleIntegrator-v0")
 
@@ -44,7 +44,7 @@ def test_paired_monte_carlo_regret_matches_the_exact_regret():
     problem = env.unwrapped.problem
     policy = Detuned.from_env(env)
     seeds = np.arange(1_000_000, 1_000_150)
-    factory = env_factory(DI)
+    factory = EnvFactory(DI)
     regret = episode_costs(policy, factory, seeds) - episode_costs(
         reference_policy(env), factory, seeds
     )
@@ -59,7 +59,7 @@ def test_copied_envs_reproduce_fresh_envs():
     seeds = np.arange(1_000_000, 1_000_005)
     policy = Detuned.from_env(make_env(DI))
     np.testing.assert_array_equal(
-        episode_costs(policy, env_factory(DI), seeds),
+        episode_costs(policy, EnvFactory(DI), seeds),
         episode_costs(policy, lambda: make_env(DI), seeds),
     )
 
@@ -111,7 +111,7 @@ def test_frame_stacked_policy_sees_what_vec_frame_stack_gives():
     from stable_baselines3.common.vec_env import VecFrameStack
 
     from lqbench.envs.sb3_adapter import make_sb3_vec_env
-    from lqbench.experiments.training import NormalizedPolicy
+    from lqbench.experiments.agents import NormalizedPolicy
 
     seen = []
 

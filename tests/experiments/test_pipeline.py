@@ -132,9 +132,11 @@ def test_run_store_layout_and_pairing(sweep):
 def test_evaluation_uses_the_frozen_normalisation(sweep):
     """The stored evaluation table is reproduced from the stored model and VecNormalize
     statistics; without the statistics the same model scores differently."""
+    from lqbench.experiments.agents import NormalizedPolicy
     from lqbench.experiments.config import expand_runs
     from lqbench.experiments.evaluation import episode_costs
-    from lqbench.experiments.training import NormalizedPolicy, env_factory, load_policy
+    from lqbench.experiments.learners import EnvFactory
+    from lqbench.experiments.training import load_policy
 
     run = next(
         r for r in expand_runs(load_config(sweep / "cfg.yaml")) if r.name.endswith("PPO/seed0")
@@ -144,9 +146,9 @@ def test_evaluation_uses_the_frozen_normalisation(sweep):
     assert not policy.normalizer.training and policy.normalizer.norm_obs
     table = pd.read_csv(directory / "episodes.csv")
     seeds = table["episode_seed"].to_numpy()
-    J = episode_costs(policy, env_factory(run.env), seeds)
+    J = episode_costs(policy, EnvFactory(run.env), seeds)
     np.testing.assert_array_equal(J, table["J"])
-    raw = episode_costs(NormalizedPolicy(policy.model), env_factory(run.env), seeds)
+    raw = episode_costs(NormalizedPolicy(policy.model), EnvFactory(run.env), seeds)
     assert not np.array_equal(raw, J)
 
 
@@ -196,10 +198,9 @@ def test_killed_sweep_resumes_to_the_same_tables(tmp_path_factory, sweep, monkey
     middle of evaluating another; each rerun completes the sweep, and the final tables equal
     those of the uninterrupted sweep."""
     import lqbench.experiments.runner as runner
-    import lqbench.experiments.training as training
 
     root = _fresh(tmp_path_factory, "killed")
-    real_train, real_costs = training.train, runner.episode_costs
+    real_train, real_costs = runner.train, runner.episode_costs
     calls = {"train": 0}
 
     def killed_train(run, directory, progress=False):
@@ -209,12 +210,12 @@ def test_killed_sweep_resumes_to_the_same_tables(tmp_path_factory, sweep, monkey
             raise KeyboardInterrupt
         return real_train(run, directory, progress)
 
-    monkeypatch.setattr(training, "train", killed_train)
+    monkeypatch.setattr(runner, "train", killed_train)
     with pytest.raises(KeyboardInterrupt):
         main(_argv(root))
     partial = root / "runs" / RUN[0] / RUN[1] / "PPO" / "seed1"
     assert partial.is_dir() and not (partial / "trained.json").exists()
-    monkeypatch.setattr(training, "train", real_train)
+    monkeypatch.setattr(runner, "train", real_train)
 
     def killed_costs(policy, make_env, seeds):
         if type(policy).__name__ == "NormalizedPolicy" and policy.normalizer is None:

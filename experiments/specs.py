@@ -1,0 +1,442 @@
+"""The config schema: envs, methods, evaluation and runs as frozen dataclasses.
+
+``parse_config`` builds an ``ExperimentConfig`` from YAML data, rejecting unknown keys (with the
+closest valid key) and wrong types, each with the file and the key path. The helpers below it
+(``closest``, ``check_keywords``, ``value_matches``, ...) are the one place that checks a
+mapping of keywords against a signature, for controllers and learners alike. What a config means
+(ids, names, seeds, each learner's own options) is checked in ``lqbench.experiments.checks``;
+``lqbench.experiments.config.load_config`` does both.
+"""
+
+from __future__ import annotations
+
+import collections.abc
+import dataclasses
+import difflib
+import inspect
+import re
+import types
+import typing
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from lqbench.controllers import CONTROLLERS
+
+#: Evaluation episode seeds start here; training seeds must stay below, so they never overlap.
+MIN_EVAL_SEED = 1_000_000
+#: The entries of a method that only learners take (controllers take ``options``).
+TRAINING_FIELDS = (
+    "policy", "n_envs", "total_timesteps", "normalize", "action_noise", "frame_stack",
+    "hyperparams",
+)  # fmt: skip
+
+_LINEAR = re.compile(r"lin_([-+0-9.eE]+)")
+
+
+class ConfigError(ValueError):
+    """An invalid experiment config; the message names the file and the key path."""
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """One env of the sweep: a registered id and keyword arguments for ``gym.make``."""
+
+    id: str
+    kwargs: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class NormalizeSpec:
+    """``VecNormalize`` options (SB3's names). YAML ``true`` means the defaults, ``false`` off.
+
+    ``gamma`` (the discount of the normalised return) is filled in from the algorithm's
+    ``gamma`` when the method is resolved for an env.
+    """
+
+    norm_obs: bool = True
+    norm_reward: bool = True
+    clip_obs: float = 10.0
+    clip_reward: float = 10.0
+    epsilon: float = 1e-8
+    gamma: float | None = None
+
+    @property
+    def enabled(self) -> bool:
+        """Whether anything is normalised at all."""
+        return self.norm_obs or self.norm_reward
+
+
+@dataclass(frozen=True)
+class ActionNoiseSpec:
+    """Exploration noise of the off-policy algorithms (TD3, DDPG): ``N(0, sigma^2)`` per input
+    (``kind: normal``) or an Ornstein-Uhlenbeck process (``kind: ornstein-uhlenbeck``)."""
+
+    kind: str = "normal"
+    sigma: float = 0.1
+
+
+@dataclass(frozen=True)
+class MethodOverride:
+    """Per-env entries of a method's override table; unset entries keep the method's value.
+
+    ``hyperparams`` and ``options`` are merged key by key over the method's own.
+    """
+
+    policy: str | None = None
+    n_envs: int | None = None
+    total_timesteps: int | None = None
+    normalize: NormalizeSpec | None = None
+    action_noise: ActionNoiseSpec | None = None
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+    options: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class MethodSpec:
+    """One method: a model-based controller or a learner.
+
+    ``name`` is a controller class name (``LQR``, ...; ``lqbench.controllers.CONTROLLERS``),
+    a registered learner (``PPO``, ...; ``lqbench.experiments.learners.LEARNERS``) or a learner
+    class by import path, ``package.module:Class``.
+
+    Model-based controllers take ``options`` (keywords of the controller's constructor, passed
+    to ``from_env``). Learners train for ``total_timesteps`` environment steps with
+    ``hyperparams``; each learner checks its own entries. The SB3 learner trains ``policy`` on
+    ``n_envs`` parallel envs, optionally under ``VecNormalize`` and observing the last
+    ``frame_stack`` observations (SB3's ``VecFrameStack``, for partially observed tasks);
+    ``hyperparams`` go to the algorithm's constructor (checked against its signature;
+    ``lin_<x>`` is a linear schedule from ``x`` to 0 for ``learning_rate`` and ``clip_range``).
+    ``overrides`` maps an env id to per-env values; ``envs`` restricts the method to some env
+    ids (empty: all). ``label`` names the method in the run store and the report (default:
+    ``name``, or the class name of an import path), so the same learner may appear twice with
+    different settings.
+    """
+
+    name: str
+    label: str = ""
+    options: dict[str, Any] = field(default_factory=dict)
+    policy: str = ""
+    n_envs: int = 1
+    total_timesteps: int = 0
+    normalize: NormalizeSpec | None = None
+    action_noise: ActionNoiseSpec | None = None
+    frame_stack: int = 1
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+    overrides: dict[str, MethodOverride] = field(default_factory=dict)
+    envs: list[str] = field(default_factory=list)
+
+    @property
+    def learned(self) -> bool:
+        """True for a learner, False for a model-based controller (a name in ``CONTROLLERS``)."""
+        return self.name not in CONTROLLERS
+
+    @property
+    def key(self) -> str:
+        """The method's name in the run store and the report (see ``method_key``)."""
+        return method_key(self.name, self.label)
+
+
+@dataclass(frozen=True)
+class EvaluationSpec:
+    """Evaluation protocol.
+
+    The final evaluation runs ``episodes`` paired episodes with seeds ``seed, seed + 1, ...``;
+    the learning curve evaluates every ``frequency`` environment steps (and at the start and
+    the end of training) on ``curve_episodes`` episodes with seeds from ``curve_seed``. Both
+    ranges start at or above ``MIN_EVAL_SEED`` and do not overlap.
+    """
+
+    episodes: int = 100
+    seed: int = MIN_EVAL_SEED
+    curve_episodes: int = 20
+    curve_seed: int = MIN_EVAL_SEED + 500_000
+    frequency: int = 5_000
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    """A whole sweep: every env x method x seed."""
+
+    name: str
+    envs: list[EnvSpec]
+    methods: list[MethodSpec]
+    seeds: list[int]
+    evaluation: EvaluationSpec = field(default_factory=EvaluationSpec)
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One run: an env, a method resolved for that env (overrides applied), a seed."""
+
+    config: str
+    env: EnvSpec
+    method: MethodSpec
+    seed: int
+    evaluation: EvaluationSpec
+
+    @property
+    def name(self) -> str:
+        """``<env id>/<method>/seed<k>`` for logs."""
+        return f"{self.env.id}/{self.method.key}/seed{self.seed}"
+
+    def resolved(self) -> dict[str, Any]:
+        """Everything that determines the run's results (its content hash decides reruns).
+
+        Model-based methods have no learning curve, so the curve settings are left out of
+        theirs.
+        """
+        ev = self.evaluation
+        out: dict[str, Any] = {
+            "config": self.config,
+            "env": to_dict(self.env),
+            "method": to_dict(self.method),
+            "seed": self.seed,
+            "evaluation": {"episodes": ev.episodes, "seed": ev.seed},
+        }
+        if self.method.learned:
+            out["curve"] = {
+                "episodes": ev.curve_episodes,
+                "seed": ev.curve_seed,
+                "frequency": ev.frequency,
+            }
+        return out
+
+    def resolved_training(self) -> dict[str, Any]:
+        """The part of ``resolved()`` that determines the trained model and its learning curve:
+        a changed final evaluation re-evaluates a stored model without retraining it."""
+        return {k: v for k, v in self.resolved().items() if k != "evaluation"}
+
+
+def method_key(name: str, label: str = "") -> str:
+    """A method's name in the run store and the report: its ``label``, else its ``name``, of
+    which an import path ``package.module:Class`` contributes the class name only."""
+    return label or name.rpartition(":")[2]
+
+
+def apply_override(method: MethodSpec, env_id: str) -> MethodSpec:
+    """The method with its override for ``env_id`` merged in, before any learner defaults.
+
+    Unset override entries keep the method's value; ``options`` and ``hyperparams`` are merged
+    key by key. The result has no overrides and no env restriction left. A controller keeps
+    only its name, label and options (it takes no training entries).
+    """
+    o = method.overrides.get(env_id, MethodOverride())
+    options = {**method.options, **o.options}
+    if not method.learned:
+        return MethodSpec(name=method.name, label=method.label, options=options)
+    return MethodSpec(
+        name=method.name,
+        label=method.label,
+        options=options,
+        policy=o.policy or method.policy,
+        n_envs=o.n_envs if o.n_envs is not None else method.n_envs,
+        total_timesteps=(
+            o.total_timesteps if o.total_timesteps is not None else method.total_timesteps
+        ),
+        normalize=o.normalize if o.normalize is not None else method.normalize,
+        action_noise=o.action_noise if o.action_noise is not None else method.action_noise,
+        frame_stack=method.frame_stack,
+        hyperparams={**method.hyperparams, **o.hyperparams},
+    )
+
+
+def method_parts(method: MethodSpec, where: str) -> list[tuple[str, MethodSpec | MethodOverride]]:
+    """The method entry and each of its per-env overrides, with their key paths, for checks
+    that name where a bad value was written."""
+    parts: list[tuple[str, MethodSpec | MethodOverride]] = [(where, method)]
+    parts += [(f"{where}.overrides[{e!r}]", o) for e, o in method.overrides.items()]
+    return parts
+
+
+def training_keys(part: MethodSpec | MethodOverride) -> list[str]:
+    """The training entries (``TRAINING_FIELDS``) that a method or an override sets."""
+    if isinstance(part, MethodOverride):
+        return [n for n in TRAINING_FIELDS if getattr(part, n, None) not in (None, {})]
+    default = MethodSpec(name=part.name)
+    return [n for n in TRAINING_FIELDS if getattr(part, n) != getattr(default, n)]
+
+
+def _type_name(tp: Any) -> str:
+    return getattr(tp, "__name__", str(tp))
+
+
+def build(tp: Any, data: Any, path: str, file: str) -> Any:
+    """Convert YAML data to ``tp`` (a dataclass, list[...], dict[str, ...], X | None or a
+    scalar), rejecting unknown keys and wrong types with the key path."""
+    where = f"{file}: {path or '<top level>'}"
+    origin = typing.get_origin(tp)
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        if len(args) != 1:
+            raise TypeError(f"unsupported config type {tp}")  # internal: only X | None
+        return None if data is None else build(args[0], data, path, file)
+    if tp is NormalizeSpec and isinstance(data, bool):
+        return NormalizeSpec() if data else NormalizeSpec(norm_obs=False, norm_reward=False)
+    if dataclasses.is_dataclass(tp):
+        if not isinstance(data, dict):
+            raise ConfigError(f"{where}: expected a mapping; found {type(data).__name__}")
+        hints = typing.get_type_hints(tp)
+        fields = {f.name: f for f in dataclasses.fields(tp)}
+        for key in data:
+            if key not in fields:
+                close = difflib.get_close_matches(str(key), fields, n=1)
+                hint = f"; did you mean {close[0]!r}?" if close else ""
+                raise ConfigError(
+                    f"{where}: unknown key {key!r}{hint} (valid keys: {sorted(fields)})"
+                )
+        values = {}
+        for name, f in fields.items():
+            sub = f"{path}.{name}" if path else name
+            if name in data:
+                values[name] = build(hints[name], data[name], sub, file)
+            elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+                raise ConfigError(f"{file}: {sub}: required key is missing")
+        return tp(**values)
+    if origin is list:
+        (item,) = typing.get_args(tp)
+        if not isinstance(data, list):
+            raise ConfigError(f"{where}: expected a list; found {data!r}")
+        return [build(item, v, f"{path}[{i}]", file) for i, v in enumerate(data)]
+    if origin is dict:
+        if not isinstance(data, dict) or not all(isinstance(k, str) for k in data):
+            raise ConfigError(f"{where}: expected a mapping with string keys; found {data!r}")
+        _, value_type = typing.get_args(tp)
+        if value_type is Any:
+            return dict(data)
+        return {k: build(value_type, v, f"{path}[{k!r}]", file) for k, v in data.items()}
+    is_int = isinstance(data, int) and not isinstance(data, bool)
+    if tp is float:
+        ok = is_int or isinstance(data, float)
+    elif tp is int:
+        ok = is_int
+    else:
+        ok = isinstance(data, tp)
+    if not ok:
+        raise ConfigError(f"{where}: expected {_type_name(tp)}; found {data!r}")
+    return float(data) if tp is float else data
+
+
+def parse_config(data: Any, file: str) -> ExperimentConfig:
+    """An ``ExperimentConfig`` from YAML data (schema only: keys and types).
+
+    Args:
+        data: What ``yaml.safe_load`` returned.
+        file: The file name for messages.
+
+    Raises:
+        ConfigError: An unknown key (with the closest valid key), a missing required key or a
+            value of the wrong type, naming the file and the key path.
+    """
+    return build(ExperimentConfig, data, "", file)
+
+
+def closest(name: str, valid: list[str]) -> str:
+    """``"; did you mean 'x'?"`` for the closest valid name, or an empty string."""
+    close = difflib.get_close_matches(name, valid, n=1, cutoff=0.4)
+    return f"; did you mean {close[0]!r}?" if close else ""
+
+
+def keyword_annotations(
+    function: Callable[..., Any], exclude: collections.abc.Container[str] = ()
+) -> dict[str, Any]:
+    """The named keywords of ``function`` (a constructor: ``self`` is left out) and their
+    annotations, resolved where possible; ``*args``, ``**kwargs`` and ``exclude`` are left out.
+    """
+    params = inspect.signature(function).parameters
+    try:
+        hints = typing.get_type_hints(function)
+    except (NameError, TypeError):
+        hints = {}
+    return {
+        name: hints.get(name, p.annotation)
+        for name, p in params.items()
+        if name != "self"
+        and name not in exclude
+        and p.kind not in (p.VAR_POSITIONAL, p.VAR_KEYWORD)
+    }
+
+
+def check_keywords(
+    values: dict[str, Any], annotations: dict[str, Any], where: str, owner: str
+) -> None:
+    """Every key a known keyword of ``owner`` and every value of its annotated type.
+
+    Args:
+        values: Keywords from the config (``options``, ``hyperparams``).
+        annotations: Valid keyword -> annotation (see ``keyword_annotations``).
+        where: Key path of ``values`` for the message, ``"cfg.yaml: methods[0].options"``.
+        owner: Name of what takes the keywords (a class name).
+
+    Raises:
+        ConfigError: An unknown keyword (with the closest valid one) or a value of the wrong
+            type, naming the key path, the expected and the found value.
+    """
+    valid = sorted(annotations)
+    for name, value in values.items():
+        if name not in annotations:
+            takes = f"valid: {valid}" if valid else f"{owner} takes none"
+            raise ConfigError(
+                f"{where}: unknown {owner} keyword {name!r}{closest(name, valid)} ({takes})"
+            )
+        if not value_matches(value, annotations[name]):
+            raise ConfigError(
+                f"{where}.{name}: expected {describe_annotation(annotations[name])}; "
+                f"found {value!r}"
+            )
+
+
+def linear_schedule_start(value: Any) -> float | None:
+    """``x`` of the string ``lin_<x>`` (rl-baselines3-zoo's linear schedule from ``x`` to 0),
+    None for anything else."""
+    if not isinstance(value, str):
+        return None
+    match = _LINEAR.fullmatch(value)
+    if match is None:
+        return None
+    try:
+        return float(match.group(1))
+    except ValueError:
+        return None
+
+
+def value_matches(value: Any, annotation: Any) -> bool:
+    """Whether a YAML value fits a constructor annotation (lenient where it cannot tell).
+
+    Numbers follow YAML (an int is a valid float, a bool is not a number); a ``Callable``
+    (a schedule) accepts ``lin_<x>``; lists stand for tuples.
+    """
+    if annotation is inspect.Parameter.empty or annotation is Any:
+        return True
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        return any(value_matches(value, a) for a in typing.get_args(annotation))
+    if annotation is type(None):
+        return value is None
+    is_number = isinstance(value, int | float) and not isinstance(value, bool)
+    if annotation is float:
+        return is_number
+    if annotation is int:
+        return isinstance(value, int) and not isinstance(value, bool)
+    if annotation in (bool, str):
+        return isinstance(value, annotation)
+    if origin is collections.abc.Callable or annotation is collections.abc.Callable:
+        return linear_schedule_start(value) is not None
+    if origin is dict or annotation is dict:
+        return isinstance(value, dict)
+    if origin in (list, tuple) or annotation in (list, tuple):
+        return isinstance(value, list)
+    if origin is type:
+        return False  # classes cannot come from YAML
+    return not isinstance(annotation, type) or isinstance(value, annotation)
+
+
+def describe_annotation(annotation: Any) -> str:
+    """A short readable form of an annotation for error messages."""
+    text = str(annotation) if not isinstance(annotation, type) else annotation.__name__
+    return text.replace("collections.abc.Callable[[float], float]", "schedule (lin_<x>)")
+
+
+def to_dict(obj: Any) -> Any:
+    """A plain-data (JSON/YAML-ready) copy of a config dataclass."""
+    return dataclasses.asdict(obj)
