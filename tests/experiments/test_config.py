@@ -348,6 +348,25 @@ def test_run_hash_covers_only_what_determines_the_run(tmp_path):
     assert config_hash(changed(lqr, frequency=64).resolved()) == config_hash(lqr.resolved())
 
 
+def test_the_committed_store_is_complete_under_the_shipped_full_config():
+    """Every run of configs/full.yaml is finished in the committed store runs/full: the run
+    hashes of its controllers and SB3 agents are those the store was computed with (a change
+    that fails here makes `make full` rerun every run it names)."""
+    from lqbench.experiments.runner import run_directory
+    from lqbench.experiments.specs import parse_config
+    from lqbench.experiments.store import is_complete
+
+    store = ROOT / "runs"
+    if not (store / "full").is_dir():
+        pytest.skip("the committed run store runs/full is not there (`make clean` removes it)")
+    full = ROOT / "configs" / "full.yaml"  # checked by test_shipped_configs_are_valid
+    runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
+    todo = [
+        r.name for r in runs if not is_complete(run_directory(r, store), config_hash(r.resolved()))
+    ]
+    assert len(runs) > 1000 and not todo, f"{len(todo)} runs would rerun, e.g. {todo[:3]}"
+
+
 def test_linear_schedule_is_the_zoo_one_and_pickles():
     schedule = parse_schedule("lin_3e-4")
     assert schedule == LinearSchedule(3e-4)

@@ -1,0 +1,168 @@
+"""A learner from outside the package, named in configs by import path only.
+
+``LeastSquaresLQR`` identifies ``(A, B)`` by least squares from transitions under random
+inputs, then acts with the LQR gain of the estimate (certainty equivalence; Dean, Mania,
+Matni, Recht and Tu, "On the sample complexity of the linear quadratic regulator", 2019). It
+knows the cost (``Q``, ``R``, ``N``) and the input scale, not the dynamics::
+
+    methods:
+      - name: tests.experiments.toy_learner:LeastSquaresLQR
+        total_timesteps: 600
+        hyperparams: {exploration: 1.0}
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from lqbench.controllers import dlqr
+from lqbench.experiments.learners import BaseLearner, EnvFactory, LearnCallback
+from lqbench.experiments.store import atomic_write
+
+GAIN_FILE = "gain.json"
+
+
+class LinearPolicy:
+    """``a = -G x``: linear state feedback in the env's normalised action units, batched or
+    single observations (SB3's ``predict``).
+
+    Args:
+        G: Gain, shape (m, n).
+    """
+
+    def __init__(self, G: NDArray[np.float64]):
+        self.G = G
+
+    def predict(
+        self,
+        observation: np.ndarray,
+        state: Any = None,
+        episode_start: np.ndarray | None = None,
+        deterministic: bool = True,
+    ) -> tuple[np.ndarray, Any]:
+        """``-G x`` for each observed state ``x``."""
+        x = np.asarray(observation, dtype=np.float64)
+        return (-(x @ self.G.T)).astype(np.float32), state
+
+
+def fit_model(
+    X: NDArray[np.float64], U: NDArray[np.float64], X_next: NDArray[np.float64]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Least squares ``[A B] = argmin sum_k |x_{k+1} - A x_k - B u_k|^2``.
+
+    Args:
+        X: States, shape (k, n). U: Inputs, shape (k, m). X_next: Next states, shape (k, n).
+
+    Returns:
+        ``(A, B)`` of shapes (n, n) and (n, m).
+    """
+    theta, *_ = np.linalg.lstsq(np.hstack([X, U]), X_next, rcond=None)
+    n = X.shape[1]
+    return theta[:n].T, theta[n:].T
+
+
+class LeastSquaresLQR(BaseLearner):
+    """Identify ``(A, B)`` from random-input transitions, then LQR on the estimate.
+
+    Each step applies ``a ~ N(0, exploration^2 I)`` (normalised units); at the end of every
+    episode and of learning, ``(A, B u_scale)`` is refitted on all transitions so far and the
+    policy becomes ``a = -G x`` with ``G`` the LQR gain of the estimate for the cost in
+    normalised units (``R_a = S R S``, ``N_a = N S``, ``S = diag(u_scale)``).
+
+    Args:
+        exploration: Standard deviation of the exploration input, > 0.
+
+    Raises:
+        ValueError: A non-positive ``exploration``.
+    """
+
+    def __init__(self, exploration: float = 1.0):
+        if not exploration > 0:
+            raise ValueError(f"exploration: expected a number > 0; found {exploration}")
+        self.exploration = float(exploration)
+        self.gain: NDArray[np.float64] | None = None
+
+    def learn(
+        self,
+        env_factory: EnvFactory,
+        budget: int,
+        seed: int,
+        callback: LearnCallback | None = None,
+        log_dir: Path | None = None,
+    ) -> None:
+        """Collect ``budget`` transitions of one env seeded ``seed``, refitting as it goes."""
+        env = env_factory()
+        problem = env.unwrapped.problem
+        if env.observation_space.shape != (problem.n,):
+            raise ValueError(f"LeastSquaresLQR needs the state observed; env {env.spec.id}")
+        S = np.diag(problem.u_scale)
+        self.gain = np.zeros((problem.m, problem.n))
+        if callback is not None:
+            callback(0, self.policy())
+        rng = np.random.default_rng(seed)
+        X, U, X_next = [], [], []
+        x, _ = env.reset(seed=seed)
+        for step in range(1, budget + 1):
+            a = (self.exploration * rng.standard_normal(problem.m)).astype(np.float32)
+            x_next, _, terminated, truncated, _ = env.step(a)
+            X.append(x)
+            U.append(a)
+            X_next.append(x_next)
+            x = x_next
+            done = terminated or truncated
+            if done:
+                x, _ = env.reset()
+            if done or step == budget:
+                A, B = fit_model(*(np.asarray(v, dtype=np.float64) for v in (X, U, X_next)))
+                self.gain, _ = dlqr(A, B, problem.Q, S @ problem.R @ S, problem.N @ S)
+                if callback is not None:
+                    callback(step, self.policy(), final=step == budget)
+        env.close()
+
+    def policy(self) -> LinearPolicy:
+        """``a = -G x`` with the latest gain."""
+        if self.gain is None:
+            raise RuntimeError("LeastSquaresLQR: nothing learned yet (call learn or load)")
+        return LinearPolicy(self.gain)
+
+    def save(self, directory: Path) -> None:
+        """The gain as JSON (``repr`` floats: exact)."""
+        atomic_write(directory / GAIN_FILE, json.dumps({"gain": np.asarray(self.gain).tolist()}))
+
+    def load(self, directory: Path) -> None:
+        """The gain that ``save`` wrote."""
+        self.gain = np.asarray(json.loads((directory / GAIN_FILE).read_text())["gain"])
+
+
+# Classes that are not learners, for the messages that reject them.
+
+
+class Unfinished(BaseLearner):
+    """Implements none of the abstract methods."""
+
+
+class NoSave:
+    """Not a learner: it has ``learn`` but none of the rest."""
+
+    def learn(self, env_factory, budget, seed, callback=None, log_dir=None):
+        """Learns nothing."""
+
+
+class OldLearn(LeastSquaresLQR):
+    """A learner whose ``learn`` lacks the protocol's arguments."""
+
+    def learn(self, env_factory):  # type: ignore[override]
+        """Learns nothing."""
+
+
+class Silent(LeastSquaresLQR):
+    """Learns, but never reports to its callback."""
+
+    def learn(self, env_factory, budget, seed, callback=None, log_dir=None):
+        """``LeastSquaresLQR.learn`` without the callback."""
+        super().learn(env_factory, budget, seed)
