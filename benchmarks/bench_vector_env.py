@@ -64,7 +64,7 @@ def ppo_table(n_envs: int, timesteps: int) -> list[str]:
     from lqbench.envs.sb3_adapter import make_sb3_vec_env
 
     torch.set_num_threads(1)
-    env_id = "lqbench/DoubleIntegrator-v0"
+    env_id = "lqbench/DoubleIntegrator-v1"
     times = {}
     for label, make in [
         ("SB3VecEnv (native)", lambda: make_sb3_vec_env(env_id, n_envs, seed=0)),

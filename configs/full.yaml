@@ -7,38 +7,38 @@
 # 5k, 370, 170, 300 and 370 steps/s on one core).
 name: full
 envs:
-  - id: lqbench/DoubleIntegrator-v0
-  - id: lqbench/DoubleIntegrator-Finite-v0
-  - id: lqbench/DoubleIntegrator-Sat-v0
-  - id: lqbench/DoubleIntegrator-PO-v0
+  - id: lqbench/DoubleIntegrator-v1
+  - id: lqbench/DoubleIntegrator-Finite-v1
+  - id: lqbench/DoubleIntegrator-Sat-v1
+  - id: lqbench/DoubleIntegrator-PO-v1
   - id: lqbench/GraphLaplacian-v0
   - id: lqbench/GraphLaplacian-Finite-v0
   - id: lqbench/GraphLaplacian-Sat-v0
   - id: lqbench/GraphLaplacian-PO-v0
-  - id: lqbench/CartPole-v0
-  - id: lqbench/CartPole-Finite-v0
-  - id: lqbench/CartPole-Sat-v0
-  - id: lqbench/CartPole-PO-v0
-  - id: lqbench/MassSpringDamper-v0
-  - id: lqbench/MassSpringDamper-Finite-v0
-  - id: lqbench/MassSpringDamper-Sat-v0
-  - id: lqbench/MassSpringDamper-PO-v0
-  - id: lqbench/MassSpringDamper6-v0
-  - id: lqbench/MassSpringDamper6-Finite-v0
-  - id: lqbench/MassSpringDamper6-Sat-v0
-  - id: lqbench/MassSpringDamper6-PO-v0
-  - id: lqbench/Quadrotor-v0
-  - id: lqbench/Quadrotor-Finite-v0
-  - id: lqbench/Quadrotor-Sat-v0
-  - id: lqbench/Quadrotor-PO-v0
-  - id: lqbench/Spacecraft-v0
-  - id: lqbench/Spacecraft-Finite-v0
-  - id: lqbench/Spacecraft-Sat-v0
-  - id: lqbench/Spacecraft-PO-v0
-  - id: lqbench/ShearBuilding-v0
-  - id: lqbench/ShearBuilding-Finite-v0
-  - id: lqbench/ShearBuilding-Sat-v0
-  - id: lqbench/ShearBuilding-PO-v0
+  - id: lqbench/CartPole-v1
+  - id: lqbench/CartPole-Finite-v1
+  - id: lqbench/CartPole-Sat-v1
+  - id: lqbench/CartPole-PO-v1
+  - id: lqbench/MassSpringDamper-v1
+  - id: lqbench/MassSpringDamper-Finite-v1
+  - id: lqbench/MassSpringDamper-Sat-v1
+  - id: lqbench/MassSpringDamper-PO-v1
+  - id: lqbench/MassSpringDamper6-v1
+  - id: lqbench/MassSpringDamper6-Finite-v1
+  - id: lqbench/MassSpringDamper6-Sat-v1
+  - id: lqbench/MassSpringDamper6-PO-v1
+  - id: lqbench/Quadrotor-v1
+  - id: lqbench/Quadrotor-Finite-v1
+  - id: lqbench/Quadrotor-Sat-v1
+  - id: lqbench/Quadrotor-PO-v1
+  - id: lqbench/Spacecraft-v1
+  - id: lqbench/Spacecraft-Finite-v1
+  - id: lqbench/Spacecraft-Sat-v1
+  - id: lqbench/Spacecraft-PO-v1
+  - id: lqbench/ShearBuilding-v1
+  - id: lqbench/ShearBuilding-Finite-v1
+  - id: lqbench/ShearBuilding-Sat-v1
+  - id: lqbench/ShearBuilding-PO-v1
   - id: lqbench/Random-v0
   - id: lqbench/Random-Finite-v0
   - id: lqbench/Random-Sat-v0
@@ -46,106 +46,106 @@ envs:
 methods:
   - name: LQR
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/DoubleIntegrator-Finite-v0
-      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
       - lqbench/GraphLaplacian-v0
       - lqbench/GraphLaplacian-Finite-v0
       - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v0
-      - lqbench/CartPole-Finite-v0
-      - lqbench/CartPole-Sat-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper-Finite-v0
-      - lqbench/MassSpringDamper-Sat-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/MassSpringDamper6-Finite-v0
-      - lqbench/MassSpringDamper6-Sat-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Quadrotor-Finite-v0
-      - lqbench/Quadrotor-Sat-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/Spacecraft-Finite-v0
-      - lqbench/Spacecraft-Sat-v0
-      - lqbench/ShearBuilding-v0
-      - lqbench/ShearBuilding-Finite-v0
-      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
   - name: DiscountedLQR
     options: {gamma: 0.98}
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/DoubleIntegrator-Finite-v0
-      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
       - lqbench/GraphLaplacian-v0
       - lqbench/GraphLaplacian-Finite-v0
       - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v0
-      - lqbench/CartPole-Finite-v0
-      - lqbench/CartPole-Sat-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper-Finite-v0
-      - lqbench/MassSpringDamper-Sat-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/MassSpringDamper6-Finite-v0
-      - lqbench/MassSpringDamper6-Sat-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Quadrotor-Finite-v0
-      - lqbench/Quadrotor-Sat-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/Spacecraft-Finite-v0
-      - lqbench/Spacecraft-Sat-v0
-      - lqbench/ShearBuilding-v0
-      - lqbench/ShearBuilding-Finite-v0
-      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
   - name: ContinuousLQR
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/CartPole-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/ShearBuilding-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/CartPole-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/ShearBuilding-v1
   - name: LQG
     envs:
-      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/DoubleIntegrator-PO-v1
       - lqbench/GraphLaplacian-PO-v0
-      - lqbench/CartPole-PO-v0
-      - lqbench/MassSpringDamper-PO-v0
-      - lqbench/MassSpringDamper6-PO-v0
-      - lqbench/Quadrotor-PO-v0
-      - lqbench/Spacecraft-PO-v0
-      - lqbench/ShearBuilding-PO-v0
+      - lqbench/CartPole-PO-v1
+      - lqbench/MassSpringDamper-PO-v1
+      - lqbench/MassSpringDamper6-PO-v1
+      - lqbench/Quadrotor-PO-v1
+      - lqbench/Spacecraft-PO-v1
+      - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: LQG
     label: LQG-steady
     options: {steady_state_filter: true}
     envs:
-      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/DoubleIntegrator-PO-v1
       - lqbench/GraphLaplacian-PO-v0
-      - lqbench/CartPole-PO-v0
-      - lqbench/MassSpringDamper-PO-v0
-      - lqbench/MassSpringDamper6-PO-v0
-      - lqbench/Quadrotor-PO-v0
-      - lqbench/Spacecraft-PO-v0
-      - lqbench/ShearBuilding-PO-v0
+      - lqbench/CartPole-PO-v1
+      - lqbench/MassSpringDamper-PO-v1
+      - lqbench/MassSpringDamper6-PO-v1
+      - lqbench/Quadrotor-PO-v1
+      - lqbench/Spacecraft-PO-v1
+      - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: PolePlacementLQG
     envs:
-      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/DoubleIntegrator-PO-v1
       - lqbench/GraphLaplacian-PO-v0
-      - lqbench/CartPole-PO-v0
-      - lqbench/MassSpringDamper-PO-v0
-      - lqbench/MassSpringDamper6-PO-v0
-      - lqbench/Quadrotor-PO-v0
-      - lqbench/Spacecraft-PO-v0
-      - lqbench/ShearBuilding-PO-v0
+      - lqbench/CartPole-PO-v1
+      - lqbench/MassSpringDamper-PO-v1
+      - lqbench/MassSpringDamper6-PO-v1
+      - lqbench/Quadrotor-PO-v1
+      - lqbench/Spacecraft-PO-v1
+      - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: ZeroInput  # u = 0 on every task: what leaving the plant alone costs
   - name: PPO
@@ -171,14 +171,14 @@ methods:
       learning_rate: lin_3e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
     envs:
-      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/DoubleIntegrator-PO-v1
       - lqbench/GraphLaplacian-PO-v0
-      - lqbench/CartPole-PO-v0
-      - lqbench/MassSpringDamper-PO-v0
-      - lqbench/MassSpringDamper6-PO-v0
-      - lqbench/Quadrotor-PO-v0
-      - lqbench/Spacecraft-PO-v0
-      - lqbench/ShearBuilding-PO-v0
+      - lqbench/CartPole-PO-v1
+      - lqbench/MassSpringDamper-PO-v1
+      - lqbench/MassSpringDamper6-PO-v1
+      - lqbench/Quadrotor-PO-v1
+      - lqbench/Spacecraft-PO-v1
+      - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: RecurrentPPO
     n_envs: 4
@@ -190,14 +190,14 @@ methods:
       gamma: 0.98
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64], lstm_hidden_size: 32}
     envs:
-      - lqbench/DoubleIntegrator-PO-v0
+      - lqbench/DoubleIntegrator-PO-v1
       - lqbench/GraphLaplacian-PO-v0
-      - lqbench/CartPole-PO-v0
-      - lqbench/MassSpringDamper-PO-v0
-      - lqbench/MassSpringDamper6-PO-v0
-      - lqbench/Quadrotor-PO-v0
-      - lqbench/Spacecraft-PO-v0
-      - lqbench/ShearBuilding-PO-v0
+      - lqbench/CartPole-PO-v1
+      - lqbench/MassSpringDamper-PO-v1
+      - lqbench/MassSpringDamper6-PO-v1
+      - lqbench/Quadrotor-PO-v1
+      - lqbench/Spacecraft-PO-v1
+      - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: A2C
     n_envs: 4
@@ -209,30 +209,30 @@ methods:
       learning_rate: lin_7e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/DoubleIntegrator-Finite-v0
-      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
       - lqbench/GraphLaplacian-v0
       - lqbench/GraphLaplacian-Finite-v0
       - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v0
-      - lqbench/CartPole-Finite-v0
-      - lqbench/CartPole-Sat-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper-Finite-v0
-      - lqbench/MassSpringDamper-Sat-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/MassSpringDamper6-Finite-v0
-      - lqbench/MassSpringDamper6-Sat-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Quadrotor-Finite-v0
-      - lqbench/Quadrotor-Sat-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/Spacecraft-Finite-v0
-      - lqbench/Spacecraft-Sat-v0
-      - lqbench/ShearBuilding-v0
-      - lqbench/ShearBuilding-Finite-v0
-      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
@@ -254,30 +254,30 @@ methods:
       gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/DoubleIntegrator-Finite-v0
-      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
       - lqbench/GraphLaplacian-v0
       - lqbench/GraphLaplacian-Finite-v0
       - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v0
-      - lqbench/CartPole-Finite-v0
-      - lqbench/CartPole-Sat-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper-Finite-v0
-      - lqbench/MassSpringDamper-Sat-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/MassSpringDamper6-Finite-v0
-      - lqbench/MassSpringDamper6-Sat-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Quadrotor-Finite-v0
-      - lqbench/Quadrotor-Sat-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/Spacecraft-Finite-v0
-      - lqbench/Spacecraft-Sat-v0
-      - lqbench/ShearBuilding-v0
-      - lqbench/ShearBuilding-Finite-v0
-      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
@@ -290,30 +290,30 @@ methods:
       gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
     envs:
-      - lqbench/DoubleIntegrator-v0
-      - lqbench/DoubleIntegrator-Finite-v0
-      - lqbench/DoubleIntegrator-Sat-v0
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
       - lqbench/GraphLaplacian-v0
       - lqbench/GraphLaplacian-Finite-v0
       - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v0
-      - lqbench/CartPole-Finite-v0
-      - lqbench/CartPole-Sat-v0
-      - lqbench/MassSpringDamper-v0
-      - lqbench/MassSpringDamper-Finite-v0
-      - lqbench/MassSpringDamper-Sat-v0
-      - lqbench/MassSpringDamper6-v0
-      - lqbench/MassSpringDamper6-Finite-v0
-      - lqbench/MassSpringDamper6-Sat-v0
-      - lqbench/Quadrotor-v0
-      - lqbench/Quadrotor-Finite-v0
-      - lqbench/Quadrotor-Sat-v0
-      - lqbench/Spacecraft-v0
-      - lqbench/Spacecraft-Finite-v0
-      - lqbench/Spacecraft-Sat-v0
-      - lqbench/ShearBuilding-v0
-      - lqbench/ShearBuilding-Finite-v0
-      - lqbench/ShearBuilding-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0

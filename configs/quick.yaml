@@ -2,9 +2,9 @@
 # on-policy and one off-policy agent, 2 seeds; about 5 minutes on 2 idle cores with --jobs 2.
 name: quick
 envs:
-  - id: lqbench/DoubleIntegrator-v0
+  - id: lqbench/DoubleIntegrator-v1
   - id: lqbench/GraphLaplacian-v0
-  - id: lqbench/CartPole-v0
+  - id: lqbench/CartPole-v1
 methods:
   - name: LQR
   - name: DiscountedLQR  # the optimum of the agents' discounted objective (gamma 0.98)

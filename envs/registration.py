@@ -1,7 +1,16 @@
-"""Registered env ids and the factories behind them: ``make_task``, ``make_plant_env``.
+"""Registered tasks: one ``PlantRecord`` per env id, and the catalogue's factories behind
+them (``make_task``, ``make_plant_env``, ``make_plant_vector_env``).
 
-Ids are ``lqbench/<Plant><suffix>-v0`` for every plant of ``PLANTS`` and every variant of
-``VARIANTS``:
+A record says how to build a task's problem, its env and (optionally) its natively batched
+vector env, and what its reference means: ``"exact"`` (the Riccati or LQG optimum),
+``"bound"`` (a constrained or saturated task: the Riccati cost is a lower bound) or
+``"linearised"`` (a nonlinear plant whose reference is designed on its linearisation). The
+reference policy, ``lqbench list-envs``, training and the report read the record, so a plant
+defined outside the package is registered with ``register_plant(PlantRecord(...))`` and works
+everywhere.
+
+Catalogue ids are ``lqbench/<Plant><suffix>-v<k>`` for every plant of ``PLANTS`` and every
+variant of ``VARIANTS`` (``k = PLANT_VERSIONS[plant]``):
 
 | variant     | suffix    | task                                                                |
 |-------------|-----------|---------------------------------------------------------------------|
@@ -14,9 +23,17 @@ Ids are ``lqbench/<Plant><suffix>-v0`` for every plant of ``PLANTS`` and every v
 from __future__ import annotations
 
 import difflib
-from typing import Any
+import functools
+import hashlib
+import importlib
+import json
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Literal
 
 import gymnasium as gym
+import numpy as np
 
 from lqbench.envs.linear_env import LinearQuadraticEnv, Observe
 from lqbench.envs.plants import PLANTS, saturated_box
@@ -33,16 +50,235 @@ FINITE_QF_FACTOR = 0.5
 #: mean), for the plant's default arguments; ``benchmarks/sat_boxes.py`` recomputes the table.
 #: A bounded input cannot bring an unstable plant back from far out, so those need a wider box.
 SAT_MULTIPLE = {
-    "DoubleIntegrator": 2.0,
+    "DoubleIntegrator": 2.5,
     "MassSpringDamper": 1.0,
     "MassSpringDamper6": 1.0,
     "GraphLaplacian": 2.5,
-    "CartPole": 8.0,
+    "CartPole": 6.0,
     "Quadrotor": 3.0,
     "Spacecraft": 1.0,
     "ShearBuilding": 1.0,
     "Random": 4.0,
 }
+
+
+#: Version of each catalogue plant's ids (Gymnasium's convention: a change of episodes bumps it).
+#: v1: the noise covariances are factored canonically (Cholesky, or the principal square root
+#: when singular), so a seed gives the same episode on every machine; the plants whose
+#: covariances are multiples of the identity kept their episodes, and their v0 ids.
+PLANT_VERSIONS = {
+    "DoubleIntegrator": 1,
+    "MassSpringDamper": 1,
+    "MassSpringDamper6": 1,
+    "GraphLaplacian": 0,
+    "CartPole": 1,
+    "Quadrotor": 1,
+    "Spacecraft": 1,
+    "ShearBuilding": 1,
+    "Random": 0,
+}
+
+#: What a task's reference is (``PlantRecord.reference``).
+ReferenceKind = Literal["exact", "bound", "linearised"]
+REFERENCE_KINDS: tuple[str, ...] = ("exact", "bound", "linearised")
+_ID = re.compile(r"^(?:(?P<module>[\w.]+):)?(?P<name>[\w.-]+/[\w.-]+?)-v(?P<version>\d+)$")
+
+
+@dataclass(frozen=True)
+class PlantRecord:
+    """One registered task: how to build it and what its reference means.
+
+    Attributes:
+        id: The Gymnasium id, ``namespace/Name-v<k>`` (e.g. ``lqbench/CartPole-PO-v1``).
+        make_env: ``make_env(**kwargs)`` -> a ``gymnasium.Env`` whose ``unwrapped.problem`` is
+            the task's ``LQProblem`` (for a nonlinear plant: its linear twin); ``kwargs`` are
+            ``gym.make``'s.
+        reference: ``"exact"``: the Riccati/LQG optimum is the task's optimum; ``"bound"``:
+            the task is constrained or saturated, its Riccati cost only a lower bound;
+            ``"linearised"``: a nonlinear plant whose reference is designed on its
+            linearisation.
+        make_problem: ``make_problem(**kwargs)`` -> the ``LQProblem`` without building an
+            env; None: ``make_env(**kwargs).unwrapped.problem``.
+        make_vector_env: ``make_vector_env(num_envs=..., **kwargs)`` -> a natively batched
+            ``gymnasium.vector.VectorEnv`` (a ``LinearQuadraticVectorEnv``); None: training
+            steps ``n_envs`` single envs (SB3's ``DummyVecEnv``) and evaluation single envs.
+        description: One line for ``lqbench list-envs``.
+    """
+
+    id: str
+    make_env: Callable[..., gym.Env]
+    reference: ReferenceKind = "exact"
+    make_problem: Callable[..., LQProblem] | None = None
+    make_vector_env: Callable[..., gym.vector.VectorEnv] | None = None
+    description: str = ""
+
+    def __post_init__(self) -> None:
+        match = _ID.match(self.id) if isinstance(self.id, str) else None
+        if match is None or match["module"]:
+            raise ValueError(
+                f"PlantRecord id must look like 'namespace/Name-v0'; found {self.id!r}"
+            )
+        if self.reference not in REFERENCE_KINDS:
+            raise ValueError(
+                f"PlantRecord reference of {self.id} must be one of {list(REFERENCE_KINDS)}; "
+                f"found {self.reference!r}"
+            )
+        for name in ("make_env", "make_problem", "make_vector_env"):
+            value = getattr(self, name)
+            if value is not None and not callable(value):
+                raise TypeError(
+                    f"PlantRecord {name} of {self.id} must be callable; found "
+                    f"{type(value).__name__}"
+                )
+
+    @property
+    def name(self) -> str:
+        """The id without its version, e.g. ``lqbench/CartPole-PO``."""
+        return self.id.rsplit("-v", 1)[0]
+
+    @property
+    def version(self) -> int:
+        """The id's version number."""
+        return int(self.id.rsplit("-v", 1)[1])
+
+    def problem(self, **kwargs: Any) -> LQProblem:
+        """The task's ``LQProblem`` for ``gym.make`` keyword arguments ``kwargs``."""
+        if self.make_problem is not None:
+            return self.make_problem(**kwargs)
+        env = self.make_env(**kwargs)
+        try:
+            return env.unwrapped.problem
+        finally:
+            env.close()
+
+
+#: Every registered record by id.
+RECORDS: dict[str, PlantRecord] = {}
+
+
+def register_plant(record: PlantRecord, *, entry_point: str | None = None, **spec: Any) -> None:
+    """Register a task with lqbench and Gymnasium.
+
+    Registering an id again (a module imported twice) keeps Gymnasium's first entry and
+    replaces the record.
+
+    Args:
+        record: The task.
+        entry_point: Gymnasium entry point to register instead of ``record.make_env`` (a
+            ``"module:function"`` string keeps the env spec picklable); ``spec`` holds further
+            ``gymnasium.register`` arguments (``kwargs``, ``vector_entry_point``, ...).
+
+    Raises:
+        TypeError: If ``record`` is not a ``PlantRecord``.
+    """
+    if not isinstance(record, PlantRecord):
+        raise TypeError(f"record must be a PlantRecord; found {type(record).__name__}")
+    RECORDS[record.id] = record
+    if record.id not in gym.registry:
+        if record.make_vector_env is not None:
+            spec.setdefault("vector_entry_point", record.make_vector_env)
+        gym.register(id=record.id, entry_point=entry_point or record.make_env, **spec)
+
+
+def plant_record(env_id: str) -> PlantRecord:
+    """The record of a registered id.
+
+    A ``module:`` prefix (Gymnasium's ``gym.make("module:id")``) imports the module first, which
+    registers its plants. An id of an older version of a registered task (e.g. results stored
+    before a version bump) gives the current version's record, whose reference kind still
+    applies.
+
+    Raises:
+        ValueError: Unknown id, naming the closest registered one.
+    """
+    match = _ID.match(env_id) if isinstance(env_id, str) else None
+    if match is None:
+        raise ValueError(f"env id must look like 'namespace/Name-v0'; found {env_id!r}")
+    if match["module"]:
+        importlib.import_module(match["module"])
+    bare = f"{match['name']}-v{match['version']}"
+    if bare in RECORDS:
+        return RECORDS[bare]
+    versions = [r for r in RECORDS.values() if r.name == match["name"]]
+    if versions:
+        return max(versions, key=lambda r: r.version)
+    close = difflib.get_close_matches(bare, list(RECORDS), n=1)
+    hint = f" (did you mean {close[0]!r}?)" if close else ""
+    raise ValueError(f"no lqbench task is registered as {env_id!r}{hint}")
+
+
+def env_record(env: Any) -> PlantRecord | None:
+    """The record of an env made by ``gym.make`` (through wrappers), or None when it was built
+    directly or its id is not an lqbench task."""
+    spec = getattr(getattr(env, "unwrapped", env), "spec", None) or getattr(env, "spec", None)
+    if spec is None:
+        return None
+    try:
+        return plant_record(spec.id)
+    except ValueError:
+        return None
+
+
+def reference_kind(env: Any) -> ReferenceKind:
+    """The reference kind of an env: its record's, else ``"bound"`` for a saturated problem and
+    ``"exact"`` otherwise."""
+    record = env_record(env)
+    if record is not None:
+        return record.reference
+    problem = getattr(getattr(env, "unwrapped", env), "problem", None)
+    return "bound" if getattr(problem, "saturate", False) else "exact"
+
+
+#: Significant digits of the numbers a task fingerprint hashes: coarse enough that another
+#: machine's rounding (about 1e-15 relative) almost never crosses a rounding boundary (about
+#: 1e-7 per number), fine enough that any real change of a plant shows.
+FINGERPRINT_DIGITS = 8
+
+
+def _rounded(value: Any) -> Any:
+    """Numbers (arrays too) as strings of ``FINGERPRINT_DIGITS`` significant digits."""
+    array = np.asarray(value, dtype=np.float64)
+    text = [f"{x:.{FINGERPRINT_DIGITS - 1}e}" for x in array.ravel()]
+    return {"shape": list(array.shape), "values": text}
+
+
+@functools.lru_cache(maxsize=256)
+def _fingerprint(env_id: str, kwargs_json: str) -> str:
+    env = gym.make(env_id, **json.loads(kwargs_json))
+    try:
+        base = env.unwrapped
+        pb = base.problem
+        content = {
+            "env": f"{type(base).__module__}.{type(base).__qualname__}",
+            "reference": reference_kind(env),
+            "observe": getattr(base, "observe", None),
+            "time_aware": getattr(base, "time_aware", None),
+            "problem": {
+                name: _rounded(getattr(pb, name))
+                for name in ("A", "B", "Q", "R", "N", "W", "C", "V", "x0_mean", "x0_cov")
+            },
+            "Qf": "infinite" if pb.infinite_horizon else _rounded(pb.Qf),
+            "horizon": pb.horizon,
+            "u_scale": _rounded(pb.u_scale),
+            "saturate": bool(pb.saturate),
+            "dt": _rounded(pb.dt),
+        }
+    finally:
+        env.close()
+    return hashlib.sha256(json.dumps(content, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def task_fingerprint(env_id: str, **kwargs: Any) -> str:
+    """A content hash of the task ``gym.make(env_id, **kwargs)`` builds: its matrices, noise,
+    initial distribution, horizon, terminal weight, input box and saturation, observation and
+    reference kind (numbers to ``FINGERPRINT_DIGITS`` significant digits, so that the same task
+    hashes the same on every machine). A run store keys results on it, so a changed plant
+    never keeps results computed on the old one.
+
+    Raises:
+        gymnasium.error.Error, TypeError, ValueError: The env cannot be built.
+    """
+    return _fingerprint(env_id, json.dumps(kwargs, sort_keys=True))
 
 
 def _choose(kind: str, value: Any, valid: list[str]) -> str:
@@ -146,26 +382,32 @@ def make_plant_vector_env(
 
 
 def env_id(plant: str, variant: str = "nominal") -> str:
-    """The registered id of a plant and variant, e.g. ``lqbench/CartPole-PO-v0``."""
+    """The registered id of a catalogue plant and variant, e.g. ``lqbench/CartPole-PO-v1``."""
     plant = _choose("plant", plant, sorted(PLANTS))
-    return f"lqbench/{plant}{VARIANTS[_choose('variant', variant, list(VARIANTS))]}-v0"
+    suffix = VARIANTS[_choose("variant", variant, list(VARIANTS))]
+    return f"lqbench/{plant}{suffix}-v{PLANT_VERSIONS[plant]}"
 
 
 def env_ids() -> list[str]:
-    """Every registered lqbench env id."""
-    return sorted(i for i in gym.registry if i.startswith("lqbench/"))
+    """Every registered lqbench task id (the catalogue's and any registered by other modules)."""
+    return sorted(RECORDS)
 
 
 def register_envs() -> None:
-    """Register every plant in every variant (idempotent)."""
+    """Register every catalogue plant in every variant (idempotent)."""
     for plant in PLANTS:
         for variant in VARIANTS:
-            name = env_id(plant, variant)
-            if name not in gym.registry:
-                gym.register(
-                    id=name,
-                    entry_point="lqbench.envs.registration:make_plant_env",
-                    vector_entry_point="lqbench.envs.registration:make_plant_vector_env",
-                    kwargs={"plant": plant, "variant": variant},
-                    disable_env_checker=False,
-                )
+            register_plant(
+                PlantRecord(
+                    id=env_id(plant, variant),
+                    make_env=functools.partial(make_plant_env, plant, variant),
+                    reference="bound" if variant == "sat" else "exact",
+                    make_problem=functools.partial(make_task, plant, variant),
+                    make_vector_env=functools.partial(make_plant_vector_env, plant, variant),
+                ),
+                # string entry points with the plant as keywords: picklable specs, as before
+                entry_point="lqbench.envs.registration:make_plant_env",
+                vector_entry_point="lqbench.envs.registration:make_plant_vector_env",
+                kwargs={"plant": plant, "variant": variant},
+                disable_env_checker=False,
+            )

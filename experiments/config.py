@@ -5,7 +5,7 @@ rl-baselines3-zoo style hyperparameters with a per-env override table::
 
     name: quick
     envs:
-      - id: lqbench/DoubleIntegrator-v0
+      - id: lqbench/DoubleIntegrator-v1
     methods:
       - name: LQR
       - name: PPO
@@ -14,7 +14,7 @@ rl-baselines3-zoo style hyperparameters with a per-env override table::
         normalize: {norm_obs: false, norm_reward: true}
         hyperparams: {gamma: 0.98, learning_rate: lin_3e-4, policy_kwargs: {net_arch: [64, 64]}}
         overrides:
-          lqbench/DoubleIntegrator-v0: {total_timesteps: 50000}
+          lqbench/DoubleIntegrator-v1: {total_timesteps: 50000}
       - name: mypackage.learners:IdentifiedLQR  # any learner class, by import path
         total_timesteps: 2000
         hyperparams: {exploration: 0.5}

@@ -193,7 +193,7 @@ MAX_FIGURE_ROWS = 40
 
 
 def plant_of(env: str) -> str:
-    """The plant of a task id: ``lqbench/CartPole-Sat-v0`` -> ``CartPole``."""
+    """The plant of a task id: ``lqbench/CartPole-Sat-v1`` -> ``CartPole``."""
     return env.split("/")[-1].split("-")[0]
 
 

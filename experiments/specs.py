@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from lqbench.controllers import CONTROLLERS
+from lqbench.envs.registration import task_fingerprint
 
 #: Evaluation episode seeds start here; training seeds must stay below, so they never overlap.
 MIN_EVAL_SEED = 1_000_000
@@ -181,7 +182,9 @@ class RunSpec:
         return f"{self.env.id}/{self.method.key}/seed{self.seed}"
 
     def resolved(self) -> dict[str, Any]:
-        """Everything that determines the run's results (its content hash decides reruns).
+        """Everything that determines the run's results (its content hash decides reruns),
+        including the task's content (``task_fingerprint``), so that a changed plant does not
+        keep the results of the old one.
 
         Model-based methods have no learning curve, so the curve settings are left out of
         theirs.
@@ -190,6 +193,7 @@ class RunSpec:
         out: dict[str, Any] = {
             "config": self.config,
             "env": to_dict(self.env),
+            "task": task_fingerprint(self.env.id, **self.env.kwargs),
             "method": to_dict(self.method),
             "seed": self.seed,
             "evaluation": {"episodes": ev.episodes, "seed": ev.seed},

@@ -14,6 +14,11 @@ from scipy.linalg import lapack
 #: ``|M - M'| <= SYM_RTOL * max(1, |M|)`` and ``eig_min(M) >= -PSD_RTOL * max(1, |M|)``.
 SYM_RTOL = 1e-10
 PSD_RTOL = 1e-10
+#: ``psd_factor`` treats a PSD matrix as singular when its smallest eigenvalue is at most this
+#: times its largest. Above it the Cholesky factor moves by at most about
+#: ``eps / sqrt(FACTOR_RTOL) ~ 1e-11`` (relative) under rounding of the matrix; below it the
+#: eigenvalues set to zero change the covariance by at most this much, relatively.
+FACTOR_RTOL = 1e-10
 
 
 class MatrixError(ValueError):
@@ -163,9 +168,38 @@ def check_psd(
 
 
 def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
-    """A factor ``L`` with ``L @ L.T == M`` for a symmetric PSD (possibly singular) matrix."""
+    """The canonical factor ``L`` with ``L @ L.T == M`` of a symmetric PSD matrix: unique given
+    ``M``, so that another LAPACK or BLAS changes it only by rounding.
+
+    * Positive definite (smallest eigenvalue above ``FACTOR_RTOL`` times the largest): the
+      Cholesky factor, lower triangular with a positive diagonal, the only such factor.
+    * Singular (or numerically so): the principal square root ``M^1/2 = V sqrt(D) V'``, the
+      only symmetric PSD factor; eigenvalues below ``FACTOR_RTOL`` times the largest are set to
+      zero exactly, so that the arbitrary basis an eigensolver picks for the null space (or any
+      repeated eigenvalue) cancels out of the sum.
+
+    An eigendecomposition factor ``V sqrt(D)`` is *not* unique: with repeated eigenvalues (a
+    noise covariance ``sigma^2 I`` on several states) every rotation of the eigenvectors is
+    valid, and another machine's LAPACK picks another one, so the same standard normals give
+    other noise.
+
+    Args:
+        M: (n, n) symmetric positive semidefinite (validated by the caller).
+
+    Returns:
+        (n, n) factor, float64.
+    """
+    M = np.asarray(M, dtype=np.float64)
+    n = M.shape[0]
+    if n == 0 or not M.any():
+        return np.zeros_like(M)
+    eigval = np.linalg.eigvalsh(M)
+    if eigval[0] > FACTOR_RTOL * eigval[-1]:
+        return np.linalg.cholesky(M)
     eigval, eigvec = np.linalg.eigh(M)
-    return eigvec * np.sqrt(np.clip(eigval, 0.0, None))
+    root = np.where(eigval > FACTOR_RTOL * eigval[-1], np.sqrt(np.clip(eigval, 0.0, None)), 0.0)
+    S = (eigvec * root) @ eigvec.T
+    return 0.5 * (S + S.T)
 
 
 def as_gains(

@@ -31,7 +31,7 @@ EPISODES = 4000
 Z = 4.5
 
 DI, DI_PO, DI_FINITE, DI_SAT = (
-    f"lqbench/DoubleIntegrator{v}-v0" for v in ("", "-PO", "-Finite", "-Sat")
+    f"lqbench/DoubleIntegrator{v}-v1" for v in ("", "-PO", "-Finite", "-Sat")
 )
 
 
@@ -178,7 +178,7 @@ def test_state_feedback_on_another_task_is_scored_as_applied():
     assert exact == linear_policy_cost(task, applied)
     assert exact != linear_policy_cost(task, policy.gains[np.minimum(np.arange(60), 39)])
     assert_covers(monte_carlo(policy, LinearQuadraticVectorEnv(task, EPISODES), 5), exact, "LQR")
-    assert LQR(design).exact_cost(_problem("lqbench/CartPole-v0")) is None  # other sizes
+    assert LQR(design).exact_cost(_problem("lqbench/CartPole-v1")) is None  # other sizes
 
 
 def test_lqg_on_other_noise_keeps_its_gains_and_has_an_exact_cost():

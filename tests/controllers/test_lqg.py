@@ -351,7 +351,7 @@ def test_pole_placement_with_several_outputs_places_the_poles_without_a_warning(
 
     import gymnasium as gym
 
-    pb = gym.make("lqbench/MassSpringDamper6-PO-v0").unwrapped.problem
+    pb = gym.make("lqbench/MassSpringDamper6-PO-v1").unwrapped.problem
     poles = np.linspace(0.1, 0.2, pb.n)
     with warnings.catch_warnings():
         warnings.simplefilter("error")

@@ -56,7 +56,7 @@ def _open_loop_cost(pb) -> float:
 
 
 @pytest.mark.parametrize(
-    "env_id", ["lqbench/ShearBuilding-v0", "lqbench/MassSpringDamper-Finite-v0"]
+    "env_id", ["lqbench/ShearBuilding-v1", "lqbench/MassSpringDamper-Finite-v1"]
 )
 def test_zero_input_costs_the_open_loop_covariance_sum(env_id):
     """The do-nothing baseline's exact cost (what the report lists) is the open-loop forward
@@ -77,7 +77,7 @@ def test_zero_input_on_an_unstable_infinite_task_has_infinite_exact_cost():
     assert exact_cost(ZeroInput.from_problem(pb), pb) == np.inf
 
 
-@pytest.mark.parametrize("env_id", ["lqbench/CartPole-PO-v0", "lqbench/DoubleIntegrator-Sat-v0"])
+@pytest.mark.parametrize("env_id", ["lqbench/CartPole-PO-v1", "lqbench/DoubleIntegrator-Sat-v1"])
 def test_zero_input_acts_zero_on_any_observation(env_id):
     env = gym.make(env_id)
     policy = ZeroInput.from_env(env)

@@ -30,7 +30,7 @@ class DelayedLQR(Controller):
 
 def _po_finite() -> LQProblem:
     """DoubleIntegrator-PO with a finite horizon (the terminal cost is in the last reward)."""
-    pb = gym.make("lqbench/DoubleIntegrator-PO-v0").unwrapped.problem
+    pb = gym.make("lqbench/DoubleIntegrator-PO-v1").unwrapped.problem
     return pb.replace(Qf=np.eye(2), horizon=30)
 
 
@@ -91,7 +91,7 @@ def _built(name: str) -> tuple[Controller, object]:
     if name in ("LQG", "PolePlacementLQG", "ZeroInput"):
         pb = _po_finite()
         return CONTROLLERS[name].from_env(LinearQuadraticEnv(pb)), lambda: LinearQuadraticEnv(pb)
-    env_id = "lqbench/DoubleIntegrator-Finite-v0"
+    env_id = "lqbench/DoubleIntegrator-Finite-v1"
     return CONTROLLERS[name].from_env(gym.make(env_id)), lambda: gym.make(env_id)
 
 

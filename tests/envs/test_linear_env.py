@@ -36,7 +36,7 @@ def test_gymnasium_and_sb3_checkers_pass(env_id):
 
 
 def test_registered_ids_exist():
-    assert "lqbench/DoubleIntegrator-v0" in env_ids()
+    assert "lqbench/DoubleIntegrator-v1" in env_ids()
 
 
 def test_cost_is_charged_on_pre_step_state(di):
@@ -171,14 +171,14 @@ def test_saturated_task_clips_and_unsaturated_does_not(di):
 @pytest.mark.parametrize(
     ("action", "match"),
     [
-        (np.array([np.nan], np.float32), r"DoubleIntegrator-v0: action must be finite"),
+        (np.array([np.nan], np.float32), r"DoubleIntegrator-v1: action must be finite"),
         (np.array([np.inf], np.float32), r"action must be finite"),
-        (np.zeros(2, np.float32), r"DoubleIntegrator-v0: action must have shape \(1,\); found"),
+        (np.zeros(2, np.float32), r"DoubleIntegrator-v1: action must have shape \(1,\); found"),
         (np.zeros((1, 1), np.float32), r"action must have shape"),
     ],
 )
 def test_bad_actions_raise_value_error_naming_the_env(action, match):
-    env = gym.make("lqbench/DoubleIntegrator-v0")
+    env = gym.make("lqbench/DoubleIntegrator-v1")
     env.reset(seed=0)
     with pytest.raises(ValueError, match=match):
         env.unwrapped.step(action)

@@ -17,7 +17,7 @@ from lqbench.envs.sb3_adapter import SB3VecEnv, make_sb3_vec_env
 
 @pytest.mark.parametrize(
     "env_id",
-    ["lqbench/DoubleIntegrator-v0", "lqbench/Quadrotor-Finite-v0", "lqbench/CartPole-PO-v0"],
+    ["lqbench/DoubleIntegrator-v1", "lqbench/Quadrotor-Finite-v1", "lqbench/CartPole-PO-v1"],
 )
 def test_adapter_reproduces_dummy_vec_env_exactly(env_id):
     """Same observations, rewards, dones and infos as make_vec_env's DummyVecEnv of Monitors."""
@@ -49,7 +49,7 @@ def test_adapter_reproduces_dummy_vec_env_exactly(env_id):
 
 
 def test_truncation_flag_and_attributes_for_controllers():
-    env = make_sb3_vec_env("lqbench/DoubleIntegrator-v0", 2, seed=0, horizon=2)
+    env = make_sb3_vec_env("lqbench/DoubleIntegrator-v1", 2, seed=0, horizon=2)
     env.reset()
     zeros = np.zeros((2, 1), np.float32)
     _, _, done, infos = env.step(zeros)
@@ -69,7 +69,7 @@ def test_truncation_flag_and_attributes_for_controllers():
 
 
 def test_lqr_evaluates_on_the_adapter_and_vecnormalize_wraps_it():
-    env = make_sb3_vec_env("lqbench/CartPole-v0", 4, seed=3)
+    env = make_sb3_vec_env("lqbench/CartPole-v1", 4, seed=3)
     mean, _ = evaluate_policy(LQR.from_env(env), env, n_eval_episodes=4)
     assert np.isfinite(mean) and mean < 0
     norm = VecNormalize(env)
@@ -79,7 +79,7 @@ def test_lqr_evaluates_on_the_adapter_and_vecnormalize_wraps_it():
 @pytest.mark.slow
 @pytest.mark.parametrize("algo", [PPO, SAC, TD3])
 def test_sb3_agents_train_on_the_adapter(algo):
-    env = make_sb3_vec_env("lqbench/DoubleIntegrator-v0", 2 if algo is PPO else 1, seed=0)
+    env = make_sb3_vec_env("lqbench/DoubleIntegrator-v1", 2 if algo is PPO else 1, seed=0)
     small = {"policy_kwargs": {"net_arch": [32, 32]}, "batch_size": 32}
     kwargs = {"n_steps": 64} if algo is PPO else {"learning_starts": 200}
     model = algo("MlpPolicy", env, seed=0, device="cpu", **small, **kwargs)

@@ -11,14 +11,14 @@ import scipy.stats
 from lqbench.controllers import LQG, LQR, optimal_cost
 from lqbench.envs import PLANTS, VARIANTS, env_id, env_ids
 
-FULLY_OBSERVED = [i for i in env_ids() if not i.endswith("-PO-v0")]
+FULLY_OBSERVED = [i for i in env_ids() if "-PO-v" not in i]
 OPTIMUM_IDS = [env_id(p, v) for p in sorted(PLANTS) for v in ("nominal", "finite")]
 
 
 def test_every_plant_is_registered_in_every_variant():
     expected = {env_id(p, v) for p in PLANTS for v in VARIANTS}
     assert expected == set(env_ids())
-    assert "lqbench/CartPole-Finite-v0" in expected and "lqbench/Quadrotor-Sat-v0" in expected
+    assert "lqbench/CartPole-Finite-v1" in expected and "lqbench/Quadrotor-Sat-v1" in expected
 
 
 def _episode_costs(env_id_, seeds, policy=None):
@@ -166,7 +166,7 @@ def test_lqr_monte_carlo_cost_matches_the_exact_optimum(env_id_):
     assert abs(J.mean() - exact) <= half, (J.mean(), exact, half)
 
 
-PARTIALLY_OBSERVED = [i for i in env_ids() if i.endswith("-PO-v0")]
+PARTIALLY_OBSERVED = [i for i in env_ids() if "-PO-v" in i]
 
 
 @pytest.mark.parametrize("env_id_", PARTIALLY_OBSERVED)

@@ -102,9 +102,9 @@ def test_make_vec_uses_the_native_vector_env_for_every_id():
         assert venv.single_observation_space == single.observation_space
         assert venv.single_action_space == single.action_space
         assert venv.time_aware == single.time_aware and venv.observe == single.observe
-    venv = gym.make_vec("lqbench/CartPole-v0", num_envs=2)  # the default mode picks it too
+    venv = gym.make_vec("lqbench/CartPole-v1", num_envs=2)  # the default mode picks it too
     assert isinstance(venv, LinearQuadraticVectorEnv)
-    same = gym.make_vec("lqbench/CartPole-v0", num_envs=2, autoreset_mode="SameStep")
+    same = gym.make_vec("lqbench/CartPole-v1", num_envs=2, autoreset_mode="SameStep")
     assert same.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP
 
 
@@ -137,9 +137,9 @@ def test_bad_actions_raise_value_error_naming_the_env(di, actions, match):
 
 
 def test_bad_actions_name_the_registered_id():
-    venv = gym.make_vec("lqbench/Spacecraft-v0", num_envs=2)
+    venv = gym.make_vec("lqbench/Spacecraft-v1", num_envs=2)
     venv.reset(seed=0)
-    with pytest.raises(ValueError, match=r"lqbench/Spacecraft-v0: actions must be finite"):
+    with pytest.raises(ValueError, match=r"lqbench/Spacecraft-v1: actions must be finite"):
         venv.step(np.full((2, 3), np.nan, np.float32))
 
 

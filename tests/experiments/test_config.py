@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import pickle
 from pathlib import Path
 
@@ -20,7 +21,7 @@ from lqbench.experiments.config import (
 from lqbench.experiments.store import config_hash
 
 ROOT = Path(__file__).resolve().parents[2]
-DI = "lqbench/DoubleIntegrator-v0"
+DI = "lqbench/DoubleIntegrator-v1"
 
 #: A tiny valid config (also the pipeline tests' sweep): a few hundred training steps.
 GOOD = {
@@ -105,7 +106,7 @@ BAD = [
     ),
     (
         _with(methods=[_ppo(overrides={DI: {"n_env": 2}})]),
-        r"methods\[0\].overrides\['lqbench/DoubleIntegrator-v0'\]: unknown key 'n_env'; "
+        r"methods\[0\].overrides\['lqbench/DoubleIntegrator-v1'\]: unknown key 'n_env'; "
         r"did you mean 'n_envs'\?",
     ),
     (
@@ -143,7 +144,7 @@ BAD = [
     (_with(envs={"id": DI}), r"envs: expected a list"),
     (
         _with(methods=[_ppo(hyperparams={"policy_kwargs": {"net_arch": "big"}})]),
-        r"methods\[0\] on lqbench/DoubleIntegrator-v0: cannot build the agent: TypeError",
+        r"methods\[0\] on lqbench/DoubleIntegrator-v1: cannot build the agent: TypeError",
     ),
     (
         _with(methods=[_ppo(hyperparams={"policy_kwargs": {"activation_fn": "Tan"}})]),
@@ -152,16 +153,16 @@ BAD = [
     # unknown env ids
     (
         _with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]),
-        r"envs\[0\].id: unknown env id .*did you mean 'lqbench/DoubleIntegrator-v0'\?",
+        r"envs\[0\].id: unknown env id .*did you mean 'lqbench/DoubleIntegrator-v1'\?",
     ),
     (
         _with(envs=[{"id": DI, "kwargs": {"masss": 2.0}}]),
-        r"envs\[0\].kwargs: lqbench/DoubleIntegrator-v0 rejects them: .*masss",
+        r"envs\[0\].kwargs: lqbench/DoubleIntegrator-v1 rejects them: .*masss",
     ),
     (
-        _with(methods=[_ppo(overrides={"lqbench/DoubleIntegrator-v1": {"n_envs": 2}})]),
-        r"methods\[0\].overrides: 'lqbench/DoubleIntegrator-v1' is not an env of this config; "
-        r"did you mean 'lqbench/DoubleIntegrator-v0'\?",
+        _with(methods=[_ppo(overrides={"lqbench/DoubleIntegrator-v2": {"n_envs": 2}})]),
+        r"methods\[0\].overrides: 'lqbench/DoubleIntegrator-v2' is not an env of this config; "
+        r"did you mean 'lqbench/DoubleIntegrator-v1'\?",
     ),
     (
         _with(methods=[_ppo(envs=["lqbench/Double-v0"])]),
@@ -356,23 +357,31 @@ def test_run_hash_covers_only_what_determines_the_run(tmp_path):
     assert config_hash(changed(lqr, frequency=64).resolved()) == config_hash(lqr.resolved())
 
 
-def test_the_committed_store_is_complete_under_the_shipped_full_config():
-    """Every run of configs/full.yaml is finished in the committed store runs/full: the run
-    hashes of its controllers and SB3 agents are those the store was computed with (a change
-    that fails here makes `make full` rerun every run it names)."""
+def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_task():
+    """The committed store runs/full was computed before runs were keyed on the task's
+    content and before the v1 ids: every finished run's marker holds the hash of the resolved
+    config stored beside it (the store is intact), and on the tasks whose episodes did not
+    change (the v0 ids) the config now resolves to the stored one plus its task fingerprint."""
     from lqbench.experiments.runner import run_directory
     from lqbench.experiments.specs import parse_config
-    from lqbench.experiments.store import is_complete
+    from lqbench.experiments.store import CONFIG_FILE, is_complete
 
     store = ROOT / "runs"
     if not (store / "full").is_dir():
         pytest.skip("the committed run store runs/full is not there (`make clean` removes it)")
+    stored = sorted((store / "full").glob("*/*/seed*/" + CONFIG_FILE))
+    assert len(stored) > 1000
+    for path in stored:
+        assert is_complete(path.parent, config_hash(json.loads(path.read_text()))), path
     full = ROOT / "configs" / "full.yaml"  # checked by test_shipped_configs_are_valid
     runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
-    todo = [
-        r.name for r in runs if not is_complete(run_directory(r, store), config_hash(r.resolved()))
-    ]
-    assert len(runs) > 1000 and not todo, f"{len(todo)} runs would rerun, e.g. {todo[:3]}"
+    unchanged = [r for r in runs if r.env.id.endswith("-v0")]
+    assert len(unchanged) > 100
+    for run in unchanged:
+        resolved = run.resolved()
+        old = json.loads((run_directory(run, store) / CONFIG_FILE).read_text())
+        assert "task" not in old and len(resolved.pop("task")) == 16
+        assert resolved == old, run.name
 
 
 def test_linear_schedule_is_the_zoo_one_and_pickles():

@@ -18,7 +18,7 @@ from lqbench.experiments.evaluation import (
 )
 from lqbench.experiments.learners import EnvFactory, make_env
 
-DI = EnvSpec("lqbench/DoubleIntegrator-v0")
+DI = EnvSpec("lqbench/DoubleIntegrator-v1")
 
 
 class Detuned(LQR):
@@ -104,11 +104,11 @@ def test_reference_policy_is_lqg_on_partially_observed_tasks():
     from lqbench.controllers import LQG, LQR, optimal_cost
     from lqbench.experiments.evaluation import episode_costs, reference_policy
 
-    po = gym.make("lqbench/DoubleIntegrator-PO-v0")
+    po = gym.make("lqbench/DoubleIntegrator-PO-v1")
     assert isinstance(reference_policy(po), LQG)
-    assert isinstance(reference_policy(gym.make("lqbench/DoubleIntegrator-v0")), LQR)
+    assert isinstance(reference_policy(gym.make("lqbench/DoubleIntegrator-v1")), LQR)
     J = episode_costs(
-        reference_policy(po), lambda: gym.make("lqbench/DoubleIntegrator-PO-v0"), range(300)
+        reference_policy(po), lambda: gym.make("lqbench/DoubleIntegrator-PO-v1"), range(300)
     )
     half = 2.59 * J.std(ddof=1) / np.sqrt(J.size)  # t_{0.995, 299}
     assert abs(J.mean() - optimal_cost(po.unwrapped.problem)) <= half
@@ -128,9 +128,9 @@ def test_frame_stacked_policy_sees_what_vec_frame_stack_gives():
             seen.append(np.array(observation))
             return np.zeros((observation.shape[0], 1), np.float32), None
 
-    venv = VecFrameStack(make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v0", 2, 7), 3)
+    venv = VecFrameStack(make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v1", 2, 7), 3)
     policy = NormalizedPolicy(Recorder(), None, frame_stack=3)
-    raw = make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v0", 2, 7)
+    raw = make_sb3_vec_env("lqbench/DoubleIntegrator-PO-v1", 2, 7)
     stacked, obs = venv.reset(), raw.reset()
     start = np.ones(2, dtype=bool)
     for _ in range(5):

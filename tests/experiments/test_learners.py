@@ -46,7 +46,7 @@ def test_a_learner_named_by_import_path_trains_evaluates_and_reports(tmp_path):
     runs, rep = tmp_path / "runs", tmp_path / "rep"
     assert main(["run", str(path), "--runs-dir", str(runs), "--report-dir", str(rep)]) == 0
     # the store names the method by its class; the resolved config keeps the import path
-    run = runs / "toy" / "DoubleIntegrator-v0" / "LeastSquaresLQR" / "seed0"
+    run = runs / "toy" / "DoubleIntegrator-v1" / "LeastSquaresLQR" / "seed0"
     assert json.loads((run / "config.json").read_text())["method"]["name"] == TOY
     assert json.loads((run / "complete.json").read_text())["status"] == "ok"
     # the learning curve: the zero policy at step 0, a refit at each episode end (200 steps)
@@ -75,7 +75,7 @@ def test_a_learner_that_never_reports_the_end_fails_its_run(tmp_path):
     argv = ["run", str(path), "--runs-dir", str(tmp_path / "runs"), "--method", "Silent"]
     with pytest.raises(RuntimeError, match=r"Silent.learn returned without calling its callback"):
         main(argv)
-    run = tmp_path / "runs" / "toy" / "DoubleIntegrator-v0" / "Silent" / "seed0"
+    run = tmp_path / "runs" / "toy" / "DoubleIntegrator-v1" / "Silent" / "seed0"
     assert not (run / "trained.json").exists() and not (run / GAIN_FILE).exists()
 
 
@@ -203,12 +203,12 @@ BAD = [
     ),
     (
         {"overrides": {DI: {"hyperparams": {"exploration": [1]}}}},
-        rf"{M}.overrides\['lqbench/DoubleIntegrator-v0'\].hyperparams.exploration: "
+        rf"{M}.overrides\['lqbench/DoubleIntegrator-v1'\].hyperparams.exploration: "
         r"expected float; found \[1\]",
     ),
     (
         {"hyperparams": {"exploration": -1.0}},
-        rf"{M} on lqbench/DoubleIntegrator-v0: cannot build the learner: ValueError: "
+        rf"{M} on lqbench/DoubleIntegrator-v1: cannot build the learner: ValueError: "
         r"exploration: expected a number > 0; found -1.0",
     ),
     (
@@ -218,7 +218,7 @@ BAD = [
     ),
     (
         {"overrides": {DI: {"n_envs": 2}}},
-        rf"{M}.overrides\['lqbench/DoubleIntegrator-v0'\]: LeastSquaresLQR takes the entries "
+        rf"{M}.overrides\['lqbench/DoubleIntegrator-v1'\]: LeastSquaresLQR takes the entries "
         r".*; found \['n_envs'\]",
     ),
     # what every learner needs
@@ -228,7 +228,7 @@ BAD = [
     ),
     (
         {"total_timesteps": 0},
-        rf"{M} on lqbench/DoubleIntegrator-v0: total_timesteps: expected an integer >= 1 for "
+        rf"{M} on lqbench/DoubleIntegrator-v1: total_timesteps: expected an integer >= 1 for "
         rf"learned method {TOY}; found 0",
     ),
 ]

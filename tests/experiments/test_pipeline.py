@@ -17,7 +17,7 @@ from lqbench.experiments.config import load_config
 from lqbench.experiments.runner import run_sweep
 from tests.experiments.test_config import GOOD, write_config
 
-RUN = ("t", "DoubleIntegrator-v0")
+RUN = ("t", "DoubleIntegrator-v1")
 #: Files of the report, and the report tables that must not depend on how runs were executed.
 TABLES = ("regret.csv", "samples.csv", "curves.csv")
 
@@ -73,7 +73,7 @@ def test_report_files_exist_and_parse(sweep):
         assert not pd.read_csv(rep / f"{name}.csv").empty
         assert "\\begin{tabular}" in (rep / f"{name}.tex").read_text()
         assert f"({name}.csv)" in text or name == "budgets"
-    for png in ("relative_regret.png", "curves-DoubleIntegrator-v0.png"):
+    for png in ("relative_regret.png", "curves-DoubleIntegrator-v1.png"):
         assert f"]({png})" in text
         image = matplotlib.image.imread(rep / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400
@@ -331,7 +331,7 @@ def test_large_reports_get_one_regret_figure_per_plant(sweep, tmp_path, monkeypa
         assert f"]({name})" in text
         assert matplotlib.image.imread(out / name).ndim == 3
     assert not (out / "relative_regret.png").exists()  # the figure it replaces is removed
-    assert (out / "curves-DoubleIntegrator-v0.png").exists()
+    assert (out / "curves-DoubleIntegrator-v1.png").exists()
 
 
 def test_subcommands_have_help(capsys):
@@ -345,11 +345,11 @@ def test_subcommands_have_help(capsys):
 def test_list_envs(capsys):
     assert main(["list-envs"]) == 0
     out = capsys.readouterr().out
-    assert "lqbench/DoubleIntegrator-v0" in out and "E[J*]" in out
+    assert "lqbench/DoubleIntegrator-v1" in out and "E[J*]" in out
     rows = {line.split()[0]: line for line in out.splitlines()[1:]}
     sat = make_task("CartPole", "sat")
-    assert rows["lqbench/CartPole-Sat-v0"].endswith(f"  {sat.u_scale[0]:.3g}  (lower bound)")
-    assert rows["lqbench/CartPole-v0"].endswith(f"  {make_task('CartPole').u_scale[0]:.3g}")
+    assert rows["lqbench/CartPole-Sat-v1"].endswith(f"  {sat.u_scale[0]:.3g}  (lower bound)")
+    assert rows["lqbench/CartPole-v1"].endswith(f"  {make_task('CartPole').u_scale[0]:.3g}")
 
 
 def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
@@ -369,7 +369,7 @@ def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
 def test_report_counts_the_runs_still_to_do(tmp_path):
     cfg = {
         "name": "partial",
-        "envs": [{"id": "lqbench/DoubleIntegrator-v0"}],
+        "envs": [{"id": "lqbench/DoubleIntegrator-v1"}],
         "methods": [{"name": "LQR"}, {"name": "DiscountedLQR", "options": {"gamma": 0.9}}],
         "seeds": [0, 1],
         "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2},
@@ -383,7 +383,7 @@ def test_report_counts_the_runs_still_to_do(tmp_path):
     assert "2 of the 4 runs of" in text and "Runs still to do: DiscountedLQR 2." in text
     assert "no finished run yet to estimate DiscountedLQR" in text
     # a method with finished runs is estimated from their run times
-    (runs / "partial" / "lqbench/DoubleIntegrator-v0".split("/")[-1] / "LQR" / "seed1").joinpath(
+    (runs / "partial" / "lqbench/DoubleIntegrator-v1".split("/")[-1] / "LQR" / "seed1").joinpath(
         "complete.json"
     ).unlink()
     assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0

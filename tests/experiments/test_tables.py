@@ -11,7 +11,7 @@ from lqbench.controllers import certainty_equivalence_cost
 from lqbench.experiments.evaluation import mean_interval
 from lqbench.experiments.tables import RunStore, curve_table, regret_table
 
-ENV = "lqbench/DoubleIntegrator-v0"
+ENV = "lqbench/DoubleIntegrator-v1"
 OPTIMAL = 10.0
 
 
@@ -120,8 +120,8 @@ def test_shares_of_episodes_show_none_only_when_there_are_none():
 def test_saturated_tasks_mark_their_riccati_cost_as_a_bound():
     from lqbench.experiments.report import saturated_envs, shown_regret_table
 
-    sat = "lqbench/DoubleIntegrator-Sat-v0"
-    labels = [sat, ENV, 'lqbench/DoubleIntegrator-v0 {"horizon": 50}', "lqbench/NoSuchPlant-v0"]
+    sat = "lqbench/DoubleIntegrator-Sat-v1"
+    labels = [sat, ENV, 'lqbench/DoubleIntegrator-v1 {"horizon": 50}', "lqbench/NoSuchPlant-v0"]
     assert saturated_envs(labels) == {sat}
     table = regret_table(_store({"LQR": np.zeros((1, 3))}))
     table = pd.concat([table, table.assign(env=sat)], ignore_index=True)
@@ -158,7 +158,7 @@ def test_runs_stored_without_an_exact_cost_get_the_one_their_controller_states(t
     from lqbench.controllers import LQG, optimal_cost
     from lqbench.experiments.tables import collect
 
-    po, sat = "lqbench/DoubleIntegrator-PO-v0", "lqbench/DoubleIntegrator-Sat-v0"
+    po, sat = "lqbench/DoubleIntegrator-PO-v1", "lqbench/DoubleIntegrator-Sat-v1"
     steady = _stored_run(tmp_path, po, "LQG", {"steady_state_filter": True}, None)
     kept = _stored_run(tmp_path, po, "PolePlacementLQG", {}, 123.0)
     clipped = _stored_run(tmp_path, sat, "LQR", {}, None)
