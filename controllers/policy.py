@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from lqbench.controllers.costs import linear_policy_cost
-from lqbench.envs import LinearQuadraticEnv, LQProblem
+from lqbench.envs import LQProblem
 
 #: The hooks that make up a controller's law. A subclass that overrides one of them has a
 #: different law, so the exact cost stated by an ancestor no longer applies to it.
@@ -18,23 +18,43 @@ CONTROL_LAW_HOOKS = ("predict", "initial_memory", "_control")
 
 
 def env_setup(env: Any) -> tuple[LQProblem, str, bool]:
-    """``(problem, observe, time_aware)`` of an lqbench env, a wrapper of one, or an SB3 VecEnv.
+    """``(problem, observe, time_aware)`` of an env that exposes its ``LQProblem`` as
+    ``env.unwrapped.problem`` (any lqbench env, a wrapper of one, a plant defined elsewhere),
+    or of an SB3 VecEnv of such envs.
+
+    ``observe`` and ``time_aware`` are the env's attributes where it has them; otherwise the
+    env is taken to observe the state (outputs on a partially observed problem) without a time
+    feature.
 
     Raises:
-        TypeError: If ``env`` is not (a wrapper or vector of) a ``LinearQuadraticEnv``.
+        TypeError: If the env exposes no ``LQProblem``.
     """
     if hasattr(env, "get_attr") and hasattr(env, "num_envs"):  # SB3 VecEnv
-        problem, observe, time_aware = (
-            env.get_attr(name, indices=[0])[0] for name in ("problem", "observe", "time_aware")
+        problem = env.get_attr("problem", indices=[0])[0]
+        observe, time_aware = (
+            _vec_attr(env, name, default)
+            for name, default in (("observe", None), ("time_aware", False))
         )
-        return problem, observe, time_aware
-    base = getattr(env, "unwrapped", env)
-    if not isinstance(base, LinearQuadraticEnv):
+    else:
+        base = getattr(env, "unwrapped", env)
+        problem = getattr(base, "problem", None)
+        observe, time_aware = getattr(base, "observe", None), getattr(base, "time_aware", False)
+    if not isinstance(problem, LQProblem):
         raise TypeError(
-            f"env must be an lqbench LinearQuadraticEnv (or a wrapper of one); "
-            f"found {type(base).__name__}"
+            "env must expose its LQProblem as env.unwrapped.problem (an lqbench env or a plant "
+            f"registered with a PlantRecord); found {type(getattr(env, 'unwrapped', env)).__name__}"
+            f" with problem={type(problem).__name__}"
         )
-    return base.problem, base.observe, base.time_aware
+    if observe is None:
+        observe = "state" if problem.fully_observed else "output"
+    return problem, observe, bool(time_aware)
+
+
+def _vec_attr(venv: Any, name: str, default: Any) -> Any:
+    try:
+        return venv.get_attr(name, indices=[0])[0]
+    except AttributeError:
+        return default
 
 
 def _defining_class(cls: type, name: str) -> type:

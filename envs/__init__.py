@@ -1,7 +1,8 @@
 """Linear-quadratic problems, the plant catalogue and Gymnasium environments.
 
-Importing this package registers the ids ``lqbench/<Plant>[-Finite|-PO|-Sat]-v0`` with Gymnasium,
-each with a single-env ``entry_point`` and a natively batched ``vector_entry_point``.
+Importing this package registers the catalogue's ids ``lqbench/<Plant>[-Finite|-PO|-Sat]-v<k>``
+with Gymnasium, each through a ``PlantRecord`` with a single-env ``entry_point`` and a natively
+batched ``vector_entry_point``; other modules register their plants with ``register_plant``.
 """
 
 from __future__ import annotations
@@ -20,13 +21,21 @@ from lqbench.envs.plants import (
 )
 from lqbench.envs.problem import ContinuousModel, LQProblem, ProblemError
 from lqbench.envs.registration import (
+    PLANT_VERSIONS,
+    RECORDS,
+    REFERENCE_KINDS,
     VARIANTS,
+    PlantRecord,
     env_id,
     env_ids,
     make_plant_env,
     make_plant_vector_env,
     make_task,
+    plant_record,
+    reference_kind,
     register_envs,
+    register_plant,
+    task_fingerprint,
 )
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv, spawn_seeds
 from lqbench.lq.equations import RiccatiError
@@ -37,6 +46,9 @@ register_envs()
 
 __all__ = [
     "PLANTS",
+    "PLANT_VERSIONS",
+    "RECORDS",
+    "REFERENCE_KINDS",
     "VARIANTS",
     "AutoresetMode",
     "ContinuousModel",
@@ -44,6 +56,7 @@ __all__ = [
     "LinearQuadraticEnv",
     "LinearQuadraticVectorEnv",
     "MatrixError",
+    "PlantRecord",
     "ProblemError",
     "RiccatiError",
     "cart_pole",
@@ -58,10 +71,14 @@ __all__ = [
     "make_plant_vector_env",
     "make_task",
     "mass_spring_damper",
+    "plant_record",
     "quadrotor",
     "random_system",
+    "reference_kind",
     "register_envs",
+    "register_plant",
     "shear_building",
     "spacecraft",
     "spawn_seeds",
+    "task_fingerprint",
 ]

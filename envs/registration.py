@@ -102,6 +102,9 @@ class PlantRecord:
         make_vector_env: ``make_vector_env(num_envs=..., **kwargs)`` -> a natively batched
             ``gymnasium.vector.VectorEnv`` (a ``LinearQuadraticVectorEnv``); None: training
             steps ``n_envs`` single envs (SB3's ``DummyVecEnv``) and evaluation single envs.
+        reference_policy: ``reference_policy(env)`` -> the policy regret is measured against
+            (SB3's ``predict``); None: the Riccati policy of the problem (``LQR``, or ``LQG`` on
+            outputs).
         description: One line for ``lqbench list-envs``.
     """
 
@@ -110,6 +113,7 @@ class PlantRecord:
     reference: ReferenceKind = "exact"
     make_problem: Callable[..., LQProblem] | None = None
     make_vector_env: Callable[..., gym.vector.VectorEnv] | None = None
+    reference_policy: Callable[[gym.Env], Any] | None = None
     description: str = ""
 
     def __post_init__(self) -> None:
@@ -123,7 +127,7 @@ class PlantRecord:
                 f"PlantRecord reference of {self.id} must be one of {list(REFERENCE_KINDS)}; "
                 f"found {self.reference!r}"
             )
-        for name in ("make_env", "make_problem", "make_vector_env"):
+        for name in ("make_env", "make_problem", "make_vector_env", "reference_policy"):
             value = getattr(self, name)
             if value is not None and not callable(value):
                 raise TypeError(
@@ -388,9 +392,12 @@ def env_id(plant: str, variant: str = "nominal") -> str:
     return f"lqbench/{plant}{suffix}-v{PLANT_VERSIONS[plant]}"
 
 
-def env_ids() -> list[str]:
-    """Every registered lqbench task id (the catalogue's and any registered by other modules)."""
-    return sorted(RECORDS)
+def env_ids(namespace: str | None = "lqbench") -> list[str]:
+    """The registered task ids of a namespace: by default the catalogue's (``lqbench/...``);
+    ``None`` for every task with a record, those of other modules included."""
+    if namespace is None:
+        return sorted(RECORDS)
+    return sorted(i for i in RECORDS if i.startswith(f"{namespace}/"))
 
 
 def register_envs() -> None:

@@ -14,7 +14,7 @@ import re
 import gymnasium as gym
 
 from lqbench.controllers import CONTROLLERS
-from lqbench.envs import env_ids
+from lqbench.envs import env_ids, plant_record
 from lqbench.experiments.learners import LEARNERS, EnvFactory, LearnerError, learner_class
 from lqbench.experiments.specs import (
     MIN_EVAL_SEED,
@@ -66,12 +66,22 @@ def check_config(cfg: ExperimentConfig, file: str) -> None:
 def _check_envs(cfg: ExperimentConfig, file: str) -> None:
     if not cfg.envs:
         raise ConfigError(f"{file}: envs: expected at least one env")
-    valid = env_ids()
     for i, env in enumerate(cfg.envs):
-        if env.id not in valid:
+        bare = env.id.rpartition(":")[2]  # "module:id" imports the module first
+        try:
+            plant_record(env.id)
+        except ImportError as exc:
             raise ConfigError(
-                f"{file}: envs[{i}].id: unknown env id {env.id!r}{closest(env.id, valid)} "
-                f"(valid ids: {valid})"
+                f"{file}: envs[{i}].id: cannot import the module of {env.id!r}: {exc}"
+            ) from None
+        except ValueError:
+            pass
+        valid = env_ids(namespace=None)
+        if bare not in valid:  # an unknown id, or a version no longer registered
+            raise ConfigError(
+                f"{file}: envs[{i}].id: unknown env id {env.id!r}{closest(bare, valid)} "
+                f"(valid ids: {valid}; a plant of another module: 'package.module:namespace/"
+                "Name-v0')"
             )
         try:
             gym.make(env.id, **env.kwargs).close()

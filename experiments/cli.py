@@ -85,24 +85,22 @@ def _report(args: argparse.Namespace) -> int:
 
 
 def _list_envs(args: argparse.Namespace) -> int:
-    import gymnasium as gym
-
     from lqbench.controllers import optimal_cost
-    from lqbench.envs import env_ids
+    from lqbench.envs import env_ids, plant_record
 
     print(
         f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}"
-        "  u_scale (input for action 1; clipped on -Sat)"
+        f"  {'reference':10s}  u_scale (input for action 1; clipped on -Sat)"
     )
-    for env_id in env_ids():
-        pb = gym.make(env_id).unwrapped.problem
+    for env_id in env_ids(namespace=None):
+        record = plant_record(env_id)
+        pb = record.problem()
         horizon = f"{pb.horizon}{'' if pb.infinite_horizon else ' (fin)'}"
-        # the unconstrained Riccati value only bounds a saturated task's optimum from below
-        bound = "  (lower bound)" if pb.saturate else ""
         scale = " ".join(f"{u:.3g}" for u in pb.u_scale)
+        # on a "bound" task the unconstrained Riccati value only bounds the optimum from below
         print(
             f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
-            f"{optimal_cost(pb):10.4g}  {scale}{bound}"
+            f"{optimal_cost(pb):10.4g}  {record.reference:10s}  {scale}"
         )
     return 0
 

@@ -66,13 +66,18 @@ def episode_costs(
 
 
 def reference_policy(env: gym.Env) -> Any:
-    """The optimal policy that regret is measured against, for an lqbench env: the
-    Riccati-optimal ``LQR`` when the env observes the state, the ``LQG`` policy (time-varying
-    Kalman filter from the initial-state distribution, the exact optimum) when it observes
-    outputs. On a saturated task it is the clipped Riccati policy, whose unconstrained cost
-    ``E[J*]`` is only a lower bound."""
+    """The policy that regret is measured against, as the task's ``PlantRecord`` says: its
+    ``reference_policy`` when it names one; otherwise the Riccati-optimal ``LQR`` when the env
+    observes the state and the ``LQG`` policy (time-varying Kalman filter from the
+    initial-state distribution) when it observes outputs. That is the exact optimum on an
+    ``"exact"`` task, the clipped Riccati policy on a ``"bound"`` task (whose ``E[J*]`` is only a
+    lower bound) and the design on the linear twin on a ``"linearised"`` one."""
     from lqbench.controllers import LQG, LQR, env_setup
+    from lqbench.envs.registration import env_record
 
+    record = env_record(env)
+    if record is not None and record.reference_policy is not None:
+        return record.reference_policy(env)
     _, observe, _ = env_setup(env)
     return LQR.from_env(env) if observe == "state" else LQG.from_env(env)
 
@@ -92,20 +97,20 @@ def exact_cost(policy: Any, problem: Any) -> float | None:
     return stated(problem) if callable(stated) else None
 
 
-def exact_regret(cost: float | None, optimal: float, problem: Any) -> float | None:
+def exact_regret(cost: float | None, optimal: float, reference: str) -> float | None:
     """Exact regret ``E[J] - E[J*]`` from a stated exact cost, where it means what the paired
-    regret estimates.
+    regret estimates: on an ``"exact"`` task (``lqbench.envs.reference_kind``).
 
-    None without a stated cost, and on a saturated task: there ``E[J*]`` is only a lower bound
-    and paired regret is measured against the clipped Riccati policy, whose cost has no
-    closed form.
+    None without a stated cost, and on ``"bound"`` tasks (``E[J*]`` is only a lower bound and
+    paired regret is measured against the clipped Riccati policy, whose cost has no closed
+    form) and ``"linearised"`` ones (the closed form holds on the linear twin only).
 
     Args:
         cost: The policy's exact cost (``exact_cost``) or None.
         optimal: ``optimal_cost(problem)``.
-        problem: The task's ``LQProblem``.
+        reference: The task's reference kind.
     """
-    if cost is None or problem.saturate:
+    if cost is None or reference != "exact":
         return None
     return cost - optimal
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import abc
 import copy
+import functools
 import importlib
 import inspect
 from collections.abc import Sequence
@@ -89,11 +90,20 @@ class EnvFactory:
 
     def vector_env(self, n_envs: int, seed: int) -> Any:
         """An SB3 ``VecEnv`` of ``n_envs`` envs, env ``i`` seeded ``seed + i``: the native
-        batched vector env (``lqbench.envs.sb3_adapter``).
+        batched vector env (``lqbench.envs.sb3_adapter``) where the task's ``PlantRecord`` has
+        one, else SB3's ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
 
         This is the only place that builds batched training envs, so the vector env
         implementation is chosen here alone.
         """
+        from lqbench.envs.registration import plant_record
+
+        if plant_record(self.spec.id).make_vector_env is None:
+            from stable_baselines3.common.env_util import make_vec_env
+
+            # a callable, not the id: SB3 would ask the env for render_mode="rgb_array"
+            make = functools.partial(gym.make, self.spec.id)
+            return make_vec_env(make, n_envs, seed=seed, env_kwargs=self.spec.kwargs)
         from lqbench.envs.sb3_adapter import make_sb3_vec_env  # imports torch: only when used
 
         return make_sb3_vec_env(self.spec.id, n_envs, seed, **self.spec.kwargs)

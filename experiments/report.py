@@ -5,7 +5,6 @@ every number read from the run store.
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
@@ -57,25 +56,22 @@ def _steps(x: float) -> str:
     return "not reached" if not np.isfinite(x) else f"{x:,.0f}"
 
 
-def saturated_envs(labels: list[str]) -> set[str]:
-    """The env labels (``env_label``) whose task clips the input: there the Riccati ``E[J*]``
-    is only a lower bound and the reference policy is the clipped LQR. An env that cannot be
-    built here (e.g. registered by a module this process has not imported) counts as not
-    saturated."""
-    import gymnasium as gym
-
+def bound_envs(labels: list[str]) -> set[str]:
+    """The env labels (``env_label``) whose task's record says ``"bound"`` (constrained or
+    saturated): there the Riccati ``E[J*]`` is only a lower bound and the reference policy is
+    the clipped LQR. The record is looked up by id (an older version of a task gives its current
+    record); an id no record knows (e.g. registered by a module this process cannot import)
+    counts as not bounded."""
     import lqbench.envs  # noqa: F401  (registers the lqbench ids)
+    from lqbench.envs.registration import plant_record
 
     out = set()
     for label in labels:
-        env_id, _, kwargs = label.partition(" ")
         try:
-            env = gym.make(env_id, **(json.loads(kwargs) if kwargs else {}))
-        except (gym.error.Error, TypeError, ValueError):
+            if plant_record(label.partition(" ")[0]).reference == "bound":
+                out.add(label)
+        except (ValueError, ImportError):
             continue
-        if getattr(getattr(env.unwrapped, "problem", None), "saturate", False):
-            out.add(label)
-        env.close()
     return out
 
 
@@ -211,7 +207,7 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         raise FileNotFoundError(f"no finished run under {runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
-    saturated = saturated_envs(list(regret["env"].unique()))
+    saturated = bound_envs(list(regret["env"].unique()))
     n_eval = (
         int(store.episodes.groupby(["env", "method", "seed"]).size().max())
         if not store.episodes.empty

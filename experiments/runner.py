@@ -20,6 +20,7 @@ from typing import Literal
 import numpy as np
 import pandas as pd
 
+from lqbench.envs.registration import reference_kind
 from lqbench.experiments.config import expand_runs
 from lqbench.experiments.evaluation import (
     episode_costs,
@@ -201,7 +202,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
             **marker,
             "status": "ok",
             "exact_cost": exact,
-            "exact_regret": exact_regret(exact, marker["optimal_cost"], problem),
+            "exact_regret": exact_regret(exact, marker["optimal_cost"], reference_kind(probe)),
             "eval_seconds": time.perf_counter() - start,
         },
     )

@@ -13,6 +13,7 @@ import pandas as pd
 
 from lqbench.controllers import CONTROLLERS
 from lqbench.envs.plants import lost_episodes
+from lqbench.envs.registration import reference_kind
 from lqbench.experiments.evaluation import exact_cost, exact_regret, mean_interval, steps_to_reach
 from lqbench.experiments.specs import method_key
 from lqbench.experiments.store import (
@@ -124,7 +125,7 @@ def stated_exact_regret(resolved: dict, optimal: float) -> float | None:
     except (gym.error.Error, ValueError, TypeError):
         return None
     problem = probe.unwrapped.problem
-    return exact_regret(exact_cost(policy, problem), optimal, problem)
+    return exact_regret(exact_cost(policy, problem), optimal, reference_kind(probe))
 
 
 def collect(runs_dir: Path) -> RunStore:

@@ -8,6 +8,7 @@ import pytest
 import scipy.stats
 
 from lqbench.controllers import LQR, linear_policy_cost, optimal_cost
+from lqbench.envs import reference_kind
 from lqbench.experiments.config import EnvSpec
 from lqbench.experiments.evaluation import (
     episode_costs,
@@ -75,12 +76,15 @@ def test_exact_cost_is_the_cost_the_policy_states():
     assert exact_cost(object(), problem) is None
     # exact regret: the stated cost less E[J*], none without a cost or against a bound
     optimal = optimal_cost(problem)
-    assert exact_regret(exact_cost(lqr, problem), optimal, problem) == pytest.approx(
+    assert reference_kind(env) == "exact"
+    assert exact_regret(exact_cost(lqr, problem), optimal, "exact") == pytest.approx(
         0.0, abs=1e-12 * optimal
     )
-    assert exact_regret(None, optimal, problem) is None
-    saturated = problem.replace(saturate=True)
-    assert exact_regret(exact_cost(lqr, problem), optimal, saturated) is None
+    assert exact_regret(None, optimal, "exact") is None
+    # against a bound (saturated task) or on a linearised plant the closed form is not regret
+    assert reference_kind(make_env(EnvSpec("lqbench/DoubleIntegrator-Sat-v1"))) == "bound"
+    for kind in ("bound", "linearised"):
+        assert exact_regret(exact_cost(lqr, problem), optimal, kind) is None
 
 
 @pytest.mark.parametrize(

@@ -348,8 +348,10 @@ def test_list_envs(capsys):
     assert "lqbench/DoubleIntegrator-v1" in out and "E[J*]" in out
     rows = {line.split()[0]: line for line in out.splitlines()[1:]}
     sat = make_task("CartPole", "sat")
-    assert rows["lqbench/CartPole-Sat-v1"].endswith(f"  {sat.u_scale[0]:.3g}  (lower bound)")
-    assert rows["lqbench/CartPole-v1"].endswith(f"  {make_task('CartPole').u_scale[0]:.3g}")
+    assert rows["lqbench/CartPole-Sat-v1"].endswith(f"  bound       {sat.u_scale[0]:.3g}")
+    assert rows["lqbench/CartPole-v1"].endswith(
+        f"  exact       {make_task('CartPole').u_scale[0]:.3g}"
+    )
 
 
 def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):

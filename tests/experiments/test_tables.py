@@ -117,12 +117,15 @@ def test_shares_of_episodes_show_none_only_when_there_are_none():
     assert [share_text(x) for x in (0.0, 1e-3, 0.15, 1.0)] == ["0%", "<1%", "15%", "100%"]
 
 
-def test_saturated_tasks_mark_their_riccati_cost_as_a_bound():
-    from lqbench.experiments.report import saturated_envs, shown_regret_table
+def test_bound_tasks_mark_their_riccati_cost_as_a_bound():
+    """The record says which tasks are bounds, also for results stored under an older version
+    of the id (here the v0 of a v1 task)."""
+    from lqbench.experiments.report import bound_envs, shown_regret_table
 
     sat = "lqbench/DoubleIntegrator-Sat-v1"
-    labels = [sat, ENV, 'lqbench/DoubleIntegrator-v1 {"horizon": 50}', "lqbench/NoSuchPlant-v0"]
-    assert saturated_envs(labels) == {sat}
+    old = "lqbench/CartPole-Sat-v0"
+    labels = [sat, old, ENV, 'lqbench/DoubleIntegrator-v1 {"horizon": 50}', "lqbench/NoSuch-v0"]
+    assert bound_envs(labels) == {sat, old}
     table = regret_table(_store({"LQR": np.zeros((1, 3))}))
     table = pd.concat([table, table.assign(env=sat)], ignore_index=True)
     shown = shown_regret_table(table, {sat})
