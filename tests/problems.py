@@ -1,4 +1,4 @@
-"""Random test problems (seeded)."""
+"""Random test problems (seeded), and episodes run one after another on one env."""
 
 from __future__ import annotations
 
@@ -26,3 +26,19 @@ def random_problem(seed: int, n: int = 4, m: int = 2, **kwargs) -> LQProblem:
         x0_cov=np.eye(n) * 0.5,
         **kwargs,
     )
+
+
+def sequential_episode_costs(policy, env, seeds, *, reset_memory: bool = True) -> list[float]:
+    """Episode costs of ``policy`` on one env, episode after episode, its recurrent state
+    carried across them; ``episode_start`` marks each reset unless ``reset_memory`` is False."""
+    state, costs = None, []
+    for s in seeds:
+        obs, _ = env.reset(seed=s)
+        start, J, done = True, 0.0, False
+        while not done:
+            flags = np.array([start]) if reset_memory else None
+            action, state = policy.predict(obs, state, episode_start=flags)
+            obs, _, terminated, truncated, info = env.step(action)
+            J, start, done = J + info["cost"], False, terminated or truncated
+        costs.append(J + info["terminal_cost"])
+    return costs

@@ -23,7 +23,7 @@ from lqbench.controllers import (
 )
 from lqbench.envs import LinearQuadraticEnv, LQProblem, MatrixError
 from lqbench.experiments.evaluation import episode_costs
-from tests.problems import random_problem
+from tests.problems import random_problem, sequential_episode_costs
 
 EPISODES = 400
 
@@ -215,15 +215,7 @@ def test_recurrent_state_resets_across_episodes_like_fresh_runs():
     policy = LQG.from_problem(pb)
     seeds = [3, 9, 27]
     batched = episode_costs(policy, lambda: LinearQuadraticEnv(pb), seeds)
-    env, state, sequential = LinearQuadraticEnv(pb), None, []
-    for s in seeds:
-        obs, _ = env.reset(seed=s)
-        start, J, done = True, 0.0, False
-        while not done:
-            action, state = policy.predict(obs, state, episode_start=np.array([start]))
-            obs, _, terminated, truncated, info = env.step(action)
-            J, start, done = J + info["cost"], False, terminated or truncated
-        sequential.append(J + info["terminal_cost"])
+    sequential = sequential_episode_costs(policy, LinearQuadraticEnv(pb), seeds)
     # equal up to the rounding of batched vs single matrix products
     np.testing.assert_allclose(np.array(sequential), batched, rtol=1e-12)
 

@@ -13,6 +13,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv
 from lqbench.controllers import CONTROLLERS, LQG, LQR, Controller
 from lqbench.envs import LinearQuadraticEnv, LQProblem
 from lqbench.experiments.evaluation import episode_costs
+from tests.problems import sequential_episode_costs
 
 
 class DelayedLQR(Controller):
@@ -62,26 +63,10 @@ def test_sequential_episodes_with_episode_start_match_fresh_batched_episodes(di)
     policy = DelayedLQR(pb)
     seeds = [3, 9, 27]
     batched = episode_costs(policy, lambda: LinearQuadraticEnv(pb), seeds)
-    env, state, sequential = LinearQuadraticEnv(pb), None, []
-    for s in seeds:
-        obs, _ = env.reset(seed=s)
-        start, J, done = True, 0.0, False
-        while not done:
-            action, state = policy.predict(obs, state, episode_start=np.array([start]))
-            obs, _, terminated, truncated, info = env.step(action)
-            J, start, done = J + info["cost"], False, terminated or truncated
-        sequential.append(J + info["terminal_cost"])
+    sequential = sequential_episode_costs(policy, LinearQuadraticEnv(pb), seeds)
     np.testing.assert_allclose(sequential, batched, rtol=1e-12)
     # without the reset the memory leaks across episodes and the costs differ
-    env, state, leaked = LinearQuadraticEnv(pb), None, []
-    for s in seeds:
-        obs, _ = env.reset(seed=s)
-        J, done = 0.0, False
-        while not done:
-            action, state = policy.predict(obs, state)
-            obs, _, terminated, truncated, info = env.step(action)
-            J, done = J + info["cost"], terminated or truncated
-        leaked.append(J + info["terminal_cost"])
+    leaked = sequential_episode_costs(policy, LinearQuadraticEnv(pb), seeds, reset_memory=False)
     assert leaked[0] == pytest.approx(batched[0], rel=1e-12)
     assert not np.allclose(leaked[1:], batched[1:], rtol=1e-6)
 
