@@ -13,7 +13,7 @@ import pandas as pd
 
 from lqbench.controllers import CONTROLLERS
 from lqbench.envs.plants import lost_episodes
-from lqbench.envs.registration import reference_kind
+from lqbench.envs.registration import plant_record, reference_kind
 from lqbench.experiments.evaluation import exact_cost, exact_regret, mean_interval, steps_to_reach
 from lqbench.experiments.specs import method_key
 from lqbench.experiments.store import (
@@ -112,14 +112,16 @@ def stated_exact_regret(resolved: dict, optimal: float) -> float | None:
     For runs stored without one (written before every controller stated its exact cost): the
     closed form depends on the config alone (env and controller options), never on the run's
     episodes. None for a controller that states no cost, or whose env or controller no
-    longer builds (an id since withdrawn, a controller registered only where the run was
-    made).
+    longer builds (an id since withdrawn or superseded by a newer version, a controller
+    registered only where the run was made).
     """
     env, method = resolved["env"], resolved["method"]
     cls = CONTROLLERS.get(method["name"])
     if cls is None:
         return None
     try:
+        if plant_record(env["id"]).id != env["id"].rpartition(":")[2]:
+            return None  # an older version of the task: its closed form is not today's
         probe = gym.make(env["id"], **env["kwargs"])
         policy = cls.from_env(probe, **method["options"])
     except (gym.error.Error, ValueError, TypeError):
