@@ -143,6 +143,27 @@ def verify_solution(
     return P
 
 
+def undetected_modes(
+    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray, *, discrete: bool
+) -> NDArray[np.complex128]:
+    """Unstable modes that the cost does not see: eigenvalues of ``A - B R^-1 N'`` with
+    ``|lambda| >= 1`` (``Re lambda >= 0``) that ``(Q - N R^-1 N')^1/2`` does not observe (PBH).
+
+    Empty when the cost weight ``Q - N R^-1 N'`` is not positive semidefinite (an indefinite
+    weight, as in a game Riccati equation, has no detectability to speak of) or when ``R`` is
+    singular with a cross term (no reduction exists).
+    """
+    regular = is_positive_definite(R)
+    if not regular and N.any():
+        return np.zeros(0, dtype=np.complex128)
+    Nt = np.linalg.solve(R, N.T) if regular else np.zeros(N.T.shape)
+    Q_tilde = Q - N @ Nt
+    Q_tilde = 0.5 * (Q_tilde + Q_tilde.T)
+    if np.linalg.eigvalsh(Q_tilde)[0] < -1e-10 * max(1.0, float(np.abs(Q_tilde).max())):
+        return np.zeros(0, dtype=np.complex128)
+    return uncontrollable_unstable_modes((A - B @ Nt).T, psd_factor(Q_tilde), discrete=discrete)
+
+
 def diagnose(
     A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray, *, discrete: bool
 ) -> str | None:
@@ -150,7 +171,9 @@ def diagnose(
 
     Checks, in order: stabilisability of ``(A, B)``; detectability, on the stability boundary,
     of ``(A - B R^-1 N', (Q - N R^-1 N')^1/2)`` (PBH); eigenvalues of the symplectic pencil
-    (or Hamiltonian) on the boundary; the last two only when ``R`` is positive definite.
+    (or Hamiltonian) on the boundary; the last two only when ``R`` is positive definite. When
+    the cost weight ``Q - N R^-1 N'`` is not positive semidefinite the reason says so: with an
+    indefinite (or negative) state weight a stabilising solution may or may not exist.
     Returns None when none explains the failure.
     """
     bad = uncontrollable_unstable_modes(A, B, discrete=discrete)
@@ -162,12 +185,12 @@ def diagnose(
     Nt = np.linalg.solve(R, N.T)
     Q_tilde = Q - N @ Nt
     Q_tilde = 0.5 * (Q_tilde + Q_tilde.T)
-    if np.linalg.eigvalsh(Q_tilde)[0] < -1e-10 * max(1.0, float(np.abs(Q_tilde).max())):
+    smallest = float(np.linalg.eigvalsh(Q_tilde)[0])
+    indefinite = smallest < -1e-10 * max(1.0, float(np.abs(Q_tilde).max()))
+    if indefinite:
         hidden = np.zeros(0, dtype=np.complex128)  # indefinite cost: detectability is moot
     else:
-        hidden = uncontrollable_unstable_modes(
-            (A - B @ Nt).T, psd_factor(Q_tilde), discrete=discrete
-        )
+        hidden = undetected_modes(A, B, Q, R, N, discrete=discrete)
         boundary = np.abs(np.abs(hidden) - 1.0) if discrete else np.abs(hidden.real)
         hidden = hidden[boundary <= PBH_RTOL**0.5]
     where = "on the unit circle" if discrete else "on the imaginary axis"
@@ -176,7 +199,14 @@ def diagnose(
             f"(A - B R^-1 N', (Q - N R^-1 N')^1/2) is not detectable: modes {where} at "
             f"{hidden} are invisible to the cost"
         )
-    return _boundary_eigenvalues(A - B @ Nt, B @ np.linalg.solve(R, B.T), Q_tilde, discrete)
+    reason = _boundary_eigenvalues(A - B @ Nt, B @ np.linalg.solve(R, B.T), Q_tilde, discrete)
+    if reason and indefinite:
+        weight = "Q - N R^-1 N'" if N.any() else "Q"
+        reason += (
+            f" ({weight} is not positive semidefinite: smallest eigenvalue {smallest:.3g}; with "
+            "an indefinite state weight a stabilising solution may not exist, and here none does)"
+        )
+    return reason
 
 
 def _boundary_eigenvalues(A: NDArray, G: NDArray, H: NDArray, discrete: bool) -> str | None:

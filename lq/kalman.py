@@ -46,7 +46,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from lqbench.lq.equations import RiccatiError
-from lqbench.lq.riccati import solve_dare
+from lqbench.lq.riccati import stabilising_dare
 from lqbench.lq.structure import undetectable_modes
 from lqbench.lq.validation import MatrixError, as_gains, as_matrix, as_square, check_psd
 
@@ -135,8 +135,9 @@ def kalman_gain(
 ) -> SteadyStateKalman:
     """Steady-state Kalman filter through the DARE of the dual problem.
 
-    ``Sigma_prior = solve_dare(A', C', W, V)``, filter-form ``L = Sigma_prior C' S^-1`` with
-    ``S = C Sigma_prior C' + V``, predictor-form ``Lp = A L`` and the a-posteriori covariance.
+    ``Sigma_prior`` the stabilising solution of the dual DARE ``(A', C', W, V)``, filter-form
+    ``L = Sigma_prior C' S^-1`` with ``S = C Sigma_prior C' + V``, predictor-form ``Lp = A L``
+    and the a-posteriori covariance.
     ``A - Lp C`` (equivalently ``(I - L C) A``) is stable.
 
     Args:
@@ -156,7 +157,9 @@ def kalman_gain(
     A, C, W, V = estimation_matrices(A, C, W, V, context)
     require_detectable(A, C, context)
     try:
-        Sigma_prior = solve_dare(A.T, C.T, W, V)
+        # the filter's DARE needs no cost detectability: an unstable mode the noise does not
+        # excite is still estimated, and the stabilising solution is the filter's limit
+        Sigma_prior = stabilising_dare(A.T, C.T, W, V)
     except RiccatiError as exc:
         where = f" of {context}" if context else ""
         raise RiccatiError(

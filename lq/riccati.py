@@ -22,12 +22,14 @@ Methods:
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any, Literal
 
 import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
 from lqbench.lq.doubling import care_doubling, dare_doubling, reduce_cross_term
 from lqbench.lq.equations import (
@@ -37,11 +39,14 @@ from lqbench.lq.equations import (
     care_residual,
     dare_gain,
     failure,
+    undetected_modes,
     verify_solution,
 )
-from lqbench.lq.linalg import SMALL_N, is_stable, without_scipy_warnings
+from lqbench.lq.linalg import SMALL_N, is_stable, solve, spectrum, without_scipy_warnings
 from lqbench.lq.newton import care_newton_step, newton_riccati, newton_step
+from lqbench.lq.structure import PBH_RTOL
 from lqbench.lq.validation import (
+    LAPACK_MAX_N,
     as_matrix,
     as_square,
     check_psd,
@@ -67,6 +72,9 @@ EIGEN_RTOL = 1e-13
 #: when it lowers the residual.
 CARE_REFINE_RTOL = 1e-14
 CARE_REFINE_STEPS = 3
+#: The PBH eigenvector test's margin for "the cost clearly sees this mode" (``v* Q v`` relative
+#: to ``||Q|| |v|^2``), far above the rank test's threshold ``PBH_RTOL^2``.
+DETECTED_RTOL = 1e-12
 
 
 def _lq_matrices(
@@ -270,11 +278,16 @@ def solve_dare(
 
     Raises:
         MatrixError: Malformed matrices (names the matrix).
-        RiccatiError: No stabilising solution (with the reason) or verification failed.
+        RiccatiError: No stabilising solution (with the reason; an indefinite ``Q`` is named),
+            verification failed, or the cost does not see an unstable mode (not detectable:
+            the stabilising solution is then not the optimal cost). An indefinite ``Q`` is
+            accepted and solved where a stabilising solution exists (a game Riccati equation).
     """
     _check_method(method)
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, N, strict_R=False)
-    return stabilising_dare(A, B, Q, R, N, method=method, K0=K0)
+    P = stabilising_dare(A, B, Q, R, N, method=method, K0=K0)
+    _require_detectable_cost(A, B, Q, R, N, discrete=True)
+    return P
 
 
 def solve_care(
@@ -304,7 +317,10 @@ def solve_care(
         every eigenvalue of ``A - BK`` in the open left half-plane.
 
     Raises:
-        RiccatiError: No stabilising solution (with the reason) or verification failed.
+        RiccatiError: No stabilising solution (with the reason; an indefinite ``Q`` is named),
+            verification failed, or the cost does not see an unstable mode (not detectable:
+            the stabilising solution is then not the optimal cost). An indefinite ``Q`` is
+            accepted and solved where a stabilising solution exists (a game Riccati equation).
     """
     _check_method(method, CARE_METHODS)
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, N)
@@ -348,7 +364,7 @@ def solve_care(
         "schur": schur,
         "newton": lambda: newton(initial_gain(A, B, Q, R, N, K0, discrete=False, solve=doubling)),
     }
-    return solve_verified(
+    P = solve_verified(
         method,
         solvers,
         lambda P: newton(care_gain(P, B, R, N), max_iter=8),
@@ -356,6 +372,82 @@ def solve_care(
         (A, B, Q, R, N),
         discrete=False,
     )
+    _require_detectable_cost(A, B, Q, R, N, discrete=False)
+    return P
+
+
+def _require_detectable_cost(
+    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray, *, discrete: bool
+) -> None:
+    """Refuse a cost that does not see an unstable mode (as ``LQProblem`` does).
+
+    The stabilising solution then still exists, but it is not the optimal cost: the optimum
+    leaves such a mode alone (it costs nothing), so no stabilising controller is optimal.
+
+    Fast path (a few microseconds at n = 4): an indefinite cost weight has no detectability to
+    check; otherwise each unstable eigenvalue of ``A - B R^-1 N'`` that is simple and whose
+    eigenvector ``v`` the cost clearly sees (``v* Q~ v > DETECTED_RTOL ||Q~|| |v|^2``) is
+    detectable by the PBH eigenvector test. Anything else goes to the rank test
+    (``undetected_modes``), which decides.
+
+    Raises:
+        RiccatiError: Naming the modes and what to do.
+    """
+    if N.any() and is_positive_definite(R):
+        Nt = solve(R, N.T)
+        A_t, Q_t = A - B @ Nt, Q - N @ Nt
+    else:
+        A_t, Q_t = A, Q
+    if _detectable_by_eigenvectors(A_t, 0.5 * (Q_t + Q_t.T), discrete=discrete):
+        return
+    hidden = undetected_modes(A, B, Q, R, N, discrete=discrete)
+    if hidden.size:
+        region = "|lambda| >= 1" if discrete else "Re(lambda) >= 0"
+        raise RiccatiError(
+            f"(A - B R^-1 N', (Q - N R^-1 N')^1/2) is not detectable: unstable modes with "
+            f"{region} at {np.round(hidden, 8)} are invisible to the cost, so the stabilising "
+            "solution is not the optimal cost (which leaves those modes alone); add weight on "
+            "them in Q"
+        )
+
+
+def _detectable_by_eigenvectors(A: NDArray, Q: NDArray, *, discrete: bool) -> bool:
+    """True when the PBH eigenvector test shows at once that every unstable mode of ``A`` is
+    seen by the PSD weight ``Q`` (or when ``Q`` is indefinite, so that there is nothing to
+    check); False means "not shown", and the rank test must decide."""
+    wr, wi = spectrum(A)
+    unstable = np.hypot(wr, wi) >= 1.0 - PBH_RTOL if discrete else wr >= -PBH_RTOL
+    if not unstable.any():
+        return True
+    scale = max(1.0, float(np.abs(Q).max()))
+    if not is_positive_definite(Q + 1e-10 * scale * np.eye(len(Q))):
+        return True  # an indefinite weight (a game Riccati equation): detectability is moot
+    lam, seen = _mode_visibility(A, Q)
+    unstable = np.abs(lam) >= 1.0 - PBH_RTOL if discrete else lam.real >= -PBH_RTOL
+    gaps = np.abs(lam[:, None] - lam[None, :]) + np.diag(np.full(len(lam), np.inf))
+    simple = gaps.min(axis=1) > 1e-6 * np.maximum(1.0, np.abs(lam))
+    threshold = DETECTED_RTOL * math.sqrt(float(np.vdot(Q, Q)))
+    return bool(np.all((simple & (seen > threshold))[unstable]))
+
+
+def _mode_visibility(A: NDArray, Q: NDArray) -> tuple[NDArray[np.complex128], NDArray[np.float64]]:
+    """Eigenvalues ``lambda_j`` of a real square ``A`` and ``v_j* Q v_j / |v_j|^2`` for their
+    right eigenvectors (LAPACK ``geev`` directly when small: a complex pair is stored as the
+    real and imaginary parts ``a, b`` of ``v = a +- i b``, and ``v* Q v = a'Qa + b'Qb`` for a
+    symmetric ``Q``, so everything stays real)."""
+    if A.shape[0] > LAPACK_MAX_N:
+        lam, V = np.linalg.eig(A)
+        seen = np.real(np.sum(np.conj(V) * (Q @ V), axis=0)) / np.sum(np.abs(V) ** 2, axis=0)
+        return lam, seen
+    wr, wi, _, vr, info = lapack.dgeev(A, compute_vl=0, compute_vr=1)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"eigenvectors did not converge (geev info {info})")
+    quad, size = np.sum(vr * np.dot(Q, vr), axis=0), np.sum(vr * vr, axis=0)
+    first = np.flatnonzero(wi > 0)
+    if first.size:  # both members of a pair get a'Qa + b'Qb over |a|^2 + |b|^2
+        for values in (quad, size):
+            values[first] = values[first + 1] = values[first] + values[first + 1]
+    return wr + 1j * wi, quad / size
 
 
 def _statespace(args: tuple[Any, ...], *, discrete: bool, who: str) -> tuple[Any, ...]:
@@ -378,7 +470,14 @@ def dlqr(*args: Any, method: Method = "auto") -> tuple[NDArray[np.float64], NDAr
 
     Returns:
         ``(K, P)`` with ``K = (R + B'PB)^{-1}(B'PA + N')`` of shape (m, n) and P the verified
-        stabilising DARE solution.
+        stabilising DARE solution. Unlike python-control's ``dlqr``, which returns
+        ``(K, S, E)``, there is no third value, in either call form: the closed-loop
+        eigenvalues are ``np.linalg.eigvals(A - B @ K)``.
+
+    Raises:
+        RiccatiError: As ``solve_dare``, and when the cost does not see an unstable mode
+            (``(A - B R^-1 N', (Q - N R^-1 N')^1/2)`` not detectable, as ``LQProblem``
+            requires): the stabilising solution then exists but is not the optimal cost.
     """
     A, B, Q, R, *rest = _statespace(args, discrete=True, who="dlqr")
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, rest[0] if rest else None, strict_R=False)
@@ -393,7 +492,12 @@ def lqr(*args: Any, method: Method = "auto") -> tuple[NDArray[np.float64], NDArr
     ``control.StateSpace``.
 
     Returns:
-        ``(K, P)`` with ``K = R^{-1}(B'P + N')`` of shape (m, n).
+        ``(K, P)`` with ``K = R^{-1}(B'P + N')`` of shape (m, n). Unlike python-control's
+        ``lqr``, which returns ``(K, S, E)``, there is no third value: the closed-loop
+        eigenvalues are ``np.linalg.eigvals(A - B @ K)``.
+
+    Raises:
+        RiccatiError: As ``solve_care``, and when the cost does not see an unstable mode.
     """
     A, B, Q, R, *rest = _statespace(args, discrete=False, who="lqr")
     A, B, Q, R, N = _lq_matrices(A, B, Q, R, rest[0] if rest else None)
