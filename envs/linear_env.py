@@ -33,6 +33,23 @@ def resolve_observe(problem: LQProblem, observe: str | None, owner: str) -> Obse
     return observe  # type: ignore[return-value]
 
 
+#: Default ``large_action`` of the envs: an action this many times the nominal box is flagged.
+LARGE_ACTION = 1e3
+
+
+def check_large_action(value: Any, owner: str) -> float | None:
+    """``large_action`` as a positive float, or None.
+
+    Raises:
+        ValueError: Naming the env, the expectation and the value found.
+    """
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float) or not value > 0:
+        raise ValueError(f"large_action of {owner} must be a number > 0 or None; found {value!r}")
+    return float(value)
+
+
 #: Noise is drawn in blocks of this many steps (one call per stream and block, not per step).
 NOISE_BLOCK = 256
 
@@ -96,7 +113,12 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
 
     ``Box(-1, 1, (m,), float32)``, a normalised input: the plant receives ``u = u_scale * a``.
     On an unsaturated task (``problem.saturate=False``) actions outside the box are applied as
-    given, so the Riccati optimum stays exact; on a saturated task they are clipped.
+    given, so the Riccati optimum stays exact; on a saturated task they are clipped. That is
+    the convention also for actions far outside the box: ``a = 1e30`` is applied and costs
+    about ``1e60``. A step whose largest ``|a|`` exceeds ``large_action`` (default
+    ``LARGE_ACTION = 1e3``) reports it as ``info["large_action"]``, a warning that a policy is
+    far off the nominal range (never a change of the dynamics). Non-finite or wrongly shaped
+    actions raise ``ValueError``.
 
     ## Observation Space
 
@@ -132,9 +154,13 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     * ``observe``: ``"state"`` or ``"output"``; default ``"state"`` when the problem is fully
       observed, ``"output"`` otherwise.
     * ``time_aware``: append ``k / T`` to the observation.
+    * ``large_action``: the ``|a|`` above which ``info["large_action"]`` is set; None: never.
 
     ## Version History
 
+    * v1: noise covariances factored canonically (Cholesky, or the principal square root when
+      singular): the same seed gives the same episode on every machine. Plants whose
+      covariances are multiples of the identity kept their episodes and their v0 ids.
     * v0: initial version.
     """
 
@@ -146,6 +172,7 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         *,
         observe: Observe | None = None,
         time_aware: bool = False,
+        large_action: float | None = LARGE_ACTION,
         render_mode: None = None,
     ) -> None:
         observe = resolve_observe(
@@ -156,6 +183,9 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.problem = problem
         self.observe: Observe = observe
         self.time_aware = bool(time_aware)
+        self.large_action = check_large_action(
+            large_action, self.problem.name or "LinearQuadraticEnv"
+        )
         obs_dim = (problem.n if observe == "state" else problem.p) + int(self.time_aware)
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (problem.m,), np.float32)
@@ -203,6 +233,7 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         a = a.reshape(pb.m)
         if not np.all(np.isfinite(a)):
             raise ValueError(f"{self.name}: action must be finite; found {a}")
+        largest = float(np.abs(a).max()) if pb.m else 0.0
         if pb.saturate:
             a = np.clip(a, -1.0, 1.0)
         kernel = self._kernel
@@ -214,6 +245,8 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         cost = float(kernel.step(w)[0])
         self._k += 1
         info: dict[str, Any] = {"cost": cost}
+        if self.large_action is not None and largest > self.large_action:
+            info["large_action"] = largest
         reward = -cost
         done = self._k == pb.horizon
         if done:

@@ -35,7 +35,7 @@ from typing import Any, Literal
 import gymnasium as gym
 import numpy as np
 
-from lqbench.envs.linear_env import LinearQuadraticEnv, Observe
+from lqbench.envs.linear_env import LARGE_ACTION, LinearQuadraticEnv, Observe
 from lqbench.envs.plants import PLANTS, saturated_box
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
@@ -330,10 +330,13 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
     return pb
 
 
-def _env_options(variant: str, observe: Observe | None, time_aware: bool | None) -> dict:
+def _env_options(
+    variant: str, observe: Observe | None, time_aware: bool | None, large_action: float | None
+) -> dict:
     return {
         "observe": observe,
         "time_aware": variant == "finite" if time_aware is None else time_aware,
+        "large_action": large_action,
     }
 
 
@@ -343,6 +346,7 @@ def make_plant_env(
     *,
     observe: Observe | None = None,
     time_aware: bool | None = None,
+    large_action: float | None = LARGE_ACTION,
     **plant_kwargs: Any,
 ) -> LinearQuadraticEnv:
     """The env of a catalogue task (the entry point of every registered id).
@@ -352,13 +356,14 @@ def make_plant_env(
         observe: ``"state"`` or ``"output"``; default ``"output"`` on the ``"po"`` variant,
             ``"state"`` otherwise.
         time_aware: Append ``k / T`` to the observation; default True on ``"finite"`` only.
+        large_action: ``|a|`` above which a step reports ``info["large_action"]`` (None: never).
         **plant_kwargs: Keyword arguments of the plant function.
 
     Raises:
         ValueError: Unknown plant or variant, listing the valid choices.
     """
     problem = make_task(plant, variant, **plant_kwargs)
-    return LinearQuadraticEnv(problem, **_env_options(variant, observe, time_aware))
+    return LinearQuadraticEnv(problem, **_env_options(variant, observe, time_aware, large_action))
 
 
 def make_plant_vector_env(
@@ -369,6 +374,7 @@ def make_plant_vector_env(
     observe: Observe | None = None,
     time_aware: bool | None = None,
     autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+    large_action: float | None = LARGE_ACTION,
     **plant_kwargs: Any,
 ) -> LinearQuadraticVectorEnv:
     """The natively batched vector env of a catalogue task (every id's ``vector_entry_point``).
@@ -381,7 +387,7 @@ def make_plant_vector_env(
         problem,
         num_envs,
         autoreset_mode=autoreset_mode,
-        **_env_options(variant, observe, time_aware),
+        **_env_options(variant, observe, time_aware, large_action),
     )
 
 

@@ -13,8 +13,10 @@ from numpy.typing import NDArray
 
 from lqbench.envs.kernel import StepKernel, affine_columns, columns
 from lqbench.envs.linear_env import (
+    LARGE_ACTION,
     NOISE_BLOCK,
     Observe,
+    check_large_action,
     episode_entropy,
     episode_streams,
     noise_factor,
@@ -95,6 +97,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
         observe: Observe | None = None,
         time_aware: bool = False,
         autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+        large_action: float | None = LARGE_ACTION,
     ) -> None:
         observe = resolve_observe(
             problem, observe, getattr(problem, "name", "") or type(self).__name__
@@ -115,6 +118,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
         self.num_envs = int(num_envs)
         self.observe: Observe = observe
         self.time_aware = bool(time_aware)
+        self.large_action = check_large_action(large_action, ctx)
         self.autoreset_mode = mode
         self.metadata = {**type(self).metadata, "autoreset_mode": mode}
         pb, E = problem, self.num_envs
@@ -247,6 +251,11 @@ class LinearQuadraticVectorEnv(VectorEnv):
         self._k += 1
         rewards = -cost
         info: dict[str, Any] = {"cost": cost, "_cost": np.ones(E, dtype=np.bool_)}
+        bound = self.large_action
+        if bound is not None and (a.max() > bound or a.min() < -bound):  # two cheap reductions
+            largest = np.abs(a).max(axis=1)
+            info["large_action"] = largest
+            info["_large_action"] = largest > bound
         done = self._k == pb.horizon
         terminated, truncated = zeros, zeros.copy()
         if done:

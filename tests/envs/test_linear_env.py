@@ -194,3 +194,31 @@ def test_bad_constructor_arguments(di):
         LinearQuadraticEnv("not a problem")
     with pytest.raises(ValueError, match=r"observe .*'state' or 'output'"):
         LinearQuadraticEnv(di, observe="pixels")
+
+
+def test_actions_far_outside_the_box_are_applied_and_flagged():
+    """The convention: an unsaturated task applies any finite action (1e30 costs about 1e60);
+    a step above ``large_action`` says so in ``info``, single and vector env alike."""
+    import gymnasium as gym
+
+    env = gym.make("lqbench/DoubleIntegrator-v1")
+    env.reset(seed=0)
+    _, _, _, _, info = env.step(np.array([1e30], dtype=np.float32))
+    r = env.unwrapped.problem.R[0, 0] * env.unwrapped.problem.u_scale[0] ** 2
+    assert info["cost"] == pytest.approx(r * 1e60, rel=1e-6)
+    assert info["large_action"] == pytest.approx(1e30, rel=1e-6)
+    _, _, _, _, info = env.step(np.array([5.0], dtype=np.float32))
+    assert "large_action" not in info
+    quiet = gym.make("lqbench/DoubleIntegrator-v1", large_action=None)
+    quiet.reset(seed=0)
+    assert "large_action" not in quiet.step(np.array([1e30], dtype=np.float32))[4]
+    venv = gym.make_vec(
+        "lqbench/DoubleIntegrator-v1", num_envs=3, vectorization_mode="vector_entry_point"
+    )
+    venv.reset(seed=0)
+    info = venv.step(np.array([[0.5], [-2e3], [1.0]], dtype=np.float32))[4]
+    np.testing.assert_array_equal(info["_large_action"], [False, True, False])
+    assert info["large_action"][1] == 2e3
+    assert "large_action" not in venv.step(np.zeros((3, 1), dtype=np.float32))[4]
+    with pytest.raises(ValueError, match=r"large_action of DoubleIntegrator must be a number > 0"):
+        gym.make("lqbench/DoubleIntegrator-v1", large_action=-1.0)
