@@ -3,9 +3,11 @@ a relative regret, training budgets."""
 
 from __future__ import annotations
 
+import io
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
@@ -136,7 +138,8 @@ def collect(runs_dir: Path) -> RunStore:
     A finished model-based run stored without an exact regret gets the one its controller
     states (``stated_exact_regret``), computed once per env and controller settings.
     """
-    runs, episodes, curves, incomplete = [], [], [], []
+    runs, incomplete = [], []
+    episodes, curves = _TableReader(), _TableReader()
     stated: dict[str, float | None] = {}
     for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
         directory = config_file.parent
@@ -174,15 +177,43 @@ def collect(runs_dir: Path) -> RunStore:
         )
         if complete["status"] != "ok":
             continue
-        episodes.append(pd.read_csv(directory / EPISODES_FILE).assign(**key))
+        episodes.add(directory / EPISODES_FILE, key)
         if (directory / CURVE_EPISODES_FILE).exists():
-            curves.append(pd.read_csv(directory / CURVE_EPISODES_FILE).assign(**key))
-    return RunStore(
-        pd.DataFrame(runs),
-        pd.concat(episodes, ignore_index=True) if episodes else pd.DataFrame(),
-        pd.concat(curves, ignore_index=True) if curves else pd.DataFrame(),
-        incomplete,
-    )
+            curves.add(directory / CURVE_EPISODES_FILE, key)
+    return RunStore(pd.DataFrame(runs), episodes.frame(), curves.frame(), incomplete)
+
+
+class _TableReader:
+    """Many small CSV files of one layout read as one table, each row tagged with its run's
+    key (env, method, seed): the files are joined as text and parsed once, which is what makes
+    the full benchmark's store load in seconds (a ``read_csv`` per file costs about 2 ms).
+    A file with another header is parsed on its own."""
+
+    def __init__(self) -> None:
+        self.header: str | None = None
+        self.lines: list[str] = []
+        self.keys: list[dict[str, Any]] = []
+        self.others: list[pd.DataFrame] = []
+
+    def add(self, path: Path, key: dict[str, Any]) -> None:
+        header, _, body = path.read_text().partition("\n")
+        if self.header is None:
+            self.header = header
+        if header != self.header:
+            self.others.append(pd.read_csv(path).assign(**key))
+            return
+        tag = f",{len(self.keys)}"
+        self.lines.extend(line + tag for line in body.splitlines() if line)
+        self.keys.append(key)
+
+    def frame(self) -> pd.DataFrame:
+        if self.header is None:
+            return pd.DataFrame()
+        text = "\n".join([self.header + ",_run", *self.lines])
+        table = pd.read_csv(io.StringIO(text))
+        keys = pd.DataFrame(self.keys)
+        table = table.join(keys, on="_run").drop(columns="_run")
+        return pd.concat([table, *self.others], ignore_index=True) if self.others else table
 
 
 def per_episode_mean(episodes: pd.DataFrame) -> np.ndarray:

@@ -174,3 +174,29 @@ def test_runs_stored_without_an_exact_cost_get_the_one_their_controller_states(t
     assert runs[kept] == 123.0
     for label in (clipped, agent, unknown):  # a bound, a learned policy, nothing to build
         assert runs[label] is None or np.isnan(runs[label])
+
+
+def test_the_table_reader_equals_reading_each_file(tmp_path):
+    """Files joined as text and parsed once give exactly the per-file tables (dtypes, inf,
+    keys with commas and quotes), and a file of another layout is read on its own."""
+    from lqbench.experiments.tables import _TableReader
+
+    files = {
+        "a.csv": "episode_seed,J,regret\n1,2.5,0.5\n2,inf,inf\n",
+        "b.csv": "episode_seed,J,regret\n1,3.0,-0.25\n",
+        "c.csv": "steps,episode_seed,J\n0,1,4.0\n",
+    }
+    keys = {
+        "a.csv": {"env": 'lqbench/X-v1 {"horizon": 50, "n": 2}', "method": "LQR", "seed": 0},
+        "b.csv": {"env": "lqbench/X-v1", "method": "PPO", "seed": 3},
+        "c.csv": {"env": "lqbench/Y-v0", "method": "SAC", "seed": 1},
+    }
+    reader, frames = _TableReader(), []
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+        reader.add(tmp_path / name, keys[name])
+        frames.append(pd.read_csv(tmp_path / name).assign(**keys[name]))
+    expected = pd.concat(frames[:2], ignore_index=True)
+    expected = pd.concat([expected, frames[2]], ignore_index=True)
+    pd.testing.assert_frame_equal(reader.frame(), expected)
+    assert _TableReader().frame().empty
