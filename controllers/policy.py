@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 
 from lqbench.controllers.costs import linear_policy_cost
 from lqbench.envs import LQProblem
+from lqbench.envs.linear_env import real_array
 
 #: The hooks that make up a controller's law. A subclass that overrides one of them has a
 #: different law, so the exact cost stated by an ancestor no longer applies to it.
@@ -244,7 +245,7 @@ class Controller:
         Raises:
             ValueError: Naming the controller, the expected and the found shape.
         """
-        obs = np.asarray(observation, dtype=np.float64)
+        obs = real_array(observation, f"{type(self).__name__}.predict: observation")
         single = obs.ndim == 1
         obs = np.atleast_2d(obs)
         if obs.ndim != 2 or obs.shape[1] != self.obs_dim:

@@ -37,6 +37,22 @@ def resolve_observe(problem: LQProblem, observe: str | None, owner: str) -> Obse
 LARGE_ACTION = 1e3
 
 
+def real_array(value: Any, what: str) -> NDArray[np.float64]:
+    """``value`` as a float64 array; complex or non-numeric input is refused, never cast.
+
+    Raises:
+        ValueError: Starting with ``what`` (the owner and the argument), saying what was found.
+    """
+    try:
+        if np.iscomplexobj(value):
+            raise ValueError(f"{what} must be real; found complex entries")
+        return np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        if str(exc).startswith(what):
+            raise
+        raise ValueError(f"{what} must be numeric; found {type(value).__name__}: {exc}") from None
+
+
 def check_large_action(value: Any, owner: str) -> float | None:
     """``large_action`` as a positive float, or None.
 
@@ -225,7 +241,7 @@ class LinearQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         pb = self.problem
         if self._k < 0 or self._k >= pb.horizon:
             raise RuntimeError(f"{self.name}: call reset() before step() (episode is over)")
-        a = np.asarray(action, dtype=np.float64)
+        a = real_array(action, f"{self.name}: action")
         if a.shape != (pb.m,) and not (a.shape == () and pb.m == 1):
             raise ValueError(
                 f"{self.name}: action must have shape ({pb.m},); found shape {a.shape}"

@@ -20,6 +20,7 @@ from lqbench.envs.linear_env import (
     episode_entropy,
     episode_streams,
     noise_factor,
+    real_array,
     resolve_observe,
 )
 from lqbench.envs.problem import LQProblem
@@ -282,7 +283,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
 
     def _check_actions(self, actions: Any) -> NDArray[np.float64]:
         E, m = self.num_envs, self.problem.m
-        a = np.asarray(actions, dtype=np.float64)
+        a = real_array(actions, f"{self.name}: actions")
         if a.shape != (E, m):
             raise ValueError(
                 f"{self.name}: actions must have shape (num_envs, m) = ({E}, {m}); "

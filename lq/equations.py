@@ -235,6 +235,11 @@ def _boundary_eigenvalues(A: NDArray, G: NDArray, H: NDArray, discrete: bool) ->
 
 
 def failure(exc: Exception | None, A, B, Q, R, N, *, discrete: bool) -> RiccatiError:
-    """The ``RiccatiError`` to raise: the structural reason when one applies, else ``exc``."""
-    reason = diagnose(A, B, Q, R, N, discrete=discrete)
+    """The ``RiccatiError`` to raise: the structural reason when one applies, else ``exc``
+    (also when the data overflow the structure tests themselves, e.g. entries near 1e300)."""
+    try:
+        with np.errstate(all="ignore"):
+            reason = diagnose(A, B, Q, R, N, discrete=discrete)
+    except (np.linalg.LinAlgError, ValueError):
+        reason = None
     return RiccatiError(reason or str(exc))

@@ -7,7 +7,8 @@ import numpy as np
 import scipy.integrate
 from numpy.typing import ArrayLike, NDArray
 
-from lqbench.lq.equations import dare_gain
+from lqbench.lq.equations import RiccatiError, dare_gain
+from lqbench.lq.validation import as_matrix, check_symmetric, lq_matrices
 
 #: Tolerances of the continuous Riccati differential equation integrator (DOP853).
 RDE_RTOL = 1e-11
@@ -28,16 +29,35 @@ def riccati_recursion(
     ``P_T = Qf``, ``K_k = (R + B'P_{k+1}B)^{-1}(B'P_{k+1}A + N')``,
     ``P_k = Q + A'P_{k+1}A - (A'P_{k+1}B + N) K_k``.
 
+    Args:
+        A: (n, n). B: (n, m). Q: (n, n) symmetric. R: (m, m) positive semidefinite, with
+            ``R + B'P_{k+1}B`` positive definite at every step. N: (n, m) or None (zero).
+        Qf: (n, n) symmetric terminal weight.
+        horizon: Number of steps T >= 1.
+
     Returns:
         ``(K, P)`` with K of shape (T, m, n) (``u_k = -K[k] x_k``) and P of shape (T+1, n, n).
+
+    Raises:
+        MatrixError: Malformed matrices (names the matrix).
+        ValueError: ``horizon`` not an integer >= 1.
+        RiccatiError: ``R + B'P_{k+1}B`` singular at some step (names it).
     """
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, N, strict_R=False)
     n, m = B.shape
+    Qf = check_symmetric("Qf", as_matrix("Qf", Qf, (n, n)))
+    horizon = _steps(horizon)
     K = np.empty((horizon, m, n))
     P = np.empty((horizon + 1, n, n))
     P[horizon] = Qf
     for k in range(horizon - 1, -1, -1):
         Pn = P[k + 1]
-        K[k] = dare_gain(Pn, A, B, R, N)
+        try:
+            K[k] = dare_gain(Pn, A, B, R, N)
+        except np.linalg.LinAlgError:
+            raise RiccatiError(
+                f"R + B'P_{{k+1}}B is singular at step k = {k}: the optimal input is not unique"
+            ) from None
         Pk = Q + A.T @ Pn @ A - (A.T @ Pn @ B + N) @ K[k]
         P[k] = 0.5 * (Pk + Pk.T)
     return K, P
@@ -79,8 +99,17 @@ def care_finite_horizon(
     Raises:
         ValueError: If ``T`` or ``times`` are invalid, or the integration fails.
     """
-    t = np.asarray(times, dtype=np.float64).ravel()
-    if not (np.isfinite(T) and T > 0):
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, N)
+    Qf = check_symmetric("Qf", as_matrix("Qf", Qf, (A.shape[0], A.shape[0])))
+    try:
+        t = np.asarray(times, dtype=np.float64).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"times must be a sequence of numbers; found {times!r}") from None
+    if (
+        isinstance(T, bool)
+        or not isinstance(T, int | float | np.number)
+        or not (np.isfinite(T) and T > 0)
+    ):
         raise ValueError(f"T must be a finite number > 0; found {T!r}")
     if t.size == 0 or np.any(t < 0) or np.any(t > T) or np.any(np.diff(t) < 0):
         raise ValueError(f"times must be non-decreasing values in [0, T={T}]; found {t}")
@@ -102,3 +131,14 @@ def care_finite_horizon(
     P = 0.5 * (P + np.swapaxes(P, -1, -2))
     K = np.linalg.solve(R, np.swapaxes(P @ B + N, -1, -2))
     return K, P
+
+
+def _steps(horizon: object) -> int:
+    """``horizon`` as an int >= 1.
+
+    Raises:
+        ValueError: Naming the value found.
+    """
+    if isinstance(horizon, bool) or not isinstance(horizon, int | np.integer) or horizon < 1:
+        raise ValueError(f"horizon must be an integer >= 1; found {horizon!r}")
+    return int(horizon)

@@ -47,11 +47,11 @@ from lqbench.lq.newton import care_newton_step, newton_riccati, newton_step
 from lqbench.lq.structure import PBH_RTOL
 from lqbench.lq.validation import (
     LAPACK_MAX_N,
+    PSD_RTOL,
+    MatrixError,
     as_matrix,
-    as_square,
-    check_psd,
-    check_symmetric,
     is_positive_definite,
+    lq_matrices,
 )
 
 Method = Literal["auto", "schur", "doubling", "newton", "eigen"]
@@ -75,27 +75,6 @@ CARE_REFINE_STEPS = 3
 #: The PBH eigenvector test's margin for "the cost clearly sees this mode" (``v* Q v`` relative
 #: to ``||Q|| |v|^2``), far above the rank test's threshold ``PBH_RTOL^2``.
 DETECTED_RTOL = 1e-12
-
-
-def _lq_matrices(
-    A: ArrayLike,
-    B: ArrayLike,
-    Q: ArrayLike,
-    R: ArrayLike,
-    N: ArrayLike | None,
-    *,
-    strict_R: bool = True,
-) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
-    """Validated ``(A, B, Q, R, N)``; ``R`` positive definite, or only semidefinite when not
-    ``strict_R`` (the DARE needs ``R + B'PB`` positive definite, checked on the solution)."""
-    A = as_square("A", A)
-    n = A.shape[0]
-    B = as_matrix("B", B, (n, None))
-    m = B.shape[1]
-    Q = check_symmetric("Q", as_matrix("Q", Q, (n, n)))
-    R = check_psd("R", as_matrix("R", R, (m, m)), strict=strict_R)
-    N = np.zeros((n, m)) if N is None else as_matrix("N", N, (n, m))
-    return A, B, Q, R, N
 
 
 def _check_method(method: str, valid: tuple[str, ...] = METHODS) -> None:
@@ -284,7 +263,7 @@ def solve_dare(
             accepted and solved where a stabilising solution exists (a game Riccati equation).
     """
     _check_method(method)
-    A, B, Q, R, N = _lq_matrices(A, B, Q, R, N, strict_R=False)
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, N, strict_R=False)
     P = stabilising_dare(A, B, Q, R, N, method=method, K0=K0)
     _require_detectable_cost(A, B, Q, R, N, discrete=True)
     return P
@@ -323,7 +302,7 @@ def solve_care(
             accepted and solved where a stabilising solution exists (a game Riccati equation).
     """
     _check_method(method, CARE_METHODS)
-    A, B, Q, R, N = _lq_matrices(A, B, Q, R, N)
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, N)
 
     def doubling() -> NDArray:
         P = converged_or_raise(care_doubling(A, B, Q, R, N))
@@ -480,7 +459,7 @@ def dlqr(*args: Any, method: Method = "auto") -> tuple[NDArray[np.float64], NDAr
             requires): the stabilising solution then exists but is not the optimal cost.
     """
     A, B, Q, R, *rest = _statespace(args, discrete=True, who="dlqr")
-    A, B, Q, R, N = _lq_matrices(A, B, Q, R, rest[0] if rest else None, strict_R=False)
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, rest[0] if rest else None, strict_R=False)
     P = solve_dare(A, B, Q, R, N, method=method)
     return dare_gain(P, A, B, R, N), P
 
@@ -500,7 +479,7 @@ def lqr(*args: Any, method: Method = "auto") -> tuple[NDArray[np.float64], NDArr
         RiccatiError: As ``solve_care``, and when the cost does not see an unstable mode.
     """
     A, B, Q, R, *rest = _statespace(args, discrete=False, who="lqr")
-    A, B, Q, R, N = _lq_matrices(A, B, Q, R, rest[0] if rest else None)
+    A, B, Q, R, N = lq_matrices(A, B, Q, R, rest[0] if rest else None)
     P = solve_care(A, B, Q, R, N, method=method)
     return care_gain(P, B, R, N), P
 
@@ -537,17 +516,32 @@ def solve_dare_batched(
         ``solve_dare`` before they count as failed.
 
     Raises:
-        ValueError: Inconsistent shapes or non-finite input.
+        MatrixError: Inconsistent shapes, non-numeric, empty or non-finite input, or an ``R``
+            that is not positive definite.
         RiccatiError: If some problem has no verified stabilising solution (``on_error="raise"``),
             naming the first failing indices.
     """
     if on_error not in ("raise", "nan"):
         raise ValueError(f"on_error must be 'raise' or 'nan'; found {on_error!r}")
-    arrays = [np.asarray(M, dtype=np.float64) for M in (A, B, Q, R)]
-    arrays.append(np.zeros(arrays[1].shape) if N is None else np.asarray(N, dtype=np.float64))
-    for name, M in zip("ABQRN", arrays, strict=True):
-        if M.ndim not in (2, 3) or not np.all(np.isfinite(M)):
-            raise ValueError(f"{name} must be a finite (b, ., .) stack or matrix; found {M.shape}")
+    arrays = []
+    for name, M in zip("ABQRN", (A, B, Q, R, N), strict=True):
+        if name == "N" and M is None:
+            M = np.zeros(arrays[1].shape)
+        try:
+            if np.iscomplexobj(M):
+                raise TypeError("complex entries")
+            M = np.asarray(M, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise MatrixError(
+                f"{name} must be a real numeric (b, ., .) stack or matrix; found "
+                f"{type(M).__name__} ({exc})"
+            ) from None
+        if M.ndim not in (2, 3) or M.size == 0 or not np.all(np.isfinite(M)):
+            raise MatrixError(
+                f"{name} must be a finite, non-empty (b, ., .) stack or matrix; found shape "
+                f"{M.shape}"
+            )
+        arrays.append(M)
     stacked = [M.shape[0] for M in arrays if M.ndim == 3]
     if not stacked:
         raise ValueError("solve_dare_batched needs at least one (b, ., .) stack; found matrices")
@@ -563,14 +557,30 @@ def solve_dare_batched(
             )
         stacks.append(np.broadcast_to(M, (batch, *expected[name])))
     A, B, Q, R, N = stacks
+    R_min = np.linalg.eigvalsh(0.5 * (R + np.swapaxes(R, -1, -2)))[..., 0]
+    singular = np.flatnonzero(R_min <= PSD_RTOL * np.maximum(1.0, np.abs(R).max(axis=(-2, -1))))
+    if singular.size:
+        raise MatrixError(
+            f"R must be positive definite in every problem (doubling inverts it); found "
+            f"smallest eigenvalue {R_min[singular[0]]:.3g} in problems {singular[:5].tolist()}"
+        )
     P, ok = dare_doubling(A, B, Q, R, N)
     P = 0.5 * (P + np.swapaxes(P, -1, -2))
     with np.errstate(all="ignore"):
         ok &= _batched_dare_residual(P, A, B, Q, R, N) <= RESIDUAL_RTOL
+        ok &= np.isfinite(P).all(axis=(-2, -1))
         Bt = np.swapaxes(B, -1, -2)
-        K = np.linalg.solve(R + Bt @ P @ B, Bt @ P @ A + np.swapaxes(N, -1, -2))
-        rho = np.max(np.abs(np.linalg.eigvals(A - B @ K)), axis=-1)
-    ok &= rho < 1.0
+        if ok.any():  # the closed loops of the candidates that passed so far
+            G = R[ok] + Bt[ok] @ P[ok] @ B[ok]
+            try:
+                K = np.linalg.solve(G, Bt[ok] @ P[ok] @ A[ok] + np.swapaxes(N[ok], -1, -2))
+                closed = A[ok] - B[ok] @ K
+                stable = np.isfinite(closed).all(axis=(-2, -1))
+                rho = np.full(stable.shape, np.inf)
+                rho[stable] = np.max(np.abs(np.linalg.eigvals(closed[stable])), axis=-1)
+                ok[ok] = rho < 1.0
+            except np.linalg.LinAlgError:  # some R + B'PB singular: solve those one by one
+                ok[:] = False
     failed = []
     for i in np.flatnonzero(~ok):
         try:

@@ -44,9 +44,16 @@ def as_matrix(
         The matrix as a new float64 array.
 
     Raises:
-        MatrixError: If the value is not numeric, not finite, or not of the expected shape.
+        MatrixError: If the value is not numeric, empty, not finite, or not of the expected
+            shape.
     """
     where = f" of {context}" if context else ""
+    try:
+        is_complex = np.iscomplexobj(value)
+    except (TypeError, ValueError):  # a ragged sequence: the conversion below says so
+        is_complex = False
+    if is_complex:
+        raise MatrixError(f"{name}{where} must be real; found complex entries")
     try:
         M = np.array(value, dtype=np.float64)
     except (TypeError, ValueError) as exc:
@@ -59,6 +66,8 @@ def as_matrix(
         M = M.reshape(-1, 1)
     elif M.ndim != 2:
         raise MatrixError(f"{name}{where} must be a 2-D matrix; found an array of shape {M.shape}")
+    if M.size == 0:
+        raise MatrixError(f"{name}{where} must have at least one entry; found shape {M.shape}")
     if not all_finite(M):
         raise MatrixError(f"{name}{where} must be finite; found NaN or inf entries")
     if shape is not None:
@@ -200,6 +209,33 @@ def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
     root = np.where(eigval > FACTOR_RTOL * eigval[-1], np.sqrt(np.clip(eigval, 0.0, None)), 0.0)
     S = (eigvec * root) @ eigvec.T
     return 0.5 * (S + S.T)
+
+
+def lq_matrices(
+    A: ArrayLike,
+    B: ArrayLike,
+    Q: ArrayLike,
+    R: ArrayLike,
+    N: ArrayLike | None,
+    *,
+    strict_R: bool = True,
+) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
+    """Validated ``(A, B, Q, R, N)`` of a Riccati equation: A square (n, n), B (n, m), Q
+    symmetric (n, n) (it may be indefinite), R (m, m) positive definite, or only semidefinite
+    when not ``strict_R`` (the DARE needs ``R + B'PB`` positive definite, checked on the
+    solution), N (n, m), zero when None.
+
+    Raises:
+        MatrixError: Naming the matrix, what was expected and what was found.
+    """
+    A = as_square("A", A)
+    n = A.shape[0]
+    B = as_matrix("B", B, (n, None))
+    m = B.shape[1]
+    Q = check_symmetric("Q", as_matrix("Q", Q, (n, n)))
+    R = check_psd("R", as_matrix("R", R, (m, m)), strict=strict_R)
+    N = np.zeros((n, m)) if N is None else as_matrix("N", N, (n, m))
+    return A, B, Q, R, N
 
 
 def as_gains(
