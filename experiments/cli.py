@@ -3,7 +3,9 @@
 ``lqbench run CONFIG`` is the whole pipeline (train, evaluate, report); ``train`` and
 ``evaluate`` run one stage for all or some runs of a config; ``report`` rebuilds a report from
 a run store; ``list-envs`` prints the registered tasks; ``bench`` runs ``benchmarks/bench_*.py``.
-Exit codes: 0 success, 1 failure (e.g. runs left untrained), 2 bad config or arguments.
+Exit codes: 0 success, 1 failure (runs that failed, with or without this call, or runs left
+untrained), 2 bad config or arguments. A failing run does not stop a sweep: the other runs
+and the report are done first, then the command names the failed runs and exits 1.
 """
 
 from __future__ import annotations
@@ -43,23 +45,40 @@ def _select(args: argparse.Namespace):
 
 
 def _sweep(args: argparse.Namespace, stage: str) -> int:
-    from lqbench.experiments.runner import run_sweep
+    from lqbench.experiments.runner import FAILED_ACTIONS, run_sweep
+    from lqbench.experiments.store import FAILED_FILE
 
     cfg, runs = _select(args)
-    results = run_sweep(cfg, Path(args.runs_dir), jobs=args.jobs, stage=stage, runs=runs)
+    results = run_sweep(
+        cfg,
+        Path(args.runs_dir),
+        jobs=args.jobs,
+        stage=stage,
+        runs=runs,
+        retry_failed=args.retry_failed,
+    )
     counts: dict[str, int] = {}
     for r in results:
         counts[r.action] = counts.get(r.action, 0) + 1
     log.info("%s: %s", cfg.name, ", ".join(f"{n} {a}" for a, n in sorted(counts.items())))
-    if stage == "train" or counts.get("untrained"):
-        return 1 if counts.get("untrained") else 0
     if stage == "all" and not args.no_report:
         from lqbench.experiments.report import write_report
 
         out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
         report = write_report(Path(args.runs_dir) / cfg.name, out, Path(args.config))
         print(f"report: {report}")
-    return 0
+    failed = [r for r in results if r.action in FAILED_ACTIONS]
+    if failed:
+        log.error(
+            "%d of %d runs failed (each run's %s holds the exception and its traceback; "
+            "`--retry-failed` reruns them): %s",
+            len(failed),
+            len(results),
+            FAILED_FILE,
+            ", ".join(r.run for r in failed),
+        )
+        return 1
+    return 1 if counts.get("untrained") else 0
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -137,6 +156,11 @@ def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
     parser.add_argument("--env", action="append", help="only this env id (repeatable)")
     parser.add_argument("--method", action="append", help="only this method (repeatable)")
     parser.add_argument("--seed", action="append", type=int, help="only this seed (repeatable)")
+    parser.add_argument(
+        "--retry-failed",
+        action="store_true",
+        help="rerun runs that failed with the same config (by default they stay failed)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -11,6 +11,7 @@ import numpy as np
 import pandas as pd
 
 from lqbench.envs.plants import SAT_LOST_FACTOR
+from lqbench.experiments.runner import first_line
 from lqbench.experiments.store import atomic_write
 from lqbench.experiments.tables import (
     THRESHOLDS,
@@ -193,9 +194,38 @@ def plant_of(env: str) -> str:
     return env.split("/")[-1].split("-")[0]
 
 
+def failed_run_lines(failed: pd.DataFrame) -> list[str]:
+    """A ``## Failed runs`` section listing the runs that raised (``RunStore.runs`` rows with a
+    ``failed_stage``): each with its stage, the first line of its exception and its
+    ``failed.json``; nothing when there are none."""
+    if failed.empty:
+        return []
+    stages = {"train": "training", "evaluate": "the final evaluation"}
+    lines = [
+        "",
+        "## Failed runs",
+        "",
+        f"{len(failed)} run{'s' * (len(failed) != 1)} raised an exception; the cells of their "
+        "(env, method) read `failed`. "
+        "Each run's `failed.json` holds the exception and the last lines of its traceback. A "
+        "failed run is rerun when its config changes, or by `lqbench run --retry-failed`.",
+        "",
+    ]
+    for r in failed.itertuples():
+        stage = stages.get(r.failed_stage, r.failed_stage)
+        lines.append(
+            f"- {r.env} / {r.method} / seed {r.seed}, in {stage}: {first_line(str(r.error))} "
+            f"(`{r.failure_file}`)"
+        )
+    return lines
+
+
 def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> Path:
     """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
     ``config``, also a progress section counting the config's runs still to do.
+
+    Runs that raised are listed in a ``## Failed runs`` section and their table cells read
+    ``failed``.
 
     Raises:
         FileNotFoundError: If ``runs_dir`` holds no finished run.
@@ -298,9 +328,13 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
         _write_table(out_dir, "budgets", budgets, budgets),
     ]
     failed = store.runs[store.runs["status"] != "ok"]
-    if len(failed):
+    baselines = failed[failed["failed_stage"] == ""]
+    if len(baselines):
         lines += ["", "## Failed baselines", ""]
-        lines += [f"- {r.env} / {r.method} / seed {r.seed}: {r.error}" for r in failed.itertuples()]
+        lines += [
+            f"- {r.env} / {r.method} / seed {r.seed}: {r.error}" for r in baselines.itertuples()
+        ]
+    lines += failed_run_lines(failed[failed["failed_stage"] != ""])
     if store.incomplete:
         lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in store.incomplete]
     path = out_dir / "report.md"

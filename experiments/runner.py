@@ -4,6 +4,11 @@ A run has two stages, each resumable: training (learned methods: model, normalis
 statistics and learning curve, then ``trained.json``) and the final evaluation (the evaluation
 table, then ``complete.json``). Runs execute in a local process pool; each run seeds itself,
 so the results do not depend on the number of processes or their order.
+
+A run that raises does not stop the sweep: its stage is recorded as failed in ``failed.json``
+(the exception and the last lines of its traceback) and the sweep goes on. A failed run is not
+rerun while its config is unchanged (the same seed fails the same way), unless the sweep is
+asked to retry failed runs (``lqbench run --retry-failed``).
 """
 
 from __future__ import annotations
@@ -12,6 +17,7 @@ import logging
 import multiprocessing
 import shutil
 import time
+import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,9 +43,11 @@ from lqbench.experiments.store import (
     CURVE_EPISODES_FILE,
     CURVE_FILE,
     EPISODES_FILE,
+    FAILED_FILE,
     TRAINED_FILE,
     atomic_write,
     config_hash,
+    failure_marker,
     is_complete,
     is_trained,
     library_versions,
@@ -52,19 +60,27 @@ from lqbench.experiments.training import load_policy, train
 log = logging.getLogger("lqbench")
 
 Stage = Literal["all", "train", "evaluate"]
+#: Lines of a failed run's traceback kept in ``failed.json`` (the innermost frames).
+TRACEBACK_LINES = 20
+#: Actions of a run whose failure is on record (``RunResult.action``).
+FAILED_ACTIONS = ("failed", "failed earlier")
 
 
 @dataclass(frozen=True)
 class RunResult:
     """What one call did to one run: ``action`` is ``skipped``, ``trained``, ``evaluated``,
-    ``failed`` (a baseline that could not be built, stored as such) or ``untrained`` (asked to
-    evaluate a learned run that has no model)."""
+    ``baseline failed`` (a model-based controller that cannot be built for the env, stored as
+    a finished run with status ``failed``: a result of the benchmark), ``untrained`` (asked to
+    evaluate a learned run that has no model), ``failed`` (the run raised; ``failed.json``
+    holds the exception) or ``failed earlier`` (its failure with this config is on record, so
+    it was not rerun). ``error`` is the exception of a failed run, ``Type: message``."""
 
     run: str
     directory: Path
     action: str
     seconds: float = 0.0
     relative_regret: float | None = None
+    error: str = ""
 
 
 def run_directory(run: RunSpec, runs_root: Path) -> Path:
@@ -102,12 +118,15 @@ def curve_summary(episodes: pd.DataFrame, optimal: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResult:
-    """The training stage of one learned run, unless it already trained with this config.
+def train_run(
+    run: RunSpec, runs_root: Path, progress: bool = False, retry_failed: bool = False
+) -> RunResult:
+    """The training stage of one learned run, unless it already trained with this config, or
+    failed to with this config and ``retry_failed`` is False.
 
-    A directory holding anything else (another config's results, a crashed run) is wiped
-    first. Writes ``config.json``, the model, ``learning_curve.csv``, ``curve_episodes.csv``
-    and last ``trained.json``.
+    A directory holding anything else (another config's results, a crashed or failed run) is
+    wiped first. Writes ``config.json``, the model, ``learning_curve.csv``,
+    ``curve_episodes.csv`` and last ``trained.json``.
     """
     from lqbench.controllers import optimal_cost
 
@@ -115,6 +134,9 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
     train_hash = config_hash(run.resolved_training())
     if is_trained(directory, train_hash):
         return RunResult(_key(directory, runs_root), directory, "skipped")
+    earlier = failure_marker(directory, "train", train_hash)
+    if earlier is not None and not retry_failed:
+        return _failed_earlier(directory, runs_root, earlier)
     if directory.exists():
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
@@ -139,8 +161,9 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
     return RunResult(_key(directory, runs_root), directory, "trained", seconds)
 
 
-def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
-    """The final evaluation of one run, unless it already finished with this config.
+def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> RunResult:
+    """The final evaluation of one run, unless it already finished with this config, or
+    failed to with this config and ``retry_failed`` is False.
 
     Paired episodes of the method and ``reference_policy`` on the evaluation seeds; writes
     ``episodes.csv`` (episode_seed, J, J_optimal, regret) and last ``complete.json`` (the
@@ -154,12 +177,20 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     digest = config_hash(run.resolved())
     if is_complete(directory, digest):
         return RunResult(_key(directory, runs_root), directory, "skipped")
+    earlier = failure_marker(directory, "evaluate", digest)
+    if earlier is not None and not retry_failed:
+        return _failed_earlier(directory, runs_root, earlier)
     start = time.perf_counter()
     trained = read_json(directory / TRAINED_FILE)
     if run.method.learned:
-        if not is_trained(directory, config_hash(run.resolved_training())):
+        train_hash = config_hash(run.resolved_training())
+        if not is_trained(directory, train_hash):
+            failed = failure_marker(directory, "train", train_hash)
+            if failed is not None:  # its training failed: say so, not "untrained"
+                return _failed_earlier(directory, runs_root, failed)
             return RunResult(_key(directory, runs_root), directory, "untrained")
         (directory / COMPLETE_FILE).unlink(missing_ok=True)
+        (directory / FAILED_FILE).unlink(missing_ok=True)
     elif directory.exists():
         shutil.rmtree(directory)
     directory.mkdir(parents=True, exist_ok=True)
@@ -185,7 +216,10 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
                 {**marker, "status": "failed", "error": f"{type(exc).__name__}: {exc}"},
             )
             return RunResult(
-                _key(directory, runs_root), directory, "failed", time.perf_counter() - start
+                _key(directory, runs_root),
+                directory,
+                "baseline failed",
+                time.perf_counter() - start,
             )
     ev = run.evaluation
     seeds = np.arange(ev.seed, ev.seed + ev.episodes)
@@ -212,21 +246,83 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     )
 
 
+def record_failure(run: RunSpec, runs_root: Path, stage: str, exc: Exception) -> RunResult:
+    """Store that ``stage`` (``"train"`` or ``"evaluate"``) of a run raised ``exc``.
+
+    Writes ``failed.json``: status ``failed``, the stage and the hash of its config (what
+    ``failure_marker`` matches), the exception as ``Type: message`` (whole: SB3's can run
+    to many lines) and the last ``TRACEBACK_LINES`` lines of its traceback (the innermost
+    frames, where it was raised), the exact optimal cost where the env still
+    builds (the report's ``E[J*]``) and the library versions; the resolved config goes beside
+    it, and a completion marker of an earlier config is removed. A model trained before a
+    failed evaluation is kept.
+    """
+    from lqbench.controllers import optimal_cost
+
+    directory = run_directory(run, runs_root)
+    error = f"{type(exc).__name__}: {exc}"
+    frames = "".join(traceback.format_tb(exc.__traceback__)).splitlines()
+    resolved = run.resolved_training() if stage == "train" else run.resolved()
+    try:
+        optimal: float | None = optimal_cost(make_env(run.env).unwrapped.problem)
+    except Exception:  # the env itself may be what failed
+        optimal = None
+    directory.mkdir(parents=True, exist_ok=True)
+    write_json(directory / CONFIG_FILE, run.resolved())
+    (directory / COMPLETE_FILE).unlink(missing_ok=True)
+    write_json(
+        directory / FAILED_FILE,
+        {
+            "status": "failed",
+            "stage": stage,
+            "hash": config_hash(resolved),
+            "error": error,
+            "traceback": frames[-TRACEBACK_LINES:],
+            "optimal_cost": optimal,
+            "versions": library_versions(),
+        },
+    )
+    return RunResult(_key(directory, runs_root), directory, "failed", error=error)
+
+
+def _failed_earlier(directory: Path, runs_root: Path, marker: dict) -> RunResult:
+    return RunResult(
+        _key(directory, runs_root), directory, "failed earlier", error=str(marker.get("error"))
+    )
+
+
+def _guarded(stage: str, run: RunSpec, runs_root: Path, **kwargs) -> RunResult:
+    """``train_run`` or ``evaluate_run`` (``stage``), with an exception recorded as the run's
+    failure (``record_failure``) instead of raised; interrupts (``KeyboardInterrupt``,
+    ``SystemExit``) still propagate, leaving a crashed run that the next sweep reruns."""
+    function = train_run if stage == "train" else evaluate_run
+    try:
+        return function(run, runs_root, **kwargs)
+    except Exception as exc:
+        return record_failure(run, runs_root, stage, exc)
+
+
 def execute_run(
-    run: RunSpec, runs_root: Path, stage: Stage = "all", progress: bool = False
+    run: RunSpec,
+    runs_root: Path,
+    stage: Stage = "all",
+    progress: bool = False,
+    retry_failed: bool = False,
 ) -> RunResult:
     """One run's stages (``all``: train if learned, then evaluate); finished stages are
-    skipped, so calling it again after a crash completes the run."""
+    skipped, so calling it again after a crash completes the run. A stage that raises is
+    recorded as failed (``record_failure``) and ends the run; a stage that failed with the
+    same config before is not rerun unless ``retry_failed``."""
     trained = None
     if stage == "train" and not run.method.learned:  # a controller has nothing to train
         directory = run_directory(run, runs_root)
         return RunResult(_key(directory, runs_root), directory, "skipped")
     if run.method.learned and stage in ("all", "train"):
-        trained = train_run(run, runs_root, progress=progress)
-        if stage == "train":
+        trained = _guarded("train", run, runs_root, progress=progress, retry_failed=retry_failed)
+        if stage == "train" or trained.action in FAILED_ACTIONS:
             return trained
-    result = evaluate_run(run, runs_root)
-    if trained is not None and trained.action == "trained":
+    result = _guarded("evaluate", run, runs_root, retry_failed=retry_failed)
+    if trained is not None and trained.action == "trained" and result.action == "evaluated":
         return RunResult(
             result.run,
             result.directory,
@@ -237,9 +333,9 @@ def execute_run(
     return result
 
 
-def _worker(run: RunSpec, runs_root: Path, stage: Stage) -> RunResult:
+def _worker(run: RunSpec, runs_root: Path, stage: Stage, retry_failed: bool) -> RunResult:
     """Top-level (spawn-safe) entry of a pool process."""
-    return execute_run(run, runs_root, stage, progress=False)
+    return execute_run(run, runs_root, stage, progress=False, retry_failed=retry_failed)
 
 
 def run_sweep(
@@ -248,11 +344,14 @@ def run_sweep(
     jobs: int = 1,
     stage: Stage = "all",
     runs: list[RunSpec] | None = None,
+    retry_failed: bool = False,
 ) -> list[RunResult]:
     """Every run of a config (or the given subset), ``jobs`` at a time.
 
     With ``jobs > 1`` runs go to a pool of fresh (spawned) processes; results are the same as
-    sequentially since every run seeds itself. Finished runs are skipped.
+    sequentially since every run seeds itself. Finished runs are skipped; so are failed runs
+    whose config is unchanged, unless ``retry_failed``. A run that raises is recorded as
+    failed and the sweep goes on.
 
     Returns:
         One ``RunResult`` per run, in config order.
@@ -267,13 +366,15 @@ def run_sweep(
         if jobs <= 1:
             for i, run in enumerate(todo):
                 bar.set_postfix_str(run.name)
-                results[i] = _report(execute_run(run, runs_root, stage, progress=True))
+                result = execute_run(run, runs_root, stage, True, retry_failed)
+                results[i] = _report(result)
                 bar.update()
         else:
             context = multiprocessing.get_context("spawn")
             with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
                 futures = {
-                    pool.submit(_worker, run, runs_root, stage): i for i, run in enumerate(todo)
+                    pool.submit(_worker, run, runs_root, stage, retry_failed): i
+                    for i, run in enumerate(todo)
                 }
                 for future in as_completed(futures):
                     results[futures[future]] = _report(future.result())
@@ -286,8 +387,21 @@ def _report(result: RunResult) -> RunResult:
         log.debug("%s: finished earlier, skipped", result.run)
     elif result.action == "untrained":
         log.warning("%s: not trained yet (run `lqbench train` first)", result.run)
-    elif result.action == "failed":
+    elif result.action == "baseline failed":
         log.warning("%s: baseline failed, stored as failed (see complete.json)", result.run)
+    elif result.action == "failed":
+        log.error(
+            "%s: failed: %s (see %s)",
+            result.run,
+            first_line(result.error),
+            result.directory / FAILED_FILE,
+        )
+    elif result.action == "failed earlier":
+        log.warning(
+            "%s: failed earlier with this config, not rerun (--retry-failed reruns it): %s",
+            result.run,
+            first_line(result.error),
+        )
     else:
         regret = (
             ""
@@ -296,3 +410,10 @@ def _report(result: RunResult) -> RunResult:
         )
         log.info("%s: %s in %.1f s%s", result.run, result.action, result.seconds, regret)
     return result
+
+
+def first_line(text: str, limit: int = 200) -> str:
+    """The first line of an error message, cut to ``limit`` characters (SB3's messages can
+    hold whole tensors)."""
+    line = text.strip().partition("\n")[0]
+    return line if len(line) <= limit else line[: limit - 3] + "..."

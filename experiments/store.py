@@ -2,7 +2,10 @@
 
 A run is finished when its completion marker holds the content hash of its resolved config;
 a learned run whose training marker holds the hash of its resolved training config keeps its
-model and is only re-evaluated. Anything else in a run directory is a crashed run's remains.
+model and is only re-evaluated. A run that raised holds a failure marker instead, with the
+stage it failed in, the hash of that stage's config, the exception and the last lines of its
+traceback; it stays failed (and is not rerun) until that config changes or a sweep is asked to
+retry failed runs. Anything else in a run directory is a crashed run's remains.
 """
 
 from __future__ import annotations
@@ -22,7 +25,8 @@ from lqbench.experiments.specs import EnvSpec
 
 #: Files of a run directory: the resolved config, the training marker (learned methods), the
 #: model and its VecNormalize statistics, the learning curve (summary and per episode), the
-#: final evaluation table and, written last, the completion marker.
+#: final evaluation table and, written last, the completion marker; or, for a run that
+#: raised, the failure marker.
 CONFIG_FILE = "config.json"
 TRAINED_FILE = "trained.json"
 MODEL_FILE = "model.zip"
@@ -31,6 +35,7 @@ CURVE_FILE = "learning_curve.csv"
 CURVE_EPISODES_FILE = "curve_episodes.csv"
 EPISODES_FILE = "episodes.csv"
 COMPLETE_FILE = "complete.json"
+FAILED_FILE = "failed.json"
 TENSORBOARD_DIR = "tensorboard"
 
 _VERSIONED = (
@@ -122,6 +127,16 @@ def is_trained(directory: Path, digest: str) -> bool:
     """True when the run's model was trained with exactly this resolved training config."""
     marker = read_json(directory / TRAINED_FILE)
     return isinstance(marker, dict) and marker.get("train_hash") == digest
+
+
+def failure_marker(directory: Path, stage: str, digest: str) -> dict[str, Any] | None:
+    """The run's failure marker when it failed in ``stage`` (``"train"`` or ``"evaluate"``)
+    with exactly this config of that stage (``config_hash`` of the resolved training config,
+    or of the resolved config), else None."""
+    marker = read_json(directory / FAILED_FILE)
+    if not isinstance(marker, dict):
+        return None
+    return marker if marker.get("stage") == stage and marker.get("hash") == digest else None
 
 
 def library_versions() -> dict[str, str]:

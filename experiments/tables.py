@@ -21,6 +21,8 @@ from lqbench.experiments.store import (
     CONFIG_FILE,
     CURVE_EPISODES_FILE,
     EPISODES_FILE,
+    FAILED_FILE,
+    TRAINED_FILE,
     read_json,
 )
 
@@ -59,13 +61,16 @@ class RunStore:
     """Everything a report needs, read from the finished runs of a store.
 
     Attributes:
-        runs: One row per finished run: env, method, seed, status, error, budget,
-            optimal_cost, exact_regret, train_seconds, learned, settings (JSON).
+        runs: One row per finished or failed run: env, method, seed, status, error, budget,
+            optimal_cost, exact_regret, train_seconds, learned, settings (JSON), and for a run
+            that raised (status ``failed``, ``failed.json``) the stage it failed in
+            (``failed_stage``: ``train`` or ``evaluate``; empty for finished runs) and its
+            failure marker (``failure_file``).
         episodes: One row per final evaluation episode: env, method, seed, episode_seed, J,
             J_optimal, regret.
         curves: One row per learning-curve episode: env, method, seed, steps, episode_seed, J,
             J_optimal, regret.
-        incomplete: Run directories without a completion marker.
+        incomplete: Run directories with neither a completion nor a failure marker.
     """
 
     runs: pd.DataFrame
@@ -130,18 +135,41 @@ def stated_exact_regret(resolved: dict, optimal: float) -> float | None:
     return exact_regret(exact_cost(policy, problem), optimal, reference_kind(probe))
 
 
+def _failed_row(directory: Path, failure: dict, resolved: dict) -> dict:
+    """The ``RunStore.runs`` fields of a run that raised: status ``failed``, its stage and
+    error, no numbers (a failed evaluation keeps its training's steps and time)."""
+    stage = str(failure.get("stage") or "unknown stage")
+    trained = read_json(directory / TRAINED_FILE) if stage == "evaluate" else None
+    trained = trained if isinstance(trained, dict) else {}
+    optimal = failure.get("optimal_cost")
+    method = resolved["method"]
+    return {
+        "status": "failed",
+        "error": failure.get("error", ""),
+        "budget": method["total_timesteps"],
+        "trained": trained.get("trained_timesteps", 0),
+        "optimal_cost": np.nan if optimal is None else optimal,
+        "exact_regret": None,
+        "train_seconds": trained.get("train_seconds", np.nan),
+        "failed_stage": stage,
+        "failure_file": directory / FAILED_FILE,
+    }
+
+
 def collect(runs_dir: Path) -> RunStore:
-    """Read every finished run under ``runs_dir`` (sorted by path, so deterministic).
+    """Read every finished or failed run under ``runs_dir`` (sorted by path, so deterministic).
 
     A finished model-based run stored without an exact regret gets the one its controller
-    states (``stated_exact_regret``), computed once per env and controller settings.
+    states (``stated_exact_regret``), computed once per env and controller settings. A run
+    with a failure marker (``failed.json``) and no completion marker is a failed run.
     """
     runs, episodes, curves, incomplete = [], [], [], []
     stated: dict[str, float | None] = {}
     for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
         directory = config_file.parent
         complete = read_json(directory / COMPLETE_FILE)
-        if complete is None:
+        failure = read_json(directory / FAILED_FILE) if complete is None else None
+        if complete is None and not isinstance(failure, dict):
             incomplete.append(directory)
             continue
         resolved = json.loads(config_file.read_text())
@@ -152,6 +180,10 @@ def collect(runs_dir: Path) -> RunStore:
             "seed": resolved["seed"],
         }
         learned = "curve" in resolved
+        settings = {"learned": learned, "settings": _settings(method, learned)}
+        if complete is None:
+            runs.append({**key, **_failed_row(directory, failure, resolved), **settings})
+            continue
         exact = complete.get("exact_regret")
         if exact is None and not learned and complete["status"] == "ok":
             which = json.dumps([resolved["env"], method["name"], method["options"]], sort_keys=True)
@@ -168,8 +200,9 @@ def collect(runs_dir: Path) -> RunStore:
                 "optimal_cost": complete["optimal_cost"],
                 "exact_regret": exact,
                 "train_seconds": complete.get("train_seconds", 0.0),
-                "learned": learned,
-                "settings": _settings(method, learned),
+                "failed_stage": "",
+                "failure_file": None,
+                **settings,
             }
         )
         if complete["status"] != "ok":
@@ -205,11 +238,13 @@ def regret_table(store: RunStore) -> pd.DataFrame:
     mean infinite: counted, never dropped or capped); ``lost`` is the fraction whose cost is
     above ``SAT_LOST_FACTOR`` times ``E[J*]`` or infinite (the policy did not bring the plant
     back, ``lost_episodes``): a finite mean can be all lost episodes. A (env, method)
-    with a failed run has status ``failed`` and NaN numbers.
+    with a failed run (a baseline that cannot be built, or a run that raised) has status
+    ``failed (k/n seeds)`` and NaN numbers: the seeds that finished are not averaged alone.
     """
     rows = []
+    optimal_of = store.runs.groupby("env")["optimal_cost"].first()  # first known, over methods
     for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
-        optimal = float(runs["optimal_cost"].iloc[0])
+        optimal = float(optimal_of[env])
         budget = int(runs["budget"].iloc[0])
         row = {
             "env": env,
@@ -283,12 +318,14 @@ def sample_table(store: RunStore) -> pd.DataFrame:
     Per seed, ``steps_to_reach`` on that seed's learning curve (mean relative regret over the
     curve episodes at each point); the table gives the median over seeds, a seed that never
     reaches the threshold counting as infinite (so the median is "not reached" when at
-    least half the seeds do not reach it), and how many seeds reached it.
+    least half the seeds do not reach it), and how many seeds reached it. A seed whose run
+    failed has no curve and counts as not reaching the threshold.
     """
     if store.curves.empty:
         return pd.DataFrame()
     optimal = store.runs.groupby("env")["optimal_cost"].first()
     budgets = store.runs.groupby(["env", "method"])["budget"].first()
+    seeds = store.runs.groupby(["env", "method"])["seed"].nunique()
     rows = []
     for (env, method), g in store.curves.groupby(["env", "method"], sort=False):
         per_seed = g.groupby(["seed", "steps"])["regret"].mean().div(optimal[env])
@@ -303,6 +340,8 @@ def sample_table(store: RunStore) -> pd.DataFrame:
                 for _, curve in per_seed.groupby(level="seed")
             ]
             values = np.array([np.inf if r is None else r for r in reached], dtype=float)
+            failed = int(seeds[(env, method)]) - len(values)  # no curve: never reached
+            values = np.concatenate([values, np.full(failed, np.inf)])
             row[f"steps to {threshold:.0%}"] = float(np.median(values))
             row[f"seeds reaching {threshold:.0%}"] = f"{np.isfinite(values).sum()}/{len(values)}"
         rows.append(row)

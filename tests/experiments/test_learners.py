@@ -4,6 +4,7 @@ through the whole pipeline."""
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -70,13 +71,17 @@ def test_a_learner_named_by_import_path_trains_evaluates_and_reports(tmp_path):
     assert "LeastSquaresLQR" in (rep / "report.md").read_text()
 
 
-def test_a_learner_that_never_reports_the_end_fails_its_run(tmp_path):
+def test_a_learner_that_never_reports_the_end_fails_its_run(tmp_path, capsys):
     path = write_config(tmp_path, _config(name="tests.experiments.toy_learner:Silent"))
     argv = ["run", str(path), "--runs-dir", str(tmp_path / "runs"), "--method", "Silent"]
-    with pytest.raises(RuntimeError, match=r"Silent.learn returned without calling its callback"):
-        main(argv)
+    assert main([*argv, "--no-report"]) == 1
+    assert "2 of 2 runs failed" in capsys.readouterr().err
     run = tmp_path / "runs" / "toy" / "DoubleIntegrator-v1" / "Silent" / "seed0"
     assert not (run / "trained.json").exists() and not (run / GAIN_FILE).exists()
+    error = json.loads((run / "failed.json").read_text())["error"]
+    assert re.fullmatch(
+        r"RuntimeError: .*Silent.learn returned without calling its callback.*", error
+    )
 
 
 def test_the_toy_learner_saves_loads_and_predicts_batched(tmp_path):

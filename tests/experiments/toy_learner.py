@@ -166,3 +166,43 @@ class Silent(LeastSquaresLQR):
     def learn(self, env_factory, budget, seed, callback=None, log_dir=None):
         """``LeastSquaresLQR.learn`` without the callback."""
         super().learn(env_factory, budget, seed)
+
+
+#: What SB3 raises when a policy's parameters have gone NaN (PPO with gamma > 1, say).
+NAN_ERROR = (
+    "Expected parameter loc (Tensor of shape (2, 1)) of distribution Normal(loc: "
+    "torch.Size([2, 1]), scale: torch.Size([2, 1])) to satisfy the constraint Real(), but "
+    "found invalid values:\ntensor([[nan],\n        [nan]])"
+)
+
+
+class Failing(LeastSquaresLQR):
+    """Fails as a diverged agent does, on one seed: ``learn`` (``fail_in="learn"``) or
+    ``load`` at the final evaluation (``fail_in="load"``) of the run with seed ``fail_seed``
+    raises ``ValueError(NAN_ERROR)``, as long as the file ``while_file`` exists (always
+    when it is empty)."""
+
+    def __init__(
+        self,
+        exploration: float = 1.0,
+        fail_seed: int = 0,
+        fail_in: str = "learn",
+        while_file: str = "",
+    ):
+        super().__init__(exploration)
+        self.fail_seed, self.fail_in, self.while_file = fail_seed, fail_in, while_file
+
+    def _fail(self, where: str, seed: int) -> None:
+        if where == self.fail_in and seed == self.fail_seed:
+            if not self.while_file or Path(self.while_file).exists():
+                raise ValueError(NAN_ERROR)
+
+    def learn(self, env_factory, budget, seed, callback=None, log_dir=None):
+        """``LeastSquaresLQR.learn``, failing on ``fail_seed``."""
+        self._fail("learn", seed)
+        super().learn(env_factory, budget, seed, callback)
+
+    def load(self, directory: Path) -> None:
+        """``LeastSquaresLQR.load``, failing for the run of ``fail_seed`` (``seed<k>``)."""
+        self._fail("load", int(directory.name.removeprefix("seed")))
+        super().load(directory)
