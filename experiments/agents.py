@@ -1,20 +1,22 @@
 """The SB3 learner: stable-baselines3 and sb3-contrib algorithms (PPO, SAC, TD3, A2C, DDPG,
 RecurrentPPO) behind the ``Learner`` protocol.
 
-Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise),
-the algorithm's constructor keywords from it, the training ``VecEnv`` (``VecNormalize``,
-``VecFrameStack``), the policy a trained model evaluates as (frozen normalisation, the same
-frame stack), and ``SB3Learner``, which checks, resolves, trains, saves and loads.
+Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise,
+the ranges the algorithms need), the algorithm's constructor keywords from it, the training
+``VecEnv`` (``VecNormalize``, ``VecFrameStack``), the policy a trained model evaluates as
+(frozen normalisation, the same frame stack), and ``SB3Learner``, which checks, resolves,
+trains, saves and loads.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import inspect
+import math
 import pickle
 import types
 import typing
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,6 +27,7 @@ import stable_baselines3
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize, unwrap_vec_normalize
 
 from lqbench.experiments.learners import SB3_ALGORITHMS, EnvFactory, LearnCallback
@@ -58,6 +61,22 @@ RESERVED = {
 SCHEDULED = ("learning_rate", "clip_range", "clip_range_vf")
 #: Action noise kinds of ``ActionNoiseSpec.kind``.
 NOISE_KINDS = ("normal", "ornstein-uhlenbeck")
+#: What the algorithms need of a hyperparameter, checked before any training (SB3 takes these
+#: unchecked, then fails or learns nothing far into training: PPO with ``gamma: 2`` trains
+#: until its returns overflow to NaN): hyperparameter -> (test of the value, its range). A
+#: schedule ``lin_<x>`` is tested at its start ``x``.
+RANGES: dict[str, tuple[Callable[[float], bool], str]] = {
+    "gamma": (lambda v: 0 < v <= 1, "a discount in (0, 1]"),
+    "gae_lambda": (lambda v: 0 <= v <= 1, "a number in [0, 1]"),
+    "learning_rate": (lambda v: 0 < v < math.inf, "a finite number > 0"),
+    "clip_range": (lambda v: 0 < v < math.inf, "a finite number > 0"),
+    "tau": (lambda v: 0 < v <= 1, "a soft-update coefficient in (0, 1]"),
+    "buffer_size": (lambda v: v >= 1, "an integer >= 1"),
+    "batch_size": (lambda v: v >= 1, "an integer >= 1"),
+    "n_steps": (lambda v: v >= 1, "an integer >= 1"),
+    "n_epochs": (lambda v: v >= 1, "an integer >= 1"),
+    "learning_starts": (lambda v: v >= 0, "an integer >= 0"),
+}
 
 
 def algorithm_class(name: str) -> type[Any]:
@@ -91,6 +110,22 @@ class LinearSchedule:
 
     def __call__(self, progress_remaining: float) -> float:
         return progress_remaining * self.initial
+
+
+def check_ranges(hyperparams: dict[str, Any], where: str) -> None:
+    """Every hyperparameter of ``RANGES`` within its range (values already of the right type).
+
+    Raises:
+        ConfigError: Naming ``<where>.<key>``, the range and the value found.
+    """
+    for key, value in hyperparams.items():
+        if key not in RANGES or value is None:
+            continue
+        start = linear_schedule_start(value)
+        test, expected = RANGES[key]
+        if not test(value if start is None else start):
+            schedule = "" if start is None else f" (a schedule starting at {start:g})"
+            raise ConfigError(f"{where}.{key}: expected {expected}; found {value!r}{schedule}")
 
 
 def parse_schedule(value: Any) -> LinearSchedule | None:
@@ -323,6 +358,9 @@ class SB3Learner:
             check_keywords(
                 part.hyperparams, params, f"{part_where}.hyperparams", algorithm.__name__
             )
+            check_ranges(part.hyperparams, f"{part_where}.hyperparams")
+            if part.normalize is not None and part.normalize.gamma is not None:
+                check_ranges({"gamma": part.normalize.gamma}, f"{part_where}.normalize")
             noise = part.action_noise
             if noise is not None and noise.kind not in NOISE_KINDS:
                 raise ConfigError(
@@ -337,6 +375,8 @@ class SB3Learner:
 
     @classmethod
     def _check_resolved(cls, method: MethodSpec, where: str, factory: EnvFactory) -> None:
+        """The checks of a method resolved for one env: policy name, frame stack, the
+        rollout's minibatch, then the agent built once."""
         aliases = sorted(getattr(algorithm_class(method.name), "policy_aliases", {}))
         if method.policy not in aliases:
             raise ConfigError(
@@ -347,6 +387,16 @@ class SB3Learner:
             raise ConfigError(
                 f"{where}: frame_stack: expected an integer >= 1; found {method.frame_stack}"
             )
+        settings = {**algorithm_defaults(method.name), **method.hyperparams}
+        on_policy = issubclass(algorithm_class(method.name), OnPolicyAlgorithm)
+        if on_policy and "batch_size" in settings:  # PPO, RecurrentPPO (A2C takes it whole)
+            n_steps, batch_size = settings["n_steps"], settings["batch_size"]
+            if batch_size > n_steps * method.n_envs:
+                raise ConfigError(
+                    f"{where}: hyperparams.batch_size: expected at most n_steps x n_envs = "
+                    f"{n_steps} x {method.n_envs} = {n_steps * method.n_envs} (the rollout "
+                    f"{method.name} splits into minibatches); found {batch_size}"
+                )
         venv = make_training_env(factory, method.n_envs, 0, method.normalize, method.frame_stack)
         try:
             build_agent(method, venv, seed=0)

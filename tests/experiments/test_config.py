@@ -150,6 +150,87 @@ BAD = [
         _with(methods=[_ppo(hyperparams={"policy_kwargs": {"activation_fn": "Tan"}})]),
         r"cannot build the agent: .*activation_fn: expected a torch.nn activation name",
     ),
+    # values the algorithms cannot take, before any training
+    (
+        _with(methods=[_ppo(hyperparams={"gamma": 2.0})]),
+        r"methods\[0\].hyperparams.gamma: expected a discount in \(0, 1\]; found 2.0",
+    ),
+    (_with(methods=[_ppo(hyperparams={"gamma": 0})]), r"hyperparams.gamma: .*; found 0$"),
+    (
+        _with(methods=[_ppo(hyperparams={"gamma": float("nan")})]),
+        r"hyperparams.gamma: expected a discount in \(0, 1\]; found nan",
+    ),
+    (
+        _with(methods=[_ppo(overrides={DI: {"hyperparams": {"gamma": 1.5}}})]),
+        r"methods\[0\].overrides\['lqbench/DoubleIntegrator-v1'\].hyperparams.gamma: expected a "
+        r"discount in \(0, 1\]; found 1.5",
+    ),
+    (
+        _with(methods=[_ppo(normalize={"gamma": 1.5})]),
+        r"methods\[0\].normalize.gamma: expected a discount in \(0, 1\]; found 1.5",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"gae_lambda": 1.5})]),
+        r"methods\[0\].hyperparams.gae_lambda: expected a number in \[0, 1\]; found 1.5",
+    ),
+    (
+        _with(methods=[_ppo(name="A2C", hyperparams={"gae_lambda": -0.1})]),
+        r"hyperparams.gae_lambda: expected a number in \[0, 1\]; found -0.1",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"learning_rate": 0})]),
+        r"methods\[0\].hyperparams.learning_rate: expected a finite number > 0; found 0",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"learning_rate": -1e-3})]),
+        r"hyperparams.learning_rate: expected a finite number > 0; found -0.001",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"learning_rate": float("inf")})]),
+        r"hyperparams.learning_rate: expected a finite number > 0; found inf",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"learning_rate": "lin_0"})]),
+        r"hyperparams.learning_rate: expected a finite number > 0; found 'lin_0' \(a schedule "
+        r"starting at 0\)",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"clip_range": 0.0})]),
+        r"hyperparams.clip_range: expected a finite number > 0; found 0.0",
+    ),
+    (
+        _with(methods=[_ppo(n_envs=2, hyperparams={"n_steps": 64, "batch_size": 256})]),
+        r"methods\[0\] on lqbench/DoubleIntegrator-v1: hyperparams.batch_size: expected at most "
+        r"n_steps x n_envs = 64 x 2 = 128 \(the rollout PPO splits into minibatches\); found 256",
+    ),
+    (  # PPO's default batch of 64 from a rollout of 32 steps
+        _with(methods=[_ppo(hyperparams={"n_steps": 32})]),
+        r"batch_size: expected at most n_steps x n_envs = 32 x 1 = 32 .*; found 64",
+    ),
+    (
+        _with(methods=[_ppo(name="RecurrentPPO", hyperparams={"n_steps": 8, "batch_size": 16})]),
+        r"batch_size: expected at most n_steps x n_envs = 8 x 1 = 8 \(the rollout RecurrentPPO",
+    ),
+    (
+        _with(methods=[_ppo(name="TD3", hyperparams={"buffer_size": 0})]),
+        r"methods\[0\].hyperparams.buffer_size: expected an integer >= 1; found 0",
+    ),
+    (
+        _with(methods=[_ppo(name="SAC", hyperparams={"buffer_size": -5})]),
+        r"hyperparams.buffer_size: expected an integer >= 1; found -5",
+    ),
+    (
+        _with(methods=[_ppo(name="DDPG", hyperparams={"tau": 0})]),
+        r"hyperparams.tau: expected a soft-update coefficient in \(0, 1\]; found 0",
+    ),
+    (
+        _with(methods=[_ppo(name="SAC", hyperparams={"learning_starts": -1})]),
+        r"hyperparams.learning_starts: expected an integer >= 0; found -1",
+    ),
+    (
+        _with(methods=[_ppo(hyperparams={"n_epochs": 0})]),
+        r"hyperparams.n_epochs: expected an integer >= 1; found 0",
+    ),
     # unknown env ids
     (
         _with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]),
@@ -326,7 +407,8 @@ def test_normalize_false_in_an_override_switches_it_off(tmp_path):
 
 
 def test_recurrent_ppo_defaults_to_the_lstm_policy(tmp_path):
-    method = {"name": "RecurrentPPO", "total_timesteps": 64, "hyperparams": {"n_steps": 32}}
+    hyperparams = {"n_steps": 32, "batch_size": 32}  # the default 128 is more than a rollout
+    method = {"name": "RecurrentPPO", "total_timesteps": 64, "hyperparams": hyperparams}
     cfg = load_config(write_config(tmp_path, _with(methods=[method])))
     assert resolve_method(cfg.methods[0], DI).policy == "MlpLstmPolicy"
 
