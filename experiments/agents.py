@@ -4,8 +4,8 @@ RecurrentPPO) behind the ``Learner`` protocol.
 Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise,
 the ranges the algorithms need), the algorithm's constructor keywords from it, the training
 ``VecEnv`` (``VecNormalize``, ``VecFrameStack``), the policy a trained model evaluates as
-(frozen normalisation, the same frame stack), and ``SB3Learner``, which checks, resolves,
-trains, saves and loads.
+(frozen normalisation, the same frame stack), and ``SB3Learner``, which checks (the memory a
+run needs included: ``lqbench.experiments.sb3_memory``), resolves, trains, saves and loads.
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize, unwrap_vec_normalize
 
 from lqbench.experiments.learners import SB3_ALGORITHMS, EnvFactory, LearnCallback
+from lqbench.experiments.sb3_memory import estimate_memory, format_bytes, memory_limit
 from lqbench.experiments.specs import (
     ActionNoiseSpec,
     ConfigError,
@@ -376,7 +377,7 @@ class SB3Learner:
     @classmethod
     def _check_resolved(cls, method: MethodSpec, where: str, factory: EnvFactory) -> None:
         """The checks of a method resolved for one env: policy name, frame stack, the
-        rollout's minibatch, then the agent built once."""
+        rollout's minibatch, the memory the run needs, then the agent built once."""
         aliases = sorted(getattr(algorithm_class(method.name), "policy_aliases", {}))
         if method.policy not in aliases:
             raise ConfigError(
@@ -397,6 +398,7 @@ class SB3Learner:
                     f"{n_steps} x {method.n_envs} = {n_steps * method.n_envs} (the rollout "
                     f"{method.name} splits into minibatches); found {batch_size}"
                 )
+        cls._check_memory(method, on_policy, settings, where, factory)
         venv = make_training_env(factory, method.n_envs, 0, method.normalize, method.frame_stack)
         try:
             build_agent(method, venv, seed=0)
@@ -406,6 +408,47 @@ class SB3Learner:
             ) from None
         finally:
             venv.close()
+
+    @classmethod
+    def _check_memory(
+        cls,
+        method: MethodSpec,
+        on_policy: bool,
+        settings: dict[str, Any],
+        where: str,
+        factory: EnvFactory,
+    ) -> None:
+        """Refuse a run whose estimated memory (``lqbench.experiments.sb3_memory``: rollout or
+        replay buffer, and the envs) is above ``memory_limit()``, before its training env is
+        built."""
+        limit = memory_limit()
+        if limit is None:
+            return
+        policy = algorithm_class(method.name).policy_aliases[method.policy]
+        defaults = inspect.signature(policy.__init__).parameters
+        lstm = None
+        if "lstm_hidden_size" in defaults:
+            given = settings.get("policy_kwargs") or {}
+            kwargs = {**{k: p.default for k, p in defaults.items()}, **given}
+            lstm = (int(kwargs["n_lstm_layers"]), int(kwargs["lstm_hidden_size"]))
+        estimate = estimate_memory(
+            on_policy,
+            settings,
+            method.n_envs,
+            method.total_timesteps,
+            factory,
+            method.frame_stack,
+            lstm,
+        )
+        if estimate.total > limit[0]:
+            key, lower = ("n_envs", "n_envs or n_steps")
+            if not on_policy:
+                key, lower = ("buffer_size", "buffer_size or n_envs")
+            raise ConfigError(
+                f"{where}: {key}: {method.name} would need at least "
+                f"{format_bytes(estimate.total)} of memory to train ({estimate.breakdown}), "
+                f"above the limit of {format_bytes(limit[0])} ({limit[1]}); lower {lower}"
+            )
 
     @classmethod
     def resolve(cls, method: MethodSpec) -> MethodSpec:
