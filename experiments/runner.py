@@ -4,12 +4,18 @@ A run has two stages, each resumable: training (learned methods: model, normalis
 statistics and learning curve, then ``trained.json``) and the final evaluation (the evaluation
 table, then ``complete.json``). Runs execute in a local process pool; each run seeds itself,
 so the results do not depend on the number of processes or their order.
+
+A process works in a run directory only while it holds the run's lock
+(``lqbench.experiments.locks``), so sweeps on one store share its runs: a run locked by
+another sweep is left to it, and waited for once the other runs are done. Pool workers die
+with the sweep's process (``lqbench.experiments.workers``).
 """
 
 from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
 import shutil
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -30,6 +36,7 @@ from lqbench.experiments.evaluation import (
     reference_policy,
 )
 from lqbench.experiments.learners import EnvFactory, make_env
+from lqbench.experiments.locks import LockedRunError, RunLock
 from lqbench.experiments.specs import ExperimentConfig, RunSpec
 from lqbench.experiments.store import (
     COMPLETE_FILE,
@@ -48,6 +55,7 @@ from lqbench.experiments.store import (
     write_json,
 )
 from lqbench.experiments.training import load_policy, train
+from lqbench.experiments.workers import init_worker
 
 log = logging.getLogger("lqbench")
 
@@ -57,14 +65,16 @@ Stage = Literal["all", "train", "evaluate"]
 @dataclass(frozen=True)
 class RunResult:
     """What one call did to one run: ``action`` is ``skipped``, ``trained``, ``evaluated``,
-    ``failed`` (a baseline that could not be built, stored as such) or ``untrained`` (asked to
-    evaluate a learned run that has no model)."""
+    ``failed`` (a baseline that could not be built, stored as such), ``untrained`` (asked to
+    evaluate a learned run that has no model) or ``locked`` (another process works in it:
+    ``holder`` names it; nothing was written)."""
 
     run: str
     directory: Path
     action: str
     seconds: float = 0.0
     relative_regret: float | None = None
+    holder: str = ""
 
 
 def run_directory(run: RunSpec, runs_root: Path) -> Path:
@@ -237,9 +247,48 @@ def execute_run(
     return result
 
 
-def _worker(run: RunSpec, runs_root: Path, stage: Stage) -> RunResult:
+def _finished(run: RunSpec, directory: Path, stage: Stage) -> bool:
+    """True when ``execute_run`` would skip the run (read only, so no lock is needed)."""
+    if stage == "train":
+        return not run.method.learned or is_trained(directory, config_hash(run.resolved_training()))
+    complete = is_complete(directory, config_hash(run.resolved()))
+    if stage == "all" and run.method.learned:
+        return complete and is_trained(directory, config_hash(run.resolved_training()))
+    return complete
+
+
+def locked_run(
+    run: RunSpec,
+    runs_root: Path,
+    stage: Stage = "all",
+    progress: bool = False,
+    wait: bool = False,
+) -> RunResult:
+    """``execute_run`` holding the run's lock (``RunLock``); a finished run is skipped
+    without it.
+
+    Args:
+        wait: Wait for a lock that another process holds; otherwise return at once, with
+            action ``locked``, without touching the run.
+    """
+    directory = run_directory(run, runs_root)
+    if _finished(run, directory, stage):
+        return RunResult(_key(directory, runs_root), directory, "skipped")
+    lock = RunLock(directory, wait=wait)
+    try:
+        lock.acquire()
+    except LockedRunError as exc:
+        holder = str(exc.holder or "another process")
+        return RunResult(_key(directory, runs_root), directory, "locked", holder=holder)
+    try:
+        return execute_run(run, runs_root, stage, progress)
+    finally:
+        lock.release()
+
+
+def _worker(run: RunSpec, runs_root: Path, stage: Stage, wait: bool = False) -> RunResult:
     """Top-level (spawn-safe) entry of a pool process."""
-    return execute_run(run, runs_root, stage, progress=False)
+    return locked_run(run, runs_root, stage, progress=False, wait=wait)
 
 
 def run_sweep(
@@ -251,8 +300,10 @@ def run_sweep(
 ) -> list[RunResult]:
     """Every run of a config (or the given subset), ``jobs`` at a time.
 
-    With ``jobs > 1`` runs go to a pool of fresh (spawned) processes; results are the same as
-    sequentially since every run seeds itself. Finished runs are skipped.
+    With ``jobs > 1`` runs go to a pool of fresh (spawned) processes, which die with this
+    one; results are the same as sequentially since every run seeds itself. Finished runs are
+    skipped. A run that another process has locked is left alone, then waited for after the
+    other runs (and skipped if that process finished it, run if it died).
 
     Returns:
         One ``RunResult`` per run, in config order.
@@ -265,24 +316,49 @@ def run_sweep(
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
     with logging_redirect_tqdm(loggers=[log]), bar:
         if jobs <= 1:
+            locked = []
             for i, run in enumerate(todo):
                 bar.set_postfix_str(run.name)
-                results[i] = _report(execute_run(run, runs_root, stage, progress=True))
+                results[i] = _report(locked_run(run, runs_root, stage, progress=True))
+                if results[i].action == "locked":
+                    locked.append(i)
+                else:
+                    bar.update()
+            for i in locked:
+                bar.set_postfix_str(todo[i].name)
+                results[i] = _report(locked_run(todo[i], runs_root, stage, True, wait=True), True)
                 bar.update()
         else:
             context = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            with ProcessPoolExecutor(
+                max_workers=jobs,
+                mp_context=context,
+                initializer=init_worker,
+                initargs=(os.getpid(), log.getEffectiveLevel()),
+            ) as pool:
                 futures = {
                     pool.submit(_worker, run, runs_root, stage): i for i, run in enumerate(todo)
                 }
+                waits = {}  # queued behind every first attempt
                 for future in as_completed(futures):
-                    results[futures[future]] = _report(future.result())
+                    i = futures[future]
+                    results[i] = _report(future.result())
+                    if results[i].action == "locked":
+                        waits[pool.submit(_worker, todo[i], runs_root, stage, True)] = i
+                    else:
+                        bar.update()
+                for future in as_completed(waits):
+                    results[waits[future]] = _report(future.result(), waited=True)
                     bar.update()
     return [r for r in results if r is not None]
 
 
-def _report(result: RunResult) -> RunResult:
-    if result.action == "skipped":
+def _report(result: RunResult, waited: bool = False) -> RunResult:
+    if result.action == "locked":
+        log.info("%s: locked by %s; waiting for it after the other runs", result.run, result.holder)
+    elif result.action == "skipped" and waited:
+        log.info("%s: finished by the process that held its lock", result.run)
+    elif result.action == "skipped":
         log.debug("%s: finished earlier, skipped", result.run)
     elif result.action == "untrained":
         log.warning("%s: not trained yet (run `lqbench train` first)", result.run)

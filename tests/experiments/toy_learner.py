@@ -14,6 +14,9 @@ knows the cost (``Q``, ``R``, ``N``) and the input scale, not the dynamics::
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
+import time
 from pathlib import Path
 from typing import Any
 
@@ -137,6 +140,34 @@ class LeastSquaresLQR(BaseLearner):
     def load(self, directory: Path) -> None:
         """The gain that ``save`` wrote."""
         self.gain = np.asarray(json.loads((directory / GAIN_FILE).read_text())["gain"])
+
+
+class PacedLeastSquaresLQR(LeastSquaresLQR):
+    """``LeastSquaresLQR`` that takes time, with its results: before learning it sleeps
+    ``sleep`` seconds (wall-clock time without CPU time), then runs a child process that
+    computes for ``child_cpu`` seconds of CPU time (a child's CPU time)."""
+
+    def __init__(self, exploration: float = 1.0, sleep: float = 0.0, child_cpu: float = 0.0):
+        super().__init__(exploration)
+        self.sleep, self.child_cpu = float(sleep), float(child_cpu)
+
+    def learn(
+        self,
+        env_factory: EnvFactory,
+        budget: int,
+        seed: int,
+        callback: LearnCallback | None = None,
+        log_dir: Path | None = None,
+    ) -> None:
+        """Sleep, compute in a child, then ``LeastSquaresLQR.learn``."""
+        time.sleep(self.sleep)
+        if self.child_cpu > 0:
+            busy = (
+                "import time\nt = time.process_time()\n"
+                f"while time.process_time() - t < {self.child_cpu}: pass"
+            )
+            subprocess.run([sys.executable, "-c", busy], check=True, timeout=60)
+        super().learn(env_factory, budget, seed, callback, log_dir)
 
 
 # Classes that are not learners, for the messages that reject them.
