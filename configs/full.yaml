@@ -1,8 +1,9 @@
 # The whole benchmark: every registered task x every applicable method, 5 seeds.
-# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2); measured, it
-# takes 14.3 CPU-hours of training and evaluation summed over the 1475 runs (about 7 hours with
-# --jobs 2 on a shared 2-core machine). The sweep resumes, so it may be produced over
-# several sittings. Regret is measured at the stated budgets:
+# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2). Measured with
+# --jobs 2 on a shared 2-core machine, the 1475 runs' own wall-clock times of training and
+# evaluation sum to 14.3 hours (about 7 hours elapsed, two runs at a time); that store predates
+# the recording of CPU time, so its CPU-hours are not known (a wall-clock sum on a loaded
+# machine exceeds them). The sweep resumes, so it may be produced over several sittings. Regret is measured at the stated budgets:
 # PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
 # 5k, 370, 170, 300 and 370 steps/s on one core).
 name: full

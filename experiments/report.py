@@ -5,6 +5,7 @@ every number read from the run store.
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -135,10 +136,47 @@ def _write_table(out_dir: Path, stem: str, data: pd.DataFrame, shown: pd.DataFra
     return shown.to_markdown(index=False)
 
 
+def run_seconds(marker: dict) -> tuple[float, float | None]:
+    """A finished run's wall-clock and CPU seconds of training and evaluation, from its
+    completion marker (``train_seconds`` + ``eval_seconds``, ``train_cpu_seconds`` +
+    ``eval_cpu_seconds``). The CPU time is None for a run stored before it was recorded,
+    whose marker has the wall-clock figures only."""
+    wall = float(marker.get("train_seconds") or 0) + float(marker.get("eval_seconds") or 0)
+    if marker.get("train_cpu_seconds") is None:
+        return wall, None
+    return wall, float(marker["train_cpu_seconds"]) + float(marker.get("eval_cpu_seconds") or 0)
+
+
+def compute_text(wall: Sequence[float], cpu: Sequence[float | None]) -> str:
+    """Compute of some runs in words, each figure under its own name: CPU-hours (the CPU time
+    of each run's process and children) and wall-clock hours summed over the runs (runs in
+    parallel count each; on a loaded machine the sum grows, the CPU time does not). A run
+    without its CPU time (``None``) counts in the wall-clock sum only, and the text says so."""
+    text = f"{sum(wall) / 3600:.3g} wall-clock hours summed over the runs"
+    recorded = [c for c in cpu if c is not None]
+    if len(recorded) == len(cpu):
+        return f"{sum(recorded) / 3600:.3g} CPU-hours and {text}"
+    if not recorded:
+        return f"{text} (their CPU time was not recorded)"
+    return (
+        f"{text}, and {sum(recorded) / 3600:.3g} CPU-hours over the {len(recorded)} of them "
+        "that recorded their CPU time"
+    )
+
+
+def _columns(
+    seconds: Iterable[list[tuple[float, float | None]]],
+) -> tuple[list[float], list[float | None]]:
+    """The wall-clock and the CPU seconds of every run, from ``run_seconds`` pairs."""
+    pairs = [t for spent in seconds for t in spent]
+    return [w for w, _ in pairs], [c for _, c in pairs]
+
+
 def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     """A ``## Progress`` section: how many of the config's runs the store holds finished
     (with the config's current resolved settings), per method how many are still to run, and
-    the compute they need at each method's mean run time so far (training plus evaluation).
+    the compute they need at each method's mean run time so far (training plus evaluation),
+    in CPU-hours and in wall-clock hours summed over the runs.
     """
     from lqbench.experiments.config import expand_runs, load_config
     from lqbench.experiments.runner import run_directory
@@ -147,21 +185,19 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     cfg = load_config(config)
     runs = expand_runs(cfg)
     missing: dict[str, int] = {}
-    seconds: dict[str, list[float]] = {}
+    seconds: dict[str, list[tuple[float, float | None]]] = {}
     for run in runs:
         marker = completion_marker(run_directory(run, runs_dir.parent), config_hash(run.resolved()))
         if marker is not None:
-            spent = float(marker.get("train_seconds") or 0) + float(marker.get("eval_seconds") or 0)
-            seconds.setdefault(run.method.key, []).append(spent)
+            seconds.setdefault(run.method.key, []).append(run_seconds(marker))
         else:
             missing[run.method.key] = missing.get(run.method.key, 0) + 1
     done = len(runs) - sum(missing.values())
-    spent = sum(map(sum, seconds.values())) / 3600
     lines = [
         "## Progress",
         "",
-        f"All {len(runs)} runs of `{config}` are finished; together they took {spent:.3g} "
-        "CPU-hours of training and evaluation."
+        f"All {len(runs)} runs of `{config}` are finished; their training and evaluation "
+        f"took {compute_text(*_columns(seconds.values()))}."
         if not missing
         else f"{done} of the {len(runs)} runs of `{config}` are finished; the tables cover "
         "those. The sweep resumes where it stopped (`lqbench run` skips finished runs).",
@@ -172,15 +208,27 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
             "Runs still to do: " + ", ".join(f"{k} {v}" for k, v in missing.items()) + ".",
         ]
         known = {k: v for k, v in missing.items() if k in seconds}
-        hours = sum(v * float(np.mean(seconds[k])) for k, v in known.items()) / 3600
         unknown = sorted(set(missing) - set(known))
-        lines += [
-            "",
-            f"At each method's mean run time so far, they need about {hours:.1f} CPU-hours "
-            "(`--jobs N` divides the wall time by up to N)"
-            + (f"; no finished run yet to estimate {', '.join(unknown)}" if unknown else "")
-            + ".",
-        ]
+        hours = {"wall": 0.0, "cpu": 0.0}
+        for k, v in known.items():
+            hours["wall"] += v * float(np.mean([w for w, _ in seconds[k]])) / 3600
+            recorded = [c for _, c in seconds[k] if c is not None]
+            hours["cpu"] += v * float(np.mean(recorded)) / 3600 if recorded else np.nan
+        text = f"{hours['wall']:.3g} wall-clock hours summed over the runs"
+        if np.isnan(hours["cpu"]):  # some method's finished runs have no CPU time
+            text += " (not all of the finished runs recorded their CPU time)"
+        else:
+            text = f"{hours['cpu']:.3g} CPU-hours and {text}"
+        lines.append("")
+        if known:
+            lines.append(
+                f"At each method's mean run time so far, they need about {text} (`--jobs N` "
+                "divides the elapsed time by up to N)"
+                + (f"; no finished run yet to estimate {', '.join(unknown)}" if unknown else "")
+                + "."
+            )
+        else:
+            lines.append(f"There is no finished run yet to estimate {', '.join(unknown)}.")
     return [*lines, ""]
 
 

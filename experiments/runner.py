@@ -8,7 +8,8 @@ so the results do not depend on the number of processes or their order.
 A process works in a run directory only while it holds the run's lock
 (``lqbench.experiments.locks``), so sweeps on one store share its runs: a run locked by
 another sweep is left to it, and waited for once the other runs are done. Pool workers die
-with the sweep's process (``lqbench.experiments.workers``).
+with the sweep's process (``lqbench.experiments.workers``). Each stage records its wall-clock
+time and its CPU time (this process's threads and its terminated children) separately.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from __future__ import annotations
 import logging
 import multiprocessing
 import os
+import resource
 import shutil
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -87,6 +89,14 @@ def _key(directory: Path, runs_root: Path) -> str:
     return str(directory.relative_to(runs_root))
 
 
+def cpu_seconds() -> float:
+    """CPU time (user + system) so far of this process, all its threads, and its children
+    that have terminated and been waited for; differences of it time a stage."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+
 def _csv(frame: pd.DataFrame) -> str:
     return frame.to_csv(index=False, float_format="%.17g")
 
@@ -129,9 +139,9 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
     write_json(directory / CONFIG_FILE, run.resolved())
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), cpu_seconds()
     episodes = train(run, directory, progress=progress)
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, cpu_seconds() - cpu
     optimal = optimal_cost(make_env(run.env).unwrapped.problem)
     atomic_write(directory / CURVE_EPISODES_FILE, _csv(episodes))
     atomic_write(directory / CURVE_FILE, _csv(curve_summary(episodes, optimal)))
@@ -142,7 +152,8 @@ def train_run(run: RunSpec, runs_root: Path, progress: bool = False) -> RunResul
             "total_timesteps": run.method.total_timesteps,
             # SB3 finishes the rollout it is in, so it may collect a few more steps
             "trained_timesteps": int(episodes["steps"].max()),
-            "train_seconds": seconds,
+            "train_seconds": seconds,  # wall-clock
+            "train_cpu_seconds": cpu,
             "versions": library_versions(),
         },
     )
@@ -156,7 +167,8 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     ``episodes.csv`` (episode_seed, J, J_optimal, regret) and last ``complete.json`` (the
     config hash, the exact optimal cost, the exact cost the policy states, timings, library
     versions). A model-based controller that cannot be built for the env is stored as a
-    failed run with the reason.
+    failed run with the reason. Timings: ``train_seconds`` and ``eval_seconds`` are
+    wall-clock, ``train_cpu_seconds`` and ``eval_cpu_seconds`` CPU time (``cpu_seconds``).
     """
     from lqbench.controllers import CONTROLLERS, optimal_cost
 
@@ -164,7 +176,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
     digest = config_hash(run.resolved())
     if is_complete(directory, digest):
         return RunResult(_key(directory, runs_root), directory, "skipped")
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), cpu_seconds()
     trained = read_json(directory / TRAINED_FILE)
     if run.method.learned:
         if not is_trained(directory, config_hash(run.resolved_training())):
@@ -182,6 +194,8 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
         "total_timesteps": run.method.total_timesteps,
         "trained_timesteps": trained["trained_timesteps"] if trained else 0,
         "train_seconds": trained["train_seconds"] if trained else 0.0,
+        # None: trained by a version that did not record CPU time
+        "train_cpu_seconds": trained.get("train_cpu_seconds") if trained else 0.0,
         "versions": library_versions(),
     }
     if run.method.learned:
@@ -214,6 +228,7 @@ def evaluate_run(run: RunSpec, runs_root: Path) -> RunResult:
             "exact_cost": exact,
             "exact_regret": exact_regret(exact, marker["optimal_cost"], reference_kind(probe)),
             "eval_seconds": time.perf_counter() - start,
+            "eval_cpu_seconds": cpu_seconds() - cpu,
         },
     )
     relative = float(np.mean(regret)) / marker["optimal_cost"]

@@ -4,6 +4,7 @@ runs, reports."""
 from __future__ import annotations
 
 import json
+import re
 import shutil
 
 import matplotlib.image
@@ -391,10 +392,11 @@ def test_report_counts_the_runs_still_to_do(tmp_path):
     assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
     text = (out / "report.md").read_text()
     assert "Runs still to do: LQR 1, DiscountedLQR 2." in text
-    assert "they need about 0.0 CPU-hours" in text
+    assert re.search(r"they need about \S+ CPU-hours and \S+ wall-clock hours summed over", text)
     # a finished sweep says so, with the compute it took
     assert main(["run", str(path), "--runs-dir", str(runs), "--no-report"]) == 0
     assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
     text = (out / "report.md").read_text()
-    assert "All 4 runs of" in text and "CPU-hours of training and evaluation" in text
+    assert "All 4 runs of" in text
+    assert re.search(r"evaluation took \S+ CPU-hours and \S+ wall-clock hours summed over", text)
     assert "still to do" not in text

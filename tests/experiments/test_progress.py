@@ -1,0 +1,147 @@
+"""Honest labels: each run records its CPU time and its wall-clock time apart, and the report's
+Progress section states each under its own name (an old store's wall-clock figure as
+wall-clock time)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from lqbench.experiments.cli import main
+from lqbench.experiments.report import compute_text, run_seconds
+from tests.experiments.test_config import DI, write_config
+
+ROOT = Path(__file__).resolve().parents[2]
+PACED = "tests.experiments.toy_learner:PacedLeastSquaresLQR"
+#: The paced run's sleep (wall-clock time, no CPU time) and its child's CPU time, seconds.
+SLEEP, CHILD_CPU = 1.0, 0.5
+CONFIG = {
+    "name": "labels",
+    "envs": [{"id": DI}],
+    "methods": [
+        {"name": "LQR"},
+        {
+            "name": PACED,
+            "total_timesteps": 200,
+            "hyperparams": {"sleep": SLEEP, "child_cpu": CHILD_CPU},
+        },
+    ],
+    "seeds": [0],
+    "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2, "frequency": 100},
+}
+CPU_KEYS = ("train_cpu_seconds", "eval_cpu_seconds")
+
+
+def _markers(runs: Path) -> list[Path]:
+    return sorted(runs.glob("**/complete.json"))
+
+
+def _progress(report: Path) -> str:
+    """The Progress section of a report."""
+    return report.read_text().split("## Progress", 1)[1].split("\n\nRegret of each", 1)[0]
+
+
+def _report(root: Path, config: Path, capsys) -> tuple[str, str]:
+    """``lqbench report`` of the store with ``config``: its Progress section and stderr."""
+    runs = root / "runs" / "labels"
+    assert main(["report", str(runs), "--out", str(root / "rep"), "--config", str(config)]) == 0
+    return _progress(root / "rep" / "report.md"), capsys.readouterr().err
+
+
+def _forget_cpu(path: Path) -> None:
+    """Make a marker look written before CPU time was recorded."""
+    marker = {k: v for k, v in json.loads(path.read_text()).items() if k not in CPU_KEYS}
+    path.write_text(json.dumps(marker))
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    root = tmp_path_factory.mktemp("labels")
+    write_config(root, CONFIG)
+    argv = ["run", str(root / "cfg.yaml"), "--runs-dir", str(root / "runs")]
+    assert main([*argv, "--report-dir", str(root / "rep")]) == 0
+    return root
+
+
+@pytest.fixture
+def copy(store, tmp_path):
+    shutil.copytree(store, tmp_path / "s")
+    return tmp_path / "s"
+
+
+def test_cpu_time_and_wall_time_are_recorded_apart(store):
+    """The paced run sleeps (wall-clock time, no CPU time) and makes a child compute (CPU
+    time of a child, which counts): its CPU time holds the child's and leaves out the sleep."""
+    run = store / "runs" / "labels" / "DoubleIntegrator-v1" / "PacedLeastSquaresLQR" / "seed0"
+    marker = json.loads((run / "complete.json").read_text())
+    trained = json.loads((run / "trained.json").read_text())
+    assert marker["train_cpu_seconds"] == trained["train_cpu_seconds"]
+    assert marker["train_seconds"] >= SLEEP + CHILD_CPU
+    assert CHILD_CPU <= marker["train_cpu_seconds"] <= marker["train_seconds"] - 0.8 * SLEEP
+    assert 0 < marker["eval_cpu_seconds"] and 0 < marker["eval_seconds"]
+    lqr = json.loads(run.parents[1].joinpath("LQR", "seed0", "complete.json").read_text())
+    assert lqr["train_cpu_seconds"] == 0.0 and lqr["eval_cpu_seconds"] > 0
+
+
+def test_the_progress_line_states_cpu_hours_and_wall_clock_hours(store, capsys):
+    markers = [json.loads(p.read_text()) for p in _markers(store / "runs")]
+    wall = sum(m["train_seconds"] + m["eval_seconds"] for m in markers) / 3600
+    cpu = sum(m["train_cpu_seconds"] + m["eval_cpu_seconds"] for m in markers) / 3600
+    assert cpu < wall  # the sleep
+    progress, _ = _report(store, store / "cfg.yaml", capsys)
+    assert (
+        f"their training and evaluation took {cpu:.3g} CPU-hours and {wall:.3g} wall-clock "
+        "hours summed over the runs." in progress
+    )
+
+
+def test_an_old_store_states_its_wall_clock_time_as_such(copy, capsys):
+    """A store written before CPU time was recorded has wall-clock figures only: the report
+    states them as wall-clock hours, never as CPU-hours; a store with some runs of each
+    kind states the CPU-hours of those that recorded them."""
+    paths = _markers(copy / "runs")
+    walls = [run_seconds(json.loads(p.read_text()))[0] for p in paths]
+    _forget_cpu(paths[0])
+    progress, _ = _report(copy, copy / "cfg.yaml", capsys)
+    cpu = run_seconds(json.loads(paths[1].read_text()))[1]
+    assert (
+        f"{sum(walls) / 3600:.3g} wall-clock hours summed over the runs, and "
+        f"{cpu / 3600:.3g} CPU-hours over the 1 of them that recorded their CPU time" in progress
+    )
+    for path in paths[1:]:
+        _forget_cpu(path)
+    progress, _ = _report(copy, copy / "cfg.yaml", capsys)
+    assert (
+        f"took {sum(walls) / 3600:.3g} wall-clock hours summed over the runs (their CPU time "
+        "was not recorded)." in progress
+    )
+    assert "CPU-hours" not in progress
+    # the estimate for the runs still to do (here seed 1) is wall-clock time too
+    more = write_config(copy, {**CONFIG, "seeds": [0, 1]}, "more.yaml")
+    progress, _ = _report(copy, more, capsys)
+    assert (  # one more run of each method, at its mean so far: the runs of seed 0 again
+        f"they need about {sum(walls) / 3600:.3g} wall-clock hours summed over "
+        "the runs (not all of the finished runs recorded their CPU time)" in progress
+    )
+    assert "CPU-hours" not in progress
+
+
+def test_the_full_benchmark_cost_is_stated_as_the_wall_clock_time_it_measured():
+    """The committed full benchmark's store has the runs' wall-clock times only: the README
+    and full.yaml state their sum as wall-clock hours (with --jobs 2), not as CPU-hours."""
+    times = [run_seconds(json.loads(p.read_text())) for p in _markers(ROOT / "runs" / "full")]
+    assert len(times) == 1475 and all(cpu is None for _, cpu in times)
+    wall = [w for w, _ in times]
+    text = compute_text(wall, [None] * len(wall))
+    figure = f"{sum(wall) / 3600:.3g}"
+    assert (
+        text == f"{figure} wall-clock hours summed over the runs (their CPU time was not recorded)"
+    )
+    for doc in (ROOT / "README.md", ROOT / "configs" / "full.yaml"):
+        words = " ".join(doc.read_text().replace("#", " ").split())
+        assert f"{figure} CPU-hours" not in words, doc
+        assert f"wall-clock times of training and evaluation sum to {figure} hours" in words, doc
+        assert "--jobs 2" in words
