@@ -75,12 +75,25 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _report(args: argparse.Namespace) -> int:
-    from lqbench.experiments.report import write_report
+    from lqbench.experiments.report import NoFinishedRunsError, write_report
 
     runs = Path(args.runs_dir)
+    if not runs.is_dir():
+        what = "is not a folder" if runs.exists() else "does not exist"
+        print(
+            f"lqbench: report: run store {runs} {what} (expected the folder of one config's "
+            "runs, e.g. runs/quick)",
+            file=sys.stderr,
+        )
+        return 2
     out = Path(args.out) if args.out else Path("reports") / runs.name
     config = Path(args.config) if args.config else None
-    print(f"report: {write_report(runs, out, config)}")
+    try:
+        report = write_report(runs, out, config)
+    except NoFinishedRunsError as exc:
+        print(f"lqbench: report: {exc}", file=sys.stderr)
+        return 2
+    print(f"report: {report}")
     return 0
 
 
@@ -187,7 +200,9 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("runs_dir", help="folder of one config's runs, e.g. runs/quick")
     report.add_argument("--out", help="report folder (default: reports/<runs folder name>)")
     report.add_argument(
-        "--config", help="the config of these runs: adds how many of its runs are still to do"
+        "--config",
+        help="the config of these runs: adds how many of its runs are still to do (and warns "
+        "when the store does not hold its runs)",
     )
     report.set_defaults(func=_report)
 

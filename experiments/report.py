@@ -5,6 +5,7 @@ every number read from the run store.
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -22,6 +23,8 @@ from lqbench.experiments.tables import (
     sample_table,
     share_text,
 )
+
+log = logging.getLogger("lqbench")
 
 REGRET_COLUMNS = [
     "env",
@@ -172,30 +175,72 @@ def _columns(
     return [w for w, _ in pairs], [c for _, c in pairs]
 
 
+def store_warnings(
+    runs_dir: Path, config: Path, name: str, runs: int, done: int, present: int
+) -> list[str]:
+    """Why a run store may not be the one of a config: its folder is not named after the
+    config (``lqbench run`` stores a config's runs in ``<runs-dir>/<name>/``), or it holds
+    none of the config's runs finished (``present`` of them have a folder there).
+
+    Args:
+        runs_dir: The run store. config: The config file. name: The config's name.
+        runs: How many runs the config has. done: How many of them are finished there.
+        present: How many of them have a folder there.
+    """
+    warnings = []
+    if runs_dir.resolve().name != name:
+        warnings.append(
+            f"the run store `{runs_dir}` is named `{runs_dir.resolve().name}`, but the config "
+            f"`{config}` is named `{name}` (`lqbench run` stores its runs in "
+            f"`<runs-dir>/{name}/`): is it this config's store?"
+        )
+    if done == 0:
+        where = (
+            f"{present} of them have a folder there, from other settings"
+            if present
+            else "none of them is there"
+        )
+        warnings.append(
+            f"none of the {runs} runs of `{config}` is finished in `{runs_dir}` ({where}): "
+            "the tables show the store's runs, not this config's."
+        )
+    return warnings
+
+
 def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     """A ``## Progress`` section: how many of the config's runs the store holds finished
     (with the config's current resolved settings), per method how many are still to run, and
     the compute they need at each method's mean run time so far (training plus evaluation),
     in CPU-hours and in wall-clock hours summed over the runs.
+
+    The runs are looked up in ``runs_dir`` itself. When it does not look like the config's
+    store (its folder is not named after the config, or it holds none of the config's runs
+    finished), a warning is logged and put at the top of the section.
     """
     from lqbench.experiments.config import expand_runs, load_config
-    from lqbench.experiments.runner import run_directory
-    from lqbench.experiments.store import completion_marker, config_hash
+    from lqbench.experiments.store import completion_marker, config_hash, run_dir
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
     missing: dict[str, int] = {}
     seconds: dict[str, list[tuple[float, float | None]]] = {}
+    present = 0
     for run in runs:
-        marker = completion_marker(run_directory(run, runs_dir.parent), config_hash(run.resolved()))
+        directory = run_dir(runs_dir.parent, runs_dir.name, run.env, run.method.key, run.seed)
+        present += directory.is_dir()
+        marker = completion_marker(directory, config_hash(run.resolved()))
         if marker is not None:
             seconds.setdefault(run.method.key, []).append(run_seconds(marker))
         else:
             missing[run.method.key] = missing.get(run.method.key, 0) + 1
     done = len(runs) - sum(missing.values())
+    warnings = store_warnings(runs_dir, config, cfg.name, len(runs), done, present)
+    for warning in warnings:
+        log.warning("report: %s", warning)
     lines = [
         "## Progress",
         "",
+        *[f"**Warning:** {w}\n" for w in warnings],
         f"All {len(runs)} runs of `{config}` are finished; their training and evaluation "
         f"took {compute_text(*_columns(seconds.values()))}."
         if not missing
@@ -241,18 +286,22 @@ def plant_of(env: str) -> str:
     return env.split("/")[-1].split("-")[0]
 
 
+class NoFinishedRunsError(FileNotFoundError):
+    """The run store holds no finished run to report."""
+
+
 def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> Path:
     """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
     ``config``, also a progress section counting the config's runs still to do.
 
     Raises:
-        FileNotFoundError: If ``runs_dir`` holds no finished run.
+        NoFinishedRunsError: If ``runs_dir`` holds no finished run (a ``FileNotFoundError``).
     """
     from lqbench.experiments.figures import curve_figure, overview_figure, regret_figure
 
     store = collect(runs_dir)
     if store.runs.empty:
-        raise FileNotFoundError(f"no finished run under {runs_dir}")
+        raise NoFinishedRunsError(f"no finished run under {runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
     saturated = bound_envs(list(regret["env"].unique()))

@@ -1,6 +1,6 @@
-"""Honest labels: each run records its CPU time and its wall-clock time apart, and the report's
+"""Honest labels: each run records its CPU time and its wall-clock time apart, the report's
 Progress section states each under its own name (an old store's wall-clock figure as
-wall-clock time)."""
+wall-clock time), and ``lqbench report`` says when its arguments do not fit together."""
 
 from __future__ import annotations
 
@@ -91,11 +91,12 @@ def test_the_progress_line_states_cpu_hours_and_wall_clock_hours(store, capsys):
     wall = sum(m["train_seconds"] + m["eval_seconds"] for m in markers) / 3600
     cpu = sum(m["train_cpu_seconds"] + m["eval_cpu_seconds"] for m in markers) / 3600
     assert cpu < wall  # the sleep
-    progress, _ = _report(store, store / "cfg.yaml", capsys)
+    progress, err = _report(store, store / "cfg.yaml", capsys)
     assert (
         f"their training and evaluation took {cpu:.3g} CPU-hours and {wall:.3g} wall-clock "
         "hours summed over the runs." in progress
     )
+    assert "Warning" not in progress and "report:" not in err  # store and config match
 
 
 def test_an_old_store_states_its_wall_clock_time_as_such(copy, capsys):
@@ -145,3 +146,47 @@ def test_the_full_benchmark_cost_is_stated_as_the_wall_clock_time_it_measured():
         assert f"{figure} CPU-hours" not in words, doc
         assert f"wall-clock times of training and evaluation sum to {figure} hours" in words, doc
         assert "--jobs 2" in words
+
+
+@pytest.mark.parametrize("what", ["missing", "file", "empty"])
+def test_report_of_no_store_is_an_error_with_exit_2(tmp_path, capsys, what):
+    runs = tmp_path / "runs"
+    if what == "file":
+        runs.write_text("")
+    elif what == "empty":
+        runs.mkdir()
+    assert main(["report", str(runs), "--out", str(tmp_path / "rep")]) == 2
+    err = capsys.readouterr().err
+    expected = {
+        "missing": f"run store {runs} does not exist (expected the folder of one config's runs",
+        "file": f"run store {runs} is not a folder",
+        "empty": f"no finished run under {runs}",
+    }[what]
+    assert err.startswith("lqbench: report: ") and expected in err
+    assert "Traceback" not in err and not (tmp_path / "rep").exists()
+
+
+def test_report_warns_when_the_store_and_the_config_do_not_match(copy, capsys):
+    """The config of another store (another name, other runs) gives a warning on stderr and
+    in the report; the store's own config, under a renamed store folder, only the name's."""
+    other = write_config(copy, {**CONFIG, "name": "other"}, "other.yaml")
+    progress, err = _report(copy, other, capsys)
+    named = "is named `labels`, but the config"
+    unfinished = f"none of the 2 runs of `{other}` is finished in"
+    for text in (progress, err):
+        assert named in text and "is it this config's store?" in text
+        assert unfinished in text and "(2 of them have a folder there, from other settings)" in text
+    assert "**Warning:**" in progress and "lqbench: report: " in err
+
+    elsewhere = write_config(copy, {**CONFIG, "envs": [{"id": "lqbench/CartPole-v1"}]}, "e.yaml")
+    progress, err = _report(copy, elsewhere, capsys)
+    assert named not in err and f"runs of `{elsewhere}` is finished in" in err
+    assert "(none of them is there)" in err and "(none of them is there)" in progress
+
+    (copy / "runs" / "labels").rename(copy / "runs" / "renamed")
+    runs = copy / "runs" / "renamed"
+    argv = ["report", str(runs), "--out", str(copy / "rep"), "--config", str(copy / "cfg.yaml")]
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert "is named `renamed`, but the config" in err and "none of the" not in err
+    assert "All 2 runs of" in _progress(copy / "rep" / "report.md")
