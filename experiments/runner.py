@@ -9,12 +9,19 @@ A run that raises does not stop the sweep: its stage is recorded as failed in ``
 (the exception and the last lines of its traceback) and the sweep goes on. A failed run is not
 rerun while its config is unchanged (the same seed fails the same way), unless the sweep is
 asked to retry failed runs (``lqbench run --retry-failed``).
+A process works in a run directory only while it holds the run's lock
+(``lqbench.experiments.locks``), so sweeps on one store share its runs: a run locked by
+another sweep is left to it, and waited for once the other runs are done. Pool workers die
+with the sweep's process (``lqbench.experiments.workers``). Each stage records its wall-clock
+time and its CPU time (this process's threads and its terminated children) separately.
 """
 
 from __future__ import annotations
 
 import logging
 import multiprocessing
+import os
+import resource
 import shutil
 import time
 import traceback
@@ -36,6 +43,7 @@ from lqbench.experiments.evaluation import (
     reference_policy,
 )
 from lqbench.experiments.learners import EnvFactory, make_env
+from lqbench.experiments.locks import LockedRunError, RunLock
 from lqbench.experiments.specs import ExperimentConfig, RunSpec
 from lqbench.experiments.store import (
     COMPLETE_FILE,
@@ -56,6 +64,7 @@ from lqbench.experiments.store import (
     write_json,
 )
 from lqbench.experiments.training import load_policy, train
+from lqbench.experiments.workers import init_worker
 
 log = logging.getLogger("lqbench")
 
@@ -72,8 +81,9 @@ class RunResult:
     ``baseline failed`` (a model-based controller that cannot be built for the env, stored as
     a finished run with status ``failed``: a result of the benchmark), ``untrained`` (asked to
     evaluate a learned run that has no model), ``failed`` (the run raised; ``failed.json``
-    holds the exception) or ``failed earlier`` (its failure with this config is on record, so
-    it was not rerun). ``error`` is the exception of a failed run, ``Type: message``."""
+    holds the exception), ``failed earlier`` (its failure with this config is on record, so
+    it was not rerun) or ``locked`` (another process works in it: ``holder`` names it; nothing
+    was written). ``error`` is the exception of a failed run, ``Type: message``."""
 
     run: str
     directory: Path
@@ -81,6 +91,7 @@ class RunResult:
     seconds: float = 0.0
     relative_regret: float | None = None
     error: str = ""
+    holder: str = ""
 
 
 def run_directory(run: RunSpec, runs_root: Path) -> Path:
@@ -91,6 +102,14 @@ def run_directory(run: RunSpec, runs_root: Path) -> Path:
 def _key(directory: Path, runs_root: Path) -> str:
     """A run's name in logs: its store path, ``<config>/<env>/<method>/seed<k>``."""
     return str(directory.relative_to(runs_root))
+
+
+def cpu_seconds() -> float:
+    """CPU time (user + system) so far of this process, all its threads, and its children
+    that have terminated and been waited for; differences of it time a stage."""
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def _csv(frame: pd.DataFrame) -> str:
@@ -141,9 +160,9 @@ def train_run(
         shutil.rmtree(directory)
     directory.mkdir(parents=True)
     write_json(directory / CONFIG_FILE, run.resolved())
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), cpu_seconds()
     episodes = train(run, directory, progress=progress)
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, cpu_seconds() - cpu
     optimal = optimal_cost(make_env(run.env).unwrapped.problem)
     atomic_write(directory / CURVE_EPISODES_FILE, _csv(episodes))
     atomic_write(directory / CURVE_FILE, _csv(curve_summary(episodes, optimal)))
@@ -154,7 +173,8 @@ def train_run(
             "total_timesteps": run.method.total_timesteps,
             # SB3 finishes the rollout it is in, so it may collect a few more steps
             "trained_timesteps": int(episodes["steps"].max()),
-            "train_seconds": seconds,
+            "train_seconds": seconds,  # wall-clock
+            "train_cpu_seconds": cpu,
             "versions": library_versions(),
         },
     )
@@ -169,7 +189,8 @@ def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> R
     ``episodes.csv`` (episode_seed, J, J_optimal, regret) and last ``complete.json`` (the
     config hash, the exact optimal cost, the exact cost the policy states, timings, library
     versions). A model-based controller that cannot be built for the env is stored as a
-    failed run with the reason.
+    failed run with the reason. Timings: ``train_seconds`` and ``eval_seconds`` are
+    wall-clock, ``train_cpu_seconds`` and ``eval_cpu_seconds`` CPU time (``cpu_seconds``).
     """
     from lqbench.controllers import CONTROLLERS, optimal_cost
 
@@ -180,7 +201,7 @@ def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> R
     earlier = failure_marker(directory, "evaluate", digest)
     if earlier is not None and not retry_failed:
         return _failed_earlier(directory, runs_root, earlier)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), cpu_seconds()
     trained = read_json(directory / TRAINED_FILE)
     if run.method.learned:
         train_hash = config_hash(run.resolved_training())
@@ -203,6 +224,8 @@ def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> R
         "total_timesteps": run.method.total_timesteps,
         "trained_timesteps": trained["trained_timesteps"] if trained else 0,
         "train_seconds": trained["train_seconds"] if trained else 0.0,
+        # None: trained by a version that did not record CPU time
+        "train_cpu_seconds": trained.get("train_cpu_seconds") if trained else 0.0,
         "versions": library_versions(),
     }
     if run.method.learned:
@@ -238,6 +261,7 @@ def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> R
             "exact_cost": exact,
             "exact_regret": exact_regret(exact, marker["optimal_cost"], reference_kind(probe)),
             "eval_seconds": time.perf_counter() - start,
+            "eval_cpu_seconds": cpu_seconds() - cpu,
         },
     )
     relative = float(np.mean(regret)) / marker["optimal_cost"]
@@ -333,9 +357,52 @@ def execute_run(
     return result
 
 
-def _worker(run: RunSpec, runs_root: Path, stage: Stage, retry_failed: bool) -> RunResult:
+def _finished(run: RunSpec, directory: Path, stage: Stage) -> bool:
+    """True when ``execute_run`` would skip the run (read only, so no lock is needed)."""
+    if stage == "train":
+        return not run.method.learned or is_trained(directory, config_hash(run.resolved_training()))
+    complete = is_complete(directory, config_hash(run.resolved()))
+    if stage == "all" and run.method.learned:
+        return complete and is_trained(directory, config_hash(run.resolved_training()))
+    return complete
+
+
+def locked_run(
+    run: RunSpec,
+    runs_root: Path,
+    stage: Stage = "all",
+    progress: bool = False,
+    wait: bool = False,
+    retry_failed: bool = False,
+) -> RunResult:
+    """``execute_run`` holding the run's lock (``RunLock``); a finished run is skipped
+    without it.
+
+    Args:
+        wait: Wait for a lock that another process holds; otherwise return at once, with
+            action ``locked``, without touching the run.
+        retry_failed: Rerun a run whose failure with this config is on record.
+    """
+    directory = run_directory(run, runs_root)
+    if _finished(run, directory, stage):
+        return RunResult(_key(directory, runs_root), directory, "skipped")
+    lock = RunLock(directory, wait=wait)
+    try:
+        lock.acquire()
+    except LockedRunError as exc:
+        holder = str(exc.holder or "another process")
+        return RunResult(_key(directory, runs_root), directory, "locked", holder=holder)
+    try:
+        return execute_run(run, runs_root, stage, progress, retry_failed)
+    finally:
+        lock.release()
+
+
+def _worker(
+    run: RunSpec, runs_root: Path, stage: Stage, wait: bool = False, retry_failed: bool = False
+) -> RunResult:
     """Top-level (spawn-safe) entry of a pool process."""
-    return execute_run(run, runs_root, stage, progress=False, retry_failed=retry_failed)
+    return locked_run(run, runs_root, stage, progress=False, wait=wait, retry_failed=retry_failed)
 
 
 def run_sweep(
@@ -348,10 +415,12 @@ def run_sweep(
 ) -> list[RunResult]:
     """Every run of a config (or the given subset), ``jobs`` at a time.
 
-    With ``jobs > 1`` runs go to a pool of fresh (spawned) processes; results are the same as
-    sequentially since every run seeds itself. Finished runs are skipped; so are failed runs
-    whose config is unchanged, unless ``retry_failed``. A run that raises is recorded as
-    failed and the sweep goes on.
+    With ``jobs > 1`` runs go to a pool of fresh (spawned) processes, which die with this
+    one; results are the same as sequentially since every run seeds itself. Finished runs are
+    skipped; so are failed runs whose config is unchanged, unless ``retry_failed``. A run that
+    raises is recorded as failed and the sweep goes on. A run that another process has locked
+    is left alone, then waited for after the other runs (and skipped if that process finished
+    it, run if it died).
 
     Returns:
         One ``RunResult`` per run, in config order.
@@ -364,26 +433,56 @@ def run_sweep(
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
     with logging_redirect_tqdm(loggers=[log]), bar:
         if jobs <= 1:
+            locked = []
             for i, run in enumerate(todo):
                 bar.set_postfix_str(run.name)
-                result = execute_run(run, runs_root, stage, True, retry_failed)
-                results[i] = _report(result)
+                results[i] = _report(
+                    locked_run(run, runs_root, stage, progress=True, retry_failed=retry_failed)
+                )
+                if results[i].action == "locked":
+                    locked.append(i)
+                else:
+                    bar.update()
+            for i in locked:
+                bar.set_postfix_str(todo[i].name)
+                result = locked_run(
+                    todo[i], runs_root, stage, True, wait=True, retry_failed=retry_failed
+                )
+                results[i] = _report(result, True)
                 bar.update()
         else:
             context = multiprocessing.get_context("spawn")
-            with ProcessPoolExecutor(max_workers=jobs, mp_context=context) as pool:
+            with ProcessPoolExecutor(
+                max_workers=jobs,
+                mp_context=context,
+                initializer=init_worker,
+                initargs=(os.getpid(), log.getEffectiveLevel()),
+            ) as pool:
                 futures = {
-                    pool.submit(_worker, run, runs_root, stage, retry_failed): i
+                    pool.submit(_worker, run, runs_root, stage, False, retry_failed): i
                     for i, run in enumerate(todo)
                 }
+                waits = {}  # queued behind every first attempt
                 for future in as_completed(futures):
-                    results[futures[future]] = _report(future.result())
+                    i = futures[future]
+                    results[i] = _report(future.result())
+                    if results[i].action == "locked":
+                        retry = pool.submit(_worker, todo[i], runs_root, stage, True, retry_failed)
+                        waits[retry] = i
+                    else:
+                        bar.update()
+                for future in as_completed(waits):
+                    results[waits[future]] = _report(future.result(), waited=True)
                     bar.update()
     return [r for r in results if r is not None]
 
 
-def _report(result: RunResult) -> RunResult:
-    if result.action == "skipped":
+def _report(result: RunResult, waited: bool = False) -> RunResult:
+    if result.action == "locked":
+        log.info("%s: locked by %s; waiting for it after the other runs", result.run, result.holder)
+    elif result.action == "skipped" and waited:
+        log.info("%s: finished by the process that held its lock", result.run)
+    elif result.action == "skipped":
         log.debug("%s: finished earlier, skipped", result.run)
     elif result.action == "untrained":
         log.warning("%s: not trained yet (run `lqbench train` first)", result.run)

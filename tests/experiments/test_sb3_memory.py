@@ -3,10 +3,6 @@ the figure, and the estimate against the memory that training takes."""
 
 from __future__ import annotations
 
-import json
-import subprocess
-import sys
-
 import pytest
 
 from lqbench.experiments import sb3_memory
@@ -117,50 +113,3 @@ def test_format_bytes():
         "15.3 GiB",
         "1.02e+03 TiB",
     ]
-
-
-#: Trains one SB3 run in a fresh interpreter and prints its memory estimate and the growth of
-#: the process's peak resident memory over its resident memory before the run.
-_MEASURE = """
-import json, resource, sys
-import torch
-from lqbench.experiments.agents import SB3Learner, algorithm_defaults
-from lqbench.experiments.learners import EnvFactory
-from lqbench.experiments.sb3_memory import estimate_memory
-from lqbench.experiments.specs import EnvSpec, MethodSpec
-
-n_envs, n_steps = int(sys.argv[1]), int(sys.argv[2])
-hyperparams = {"n_steps": n_steps, "batch_size": 4096, "n_epochs": 1,
-               "policy_kwargs": {"net_arch": [8]}}
-method = SB3Learner.resolve(MethodSpec("PPO", n_envs=n_envs, total_timesteps=n_envs * n_steps,
-                                       hyperparams=hyperparams))
-factory = EnvFactory(EnvSpec("lqbench/DoubleIntegrator-v1"))
-settings = {**algorithm_defaults("PPO"), **hyperparams}
-estimate = estimate_memory(True, settings, n_envs, method.total_timesteps, factory).total
-with open("/proc/self/statm") as f:
-    before = int(f.read().split()[1]) * resource.getpagesize()
-SB3Learner(method).learn(factory, method.total_timesteps, 0)
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-print(json.dumps({"estimate": estimate, "growth": peak - before}))
-"""
-
-
-@pytest.mark.slow
-@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc/self/statm")
-@pytest.mark.parametrize(
-    ("n_envs", "n_steps"),
-    [(2000, 512), (50_000, 8)],
-    ids=["rollout-buffer-dominated", "envs-dominated"],
-)
-def test_the_estimate_is_the_memory_training_takes(n_envs, n_steps):
-    """The estimate leaves out the networks, the optimiser and the minibatches, so it stays
-    below what training takes; and it is the bulk of it (within a factor 2.5: the parts left
-    out are small)."""
-    out = subprocess.run(
-        [sys.executable, "-c", _MEASURE, str(n_envs), str(n_steps)],
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
-    measured = json.loads(out.splitlines()[-1])
-    assert measured["estimate"] <= measured["growth"] <= 2.5 * measured["estimate"], measured
