@@ -209,3 +209,116 @@ def test_output_feedback_and_vector_env(data):
     venv.reset(seed=0)
     actions = data.draw(matrix_like(2, 1))
     _answers_or_documented(lambda: venv.step(actions))
+
+
+#: YAML-representable junk for config values.
+yaml_values = st.recursive(
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**70), 2**70)
+    | st.floats(allow_nan=True, allow_infinity=True)
+    | st.text(max_size=12),
+    lambda inner: (
+        st.lists(inner, max_size=3) | st.dictionaries(st.text(max_size=8), inner, max_size=3)
+    ),
+    max_leaves=8,
+)
+GOOD_CONFIG = {
+    "name": "bad-input",
+    "envs": [{"id": "lqbench/DoubleIntegrator-v1"}],
+    "methods": [{"name": "LQR"}, {"name": "PPO", "n_envs": 2, "total_timesteps": 256}],
+    "seeds": [0],
+    "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2, "frequency": 128},
+}
+
+
+@st.composite
+def configs(draw: st.DrawFn) -> Any:
+    """The good config with one entry (at any depth) replaced by junk, or junk outright."""
+    import copy
+
+    if draw(st.integers(0, 9)) == 0:
+        return draw(yaml_values)
+    data = copy.deepcopy(GOOD_CONFIG)
+    key = draw(st.sampled_from([*data, "extra"]))
+    if key in ("envs", "methods") and draw(st.booleans()):
+        entry = draw(st.sampled_from(data[key]))
+        entry[draw(st.sampled_from([*entry, "n_envs", "hyperparams", "kwargs"]))] = draw(
+            yaml_values
+        )
+    else:
+        data[key] = draw(yaml_values)
+    return data
+
+
+@settings(
+    max_examples=100,
+    deadline=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],  # a fresh folder per example
+)
+@given(data=configs())
+def test_configs_are_accepted_or_rejected_with_a_config_error(tmp_path_factory, data):
+    """Any YAML a user may write: either a valid config or a ``ConfigError`` naming the file,
+    never another exception (the CLI turns a ConfigError into exit code 2)."""
+    import yaml
+
+    from lqbench.experiments.config import ConfigError, load_config
+
+    path = tmp_path_factory.mktemp("cfg") / "cfg.yaml"
+    path.write_text(yaml.safe_dump(data))
+    try:
+        load_config(path)
+    except ConfigError as exc:
+        assert str(path) in str(exc)
+
+
+@pytest.mark.slow  # about a minute: list-envs builds every task, each example anew
+@settings(
+    max_examples=60,
+    deadline=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],  # output is only discarded
+)
+@given(
+    argv=st.lists(
+        st.sampled_from(
+            [
+                "report",
+                "list-envs",
+                "bench",
+                "--list",
+                "--config",
+                "--out",
+                "/nonexistent",
+                "runs",
+                "--jobs",
+                "0",
+                "-1",
+                "x",
+                "--env",
+                "--seed",
+                "abc",
+                "--help",
+                "",
+            ]
+        ),
+        min_size=1,
+        max_size=4,
+    )
+)
+def test_cli_arguments_end_in_an_exit_code_not_a_traceback(argv, capsys):
+    """Random arguments of the read-only commands: a usage error (argparse's exit 2), a clear
+    error (exit 2) or success, never a traceback."""
+    from lqbench.experiments.cli import main
+
+    if argv[0] not in ("report", "list-envs", "bench"):
+        argv = ["report", *argv]
+    if argv[0] == "bench" and "--list" not in argv:
+        argv = [*argv, "--list"]  # list only: never run the benchmark scripts
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
+        code = exc.code
+    assert code in (0, 2), (argv, code)
+    capsys.readouterr()
