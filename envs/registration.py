@@ -37,6 +37,7 @@ import numpy as np
 
 from lqbench.envs.linear_env import LARGE_ACTION, LinearQuadraticEnv, Observe
 from lqbench.envs.plants import PLANTS, saturated_box
+from lqbench.envs.plants._common import check_plant_arguments
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 
@@ -319,6 +320,7 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
     plant = _choose("plant", plant, sorted(PLANTS))
     variant = _choose("variant", variant, list(VARIANTS))
     factory = PLANTS[plant]
+    check_plant_arguments(plant, factory, plant_kwargs)
     if variant == "po":
         return factory(measure_outputs=True, **plant_kwargs)
     pb = factory(**plant_kwargs)

@@ -322,3 +322,21 @@ def test_cli_arguments_end_in_an_exit_code_not_a_traceback(argv, capsys):
         code = exc.code
     assert code in (0, 2), (argv, code)
     capsys.readouterr()
+
+
+@SETTINGS
+@given(
+    plant=st.sampled_from(sorted(__import__("lqbench.envs", fromlist=["PLANTS"]).PLANTS)),
+    variant=st.sampled_from(["nominal", "finite", "po", "sat", "Sat", ""]),
+    name=st.sampled_from(["horizon", "dt", "u_scale", "n", "seed", "mass", "noise", "bogus"]),
+    value=st.one_of(
+        st.sampled_from([0, -1, 1, 2.5, 1e300, np.nan, np.inf, "x", None, True, [1, 2]]),
+        st.integers(-5, 300),
+    ),
+)
+def test_plant_factories(plant, variant, name, value):
+    """``make_task`` with any plant argument: a documented problem or a named error."""
+    from lqbench.envs import make_task
+
+    pb = _answers_or_documented(lambda: make_task(plant, variant, **{name: value}))
+    assert pb is None or _finite((pb.A, pb.B, pb.Q, pb.R, pb.W))

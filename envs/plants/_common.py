@@ -150,3 +150,62 @@ def with_nominal_u_scale(problem: LQProblem, u_scale: Any = None) -> LQProblem:
         scale = np.where(scale > 0, scale, 1.0)
     digits = 10.0 ** (np.floor(np.log10(scale)) - 1)
     return problem.replace(u_scale=np.ceil(scale / digits) * digits)
+
+
+#: Physical quantities a plant divides by or takes roots of: they must be > 0.
+POSITIVE_ARGUMENTS = frozenset(
+    {
+        "dt",
+        "mass",
+        "cart_mass",
+        "pole_mass",
+        "half_length",
+        "inertia",
+        "stiffness",
+        "floor_mass",
+        "spectral_radius",
+    }
+)
+
+
+def check_plant_arguments(plant: str, factory: Any, kwargs: dict[str, Any]) -> None:
+    """Check the real-valued arguments of a plant function before it builds its model.
+
+    Every argument whose default is a float (or a tuple of floats) must be a finite real
+    number (or a tuple of them, of the default's length); the physical quantities of
+    ``POSITIVE_ARGUMENTS`` must be > 0, and weights, costs, noise levels and damping >= 0.
+    Integer and boolean arguments are left to the plant function and ``LQProblem``.
+
+    Raises:
+        ProblemError: Naming the plant, the argument, what was expected and what was found.
+    """
+    import inspect
+
+    defaults = {
+        k: p.default
+        for k, p in inspect.signature(factory).parameters.items()
+        if p.default is not inspect.Parameter.empty
+    }
+    for name, value in kwargs.items():
+        default = defaults.get(name)
+        if isinstance(default, bool) or not isinstance(default, float | tuple):
+            continue
+        if isinstance(default, tuple):
+            ok = isinstance(value, list | tuple) and len(value) == len(default)
+            values = list(value) if ok else []
+            want = f"{len(default)} finite numbers"
+        else:
+            ok, values, want = True, [value], "a finite number"
+        ok = ok and all(
+            not isinstance(v, bool)
+            and isinstance(v, int | float | np.integer | np.floating)
+            and np.isfinite(v)
+            for v in values
+        )
+        if not ok:
+            raise ProblemError(f"{name} of {plant} must be {want}; found {value!r}")
+        if name in POSITIVE_ARGUMENTS and not all(v > 0 for v in values):
+            raise ProblemError(f"{name} of {plant} must be a finite number > 0; found {value!r}")
+        nonnegative = ("weight", "noise", "cost", "damping")
+        if any(word in name for word in nonnegative) and not all(v >= 0 for v in values):
+            raise ProblemError(f"{name} of {plant} must be a finite number >= 0; found {value!r}")
