@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from lqbench.controllers.costs import linear_policy_cost
 from lqbench.envs import LQProblem
-from lqbench.envs.linear_env import real_array
+from lqbench.lq.validation import real_array
 
 #: The hooks that make up a controller's law. A subclass that overrides one of them has a
 #: different law, so the exact cost stated by an ancestor no longer applies to it.

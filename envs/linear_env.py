@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from lqbench.envs.kernel import StepKernel, affine_columns, columns
 from lqbench.envs.problem import LQProblem
-from lqbench.lq.validation import psd_factor
+from lqbench.lq.validation import psd_factor, real_array
 
 Observe = Literal["state", "output"]
 
@@ -35,22 +35,6 @@ def resolve_observe(problem: LQProblem, observe: str | None, owner: str) -> Obse
 
 #: Default ``large_action`` of the envs: an action this many times the nominal box is flagged.
 LARGE_ACTION = 1e3
-
-
-def real_array(value: Any, what: str) -> NDArray[np.float64]:
-    """``value`` as a float64 array; complex or non-numeric input is refused, never cast.
-
-    Raises:
-        ValueError: Starting with ``what`` (the owner and the argument), saying what was found.
-    """
-    try:
-        if np.iscomplexobj(value):
-            raise ValueError(f"{what} must be real; found complex entries")
-        return np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        if str(exc).startswith(what):
-            raise
-        raise ValueError(f"{what} must be numeric; found {type(value).__name__}: {exc}") from None
 
 
 def check_large_action(value: Any, owner: str) -> float | None:

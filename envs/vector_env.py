@@ -20,12 +20,11 @@ from lqbench.envs.linear_env import (
     episode_entropy,
     episode_streams,
     noise_factor,
-    real_array,
     resolve_observe,
 )
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.seeding import batched_streams, batched_streams_match
-from lqbench.lq.validation import psd_factor
+from lqbench.lq.validation import psd_factor, real_array
 
 __all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "spawn_seeds"]
 

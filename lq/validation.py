@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import math
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -236,6 +237,22 @@ def lq_matrices(
     R = check_psd("R", as_matrix("R", R, (m, m)), strict=strict_R)
     N = np.zeros((n, m)) if N is None else as_matrix("N", N, (n, m))
     return A, B, Q, R, N
+
+
+def real_array(value: Any, what: str) -> NDArray[np.float64]:
+    """``value`` as a float64 array; complex or non-numeric input is refused, never cast.
+
+    Raises:
+        ValueError: Starting with ``what`` (the owner and the argument), saying what was found.
+    """
+    try:
+        if np.iscomplexobj(value):
+            raise ValueError(f"{what} must be real; found complex entries")
+        return np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        if str(exc).startswith(what):
+            raise
+        raise ValueError(f"{what} must be numeric; found {type(value).__name__}: {exc}") from None
 
 
 def as_gains(
