@@ -17,6 +17,7 @@ from lqbench.controllers import CONTROLLERS
 from lqbench.envs import env_ids, plant_record
 from lqbench.experiments.learners import LEARNERS, EnvFactory, LearnerError, learner_class
 from lqbench.experiments.specs import (
+    CURVE_SPACINGS,
     MIN_EVAL_SEED,
     ConfigError,
     ExperimentConfig,
@@ -108,7 +109,13 @@ def _check_seeds(cfg: ExperimentConfig, file: str) -> None:
 
 def _check_evaluation(cfg: ExperimentConfig, file: str) -> None:
     ev = cfg.evaluation
-    for key, low in (("episodes", 2), ("curve_episodes", 2), ("frequency", 1)):
+    if ev.curve_spacing not in CURVE_SPACINGS:
+        raise ConfigError(
+            f"{file}: evaluation.curve_spacing: expected one of {list(CURVE_SPACINGS)}; "
+            f"found {ev.curve_spacing!r}{closest(ev.curve_spacing, list(CURVE_SPACINGS))}"
+        )
+    checked = (("episodes", 2), ("curve_episodes", 2), ("frequency", 1), ("points_per_decade", 1))
+    for key, low in checked:
         if getattr(ev, key) < low:
             raise ConfigError(
                 f"{file}: evaluation.{key}: expected an integer >= {low}; found {getattr(ev, key)}"

@@ -142,17 +142,62 @@ class MethodSpec:
 class EvaluationSpec:
     """Evaluation protocol.
 
-    The final evaluation runs ``episodes`` paired episodes with seeds ``seed, seed + 1, ...``;
-    the learning curve evaluates every ``frequency`` environment steps (and at the start and
-    the end of training) on ``curve_episodes`` episodes with seeds from ``curve_seed``. Both
-    ranges start at or above ``MIN_EVAL_SEED`` and do not overlap.
+    The final evaluation runs ``episodes`` paired episodes with seeds ``seed, seed + 1, ...``.
+    The learning curve evaluates on ``curve_episodes`` episodes with seeds from
+    ``curve_seed``, at the start and the end of training and in between at log-spaced steps
+    (``curve_spacing: log``: ``points_per_decade`` points per decade from
+    ``FIRST_CURVE_POINT``, see ``curve_points``) or every ``frequency`` steps
+    (``curve_spacing: linear``). Both seed ranges start at or above ``MIN_EVAL_SEED`` and do
+    not overlap.
     """
 
     episodes: int = 100
     seed: int = MIN_EVAL_SEED
     curve_episodes: int = 20
     curve_seed: int = MIN_EVAL_SEED + 500_000
+    curve_spacing: str = "log"
+    points_per_decade: int = 4
     frequency: int = 5_000
+
+    def curve(self) -> dict[str, Any]:
+        """The settings that decide a learning curve's points and episodes."""
+        out: dict[str, Any] = {
+            "episodes": self.curve_episodes,
+            "seed": self.curve_seed,
+            "spacing": self.curve_spacing,
+        }
+        if self.curve_spacing == "log":
+            out["points_per_decade"] = self.points_per_decade
+        else:
+            out["frequency"] = self.frequency
+        return out
+
+
+#: Spacings of the learning curve's points (``EvaluationSpec.curve_spacing``).
+CURVE_SPACINGS = ("log", "linear")
+#: The first log-spaced learning-curve point after the start (environment steps).
+FIRST_CURVE_POINT = 100
+
+
+def curve_points(budget: int, spacing: str, points_per_decade: int, frequency: int) -> list[int]:
+    """The steps at which a learning curve of a ``budget``-step run is due, start and end
+    included.
+
+    ``0``; then ``round(FIRST_CURVE_POINT * 10**(i / points_per_decade))`` for ``i = 0, 1,
+    ...`` below the budget (``log``), or the multiples of ``frequency`` below it (``linear``);
+    then ``budget``. A point is evaluated at the first report of the learner at or after it
+    (SB3 reports after each vectorised step).
+    """
+    if spacing == "log":
+        inner: list[int] = []
+        i = 0
+        while (p := round(FIRST_CURVE_POINT * 10 ** (i / points_per_decade))) < budget:
+            if not inner or p > inner[-1]:
+                inner.append(p)
+            i += 1
+    else:
+        inner = list(range(frequency, budget, frequency))
+    return [0, *inner, budget]
 
 
 @dataclass(frozen=True)
@@ -199,11 +244,7 @@ class RunSpec:
             "evaluation": {"episodes": ev.episodes, "seed": ev.seed},
         }
         if self.method.learned:
-            out["curve"] = {
-                "episodes": ev.curve_episodes,
-                "seed": ev.curve_seed,
-                "frequency": ev.frequency,
-            }
+            out["curve"] = ev.curve()
         return out
 
     def resolved_training(self) -> dict[str, Any]:

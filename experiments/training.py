@@ -16,33 +16,35 @@ import pandas as pd
 
 from lqbench.experiments.evaluation import episode_costs, reference_policy
 from lqbench.experiments.learners import EnvFactory, Policy, build_learner
-from lqbench.experiments.specs import MethodSpec, RunSpec
+from lqbench.experiments.specs import MethodSpec, RunSpec, curve_points
 
 
 class LearningCurve:
-    """Paired regret on fixed episode seeds every ``frequency`` environment steps.
+    """Paired regret on fixed episode seeds at the steps of a schedule.
 
-    Evaluates at the start of training, whenever the step count reaches the next multiple of
-    ``frequency``, and at the end. Each point runs the learner's current policy
-    (deterministic) on the seeds; the reference costs on the same seeds are computed once.
-    A ``LearnCallback``.
+    ``points`` are the due steps (``lqbench.experiments.specs.curve_points``: the start,
+    log- or linearly spaced steps, the budget). A point is evaluated at the first report at or
+    after it, and the end of training (``final=True``) is always evaluated. Each point runs
+    the learner's current policy (deterministic) on the seeds; the reference costs on the same
+    seeds are computed once. A ``LearnCallback``.
 
     Args:
-        make_env: Factory of a fresh evaluation env.
+        make_env: Factory of a fresh evaluation env (the registered task, never the training
+            protocol's).
         seeds: Episode seeds (disjoint from training and from the final evaluation).
-        frequency: Environment steps between points.
+        points: Increasing steps at which a point is due.
     """
 
-    def __init__(self, make_env: EnvFactory, seeds: Sequence[int], frequency: int):
+    def __init__(self, make_env: EnvFactory, seeds: Sequence[int], points: Sequence[int]):
         self.make_env = make_env
         self.seeds = np.asarray(seeds)
-        self.frequency = frequency
+        self.points = np.asarray(points, dtype=np.int64)
         probe = make_env()
         self.J_reference = episode_costs(reference_policy(probe), make_env, self.seeds)
         probe.close()
         self.rows: list[pd.DataFrame] = []
         self.finished = False
-        self._next = 0
+        self._next = int(self.points[0]) if len(self.points) else 0
         self._last = -1
 
     def __call__(self, steps: int, policy: Policy, final: bool = False) -> None:
@@ -63,7 +65,8 @@ class LearningCurve:
             )
         )
         self._last = steps
-        self._next = (steps // self.frequency + 1) * self.frequency
+        later = self.points[self.points > steps]
+        self._next = int(later[0]) if later.size else np.iinfo(np.int64).max
 
     def episodes(self) -> pd.DataFrame:
         """One row per (evaluation step, episode): steps, episode_seed, J, J_optimal, regret."""
@@ -111,8 +114,11 @@ def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame
     """
     method, ev = run.method, run.evaluation
     factory = EnvFactory(run.env)
+    points = curve_points(
+        method.total_timesteps, ev.curve_spacing, ev.points_per_decade, ev.frequency
+    )
     curve = LearningCurve(
-        factory, np.arange(ev.curve_seed, ev.curve_seed + ev.curve_episodes), ev.frequency
+        factory, np.arange(ev.curve_seed, ev.curve_seed + ev.curve_episodes), points
     )
     bar = ProgressBar(method.total_timesteps, run.name, enabled=progress)
 

@@ -300,6 +300,14 @@ BAD = [
     (_with(evaluation={"curve_episodes": 1}), r"evaluation.curve_episodes: expected an integer"),
     (_with(evaluation={"frequency": 0}), r"evaluation.frequency: expected an integer >= 1"),
     (
+        _with(evaluation={"points_per_decade": 0}),
+        r"evaluation.points_per_decade: expected an integer >= 1",
+    ),
+    (
+        _with(evaluation={"curve_spacing": "logarithmic"}),
+        r"evaluation.curve_spacing: expected one of \['log', 'linear'\]; found 'logarithmic'",
+    ),
+    (
         _with(evaluation={"episodes": 10, "seed": 1_000_000, "curve_seed": 1_000_005}),
         r"evaluation.curve_seed: the learning-curve seeds \[1000005, 1000025\) overlap the "
         r"final evaluation seeds \[1000000, 1000010\)",
@@ -434,16 +442,35 @@ def test_run_hash_covers_only_what_determines_the_run(tmp_path):
     assert config_hash(more.resolved()) != config_hash(ppo.resolved())
     assert config_hash(more.resolved_training()) == config_hash(ppo.resolved_training())
     # the learning curve belongs to training; controllers have none
-    denser = changed(ppo, frequency=64)
+    denser = changed(ppo, points_per_decade=8)
     assert config_hash(denser.resolved_training()) != config_hash(ppo.resolved_training())
-    assert config_hash(changed(lqr, frequency=64).resolved()) == config_hash(lqr.resolved())
+    assert config_hash(changed(lqr, points_per_decade=8).resolved()) == config_hash(lqr.resolved())
+    # the spacing's own parameter counts, the other spacing's does not
+    assert config_hash(changed(ppo, frequency=64).resolved()) == config_hash(ppo.resolved())
+    linear = changed(ppo, curve_spacing="linear")
+    assert config_hash(linear.resolved()) != config_hash(ppo.resolved())
+    assert config_hash(changed(linear, frequency=64).resolved()) != config_hash(linear.resolved())
+
+
+def test_curve_points_are_log_spaced_from_100_or_linear_and_include_start_and_budget():
+    from lqbench.experiments.specs import curve_points
+
+    assert curve_points(10_000, "log", 2, 0) == [0, 100, 316, 1000, 3162, 10_000]
+    assert curve_points(1000, "log", 1, 0) == [0, 100, 1000]
+    assert curve_points(50, "log", 4, 0) == [0, 50]
+    assert curve_points(1000, "linear", 4, 300) == [0, 300, 600, 900, 1000]
+    # dense ladders never repeat a step
+    points = curve_points(200, "log", 1000, 0)
+    assert points == sorted(set(points))
 
 
 def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_task():
     """The committed store runs/full was computed before runs were keyed on the task's
-    content and before the v1 ids: every finished run's marker holds the hash of the resolved
-    config stored beside it (the store is intact), and on the tasks whose episodes did not
-    change (the v0 ids) the config now resolves to the stored one plus its task fingerprint."""
+    content, before the v1 ids and before the training protocol: every finished run's marker
+    holds the hash of the resolved config stored beside it (the store is intact), and the
+    model-based runs on the tasks whose episodes did not change (the v0 ids) resolve to the
+    stored config plus its task fingerprint (learned runs train under the protocol now, so
+    theirs differ)."""
     from lqbench.experiments.runner import run_directory
     from lqbench.experiments.specs import parse_config
     from lqbench.experiments.store import CONFIG_FILE, is_complete
@@ -457,8 +484,8 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
         assert is_complete(path.parent, config_hash(json.loads(path.read_text()))), path
     full = ROOT / "configs" / "full.yaml"  # checked by test_shipped_configs_are_valid
     runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
-    unchanged = [r for r in runs if r.env.id.endswith("-v0")]
-    assert len(unchanged) > 100
+    unchanged = [r for r in runs if r.env.id.endswith("-v0") and not r.method.learned]
+    assert len(unchanged) > 50
     for run in unchanged:
         resolved = run.resolved()
         old = json.loads((run_directory(run, store) / CONFIG_FILE).read_text())
