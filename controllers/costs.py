@@ -178,3 +178,58 @@ def linear_policy_cost(problem: LQProblem, K: ArrayLike) -> float:
     # a cost recursion that overflows (gains violently unstable over the episode) is an
     # infinite expected cost, not a NaN
     return cost if np.isfinite(cost) else float("inf")
+
+
+def optimal_state_moments(problem: LQProblem) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    r"""Mean and variance of every state at steps ``k = 0..T`` under the optimal policy.
+
+    The optimal policy is the one ``optimal_cost`` scores (the clipping of a saturated task
+    ignored): ``u_k = -K_k x_k`` on a fully observed task, ``u_k = -K_k xhat[k|k]`` with the
+    time-varying Kalman filter from ``(x0_mean, x0_cov)`` otherwise. With the prior error
+    ``e_k = x_k - xhat[k|k-1]`` (``xhat[0|-1] = x0_mean``, so ``e_0 = x_0 - x0_mean``) and the
+    filter-form gain ``L_k``, the pair ``(x_k, e_k)`` is linear Gaussian:
+
+    ``x_{k+1} = A_K x_k + B K_k (I - L_k C) e_k - B K_k L_k v_k + w_k``,
+    ``e_{k+1} = A (I - L_k C) e_k - A L_k v_k + w_k``,
+
+    ``A_K = A - B K_k``; its mean is ``(A_K mu_k, 0)`` and its covariance follows the
+    Lyapunov recursion of these matrices from ``[[Sigma_0, Sigma_0], [Sigma_0, Sigma_0]]``.
+    On a fully observed task ``e = 0`` and it reduces to ``S_{k+1} = A_K S_k A_K' + W``.
+
+    Returns:
+        ``(mean, variance)``, each (T + 1, n): ``E[x_k]`` and ``Var[x_k]`` per state.
+    """
+    pb = problem
+    n, T = pb.n, pb.horizon
+    if pb.infinite_horizon:
+        K, _ = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+        gains = np.broadcast_to(K, (T, pb.m, n))
+    else:
+        gains = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, T)[0]
+    mean, variance = np.empty((T + 1, n)), np.empty((T + 1, n))
+    mu = pb.x0_mean.copy()
+    if pb.fully_observed:
+        S = pb.x0_cov.copy()
+        for k in range(T):
+            mean[k], variance[k] = mu, np.diag(S)
+            A_K = pb.A - pb.B @ gains[k]
+            mu = A_K @ mu
+            S = A_K @ S @ A_K.T + pb.W
+            S = 0.5 * (S + S.T)
+    else:
+        L = KalmanFilter(pb).L
+        eye = np.eye(n)
+        noise = np.block(
+            [[pb.W, np.zeros((n, pb.p))], [np.zeros((pb.p, n)), pb.V]]
+        )  # covariance of (w_k, v_k)
+        S = np.block([[pb.x0_cov, pb.x0_cov], [pb.x0_cov, pb.x0_cov]])
+        for k in range(T):
+            mean[k], variance[k] = mu, np.diag(S)[:n]
+            BK, update = pb.B @ gains[k], eye - L[k] @ pb.C
+            F = np.block([[pb.A - BK, BK @ update], [np.zeros((n, n)), pb.A @ update]])
+            G = np.block([[eye, -BK @ L[k]], [eye, -pb.A @ L[k]]])
+            mu = (pb.A - BK) @ mu
+            S = F @ S @ F.T + G @ noise @ G.T
+            S = 0.5 * (S + S.T)
+    mean[T], variance[T] = mu, np.diag(S)[:n]
+    return mean, np.maximum(variance, 0.0)

@@ -58,6 +58,9 @@ RESERVED = {
     "_init_setup_model": "",
     "action_noise": "set 'action_noise' on the method",
 }
+#: The training protocol's ``VecNormalize`` when a method sets none: the reward normalised (by
+#: the running standard deviation of the discounted return) and clipped, the observation not.
+DEFAULT_NORMALIZE = NormalizeSpec(norm_obs=False, norm_reward=True)
 #: Hyperparameters that accept ``lin_<x>`` (SB3 takes a schedule there).
 SCHEDULED = ("learning_rate", "clip_range", "clip_range_vf")
 #: Action noise kinds of ``ActionNoiseSpec.kind``.
@@ -219,7 +222,7 @@ def make_training_env(
     env ``i`` seeded ``seed + i``, under ``VecNormalize`` (training mode) when ``normalize``
     is given, then ``VecFrameStack`` of ``frame_stack`` observations when it exceeds 1."""
     venv = env_factory.vector_env(n_envs, seed)
-    if normalize is not None:
+    if normalize is not None and normalize.enabled:
         venv = VecNormalize(
             venv,
             norm_obs=normalize.norm_obs,
@@ -453,18 +456,25 @@ class SB3Learner:
     @classmethod
     def resolve(cls, method: MethodSpec) -> MethodSpec:
         """Fills the algorithm's default policy (``MlpLstmPolicy`` for RecurrentPPO, else
-        ``MlpPolicy``) and the discount of ``VecNormalize``'s return (the algorithm's
-        ``gamma``); a normalisation with nothing to normalise becomes ``None``."""
-        normalize = method.normalize
-        if normalize is not None and not normalize.enabled:
-            normalize = None
-        if normalize is not None and normalize.gamma is None:
+        ``MlpPolicy``), the training protocol's normalisation when none is given
+        (``DEFAULT_NORMALIZE``: rewards normalised and clipped, observations not) and the
+        discount of ``VecNormalize``'s return (the algorithm's ``gamma``). ``normalize:
+        false`` stays a normalisation that normalises nothing (off)."""
+        normalize = DEFAULT_NORMALIZE if method.normalize is None else method.normalize
+        if not normalize.enabled:
+            normalize = NormalizeSpec(norm_obs=False, norm_reward=False)
+        elif normalize.gamma is None:
             default = float(algorithm_defaults(method.name).get("gamma", 0.99))
             gamma = method.hyperparams.get("gamma", default)
             normalize = dataclasses.replace(normalize, gamma=float(gamma))
         return dataclasses.replace(
             method, policy=method.policy or _default_policy(method.name), normalize=normalize
         )
+
+    @classmethod
+    def discounted(cls, method: MethodSpec) -> bool:
+        """Whether the algorithm maximises a discounted return (it takes ``gamma``)."""
+        return "gamma" in algorithm_parameters(method.name)
 
     @classmethod
     def from_method(cls, method: MethodSpec) -> SB3Learner:

@@ -52,6 +52,7 @@ def check_config(cfg: ExperimentConfig, file: str) -> None:
     _check_envs(cfg, file)
     _check_seeds(cfg, file)
     _check_evaluation(cfg, file)
+    _check_training(cfg, file)
     if not cfg.methods:
         raise ConfigError(f"{file}: methods: expected at least one method")
     for i, method in enumerate(cfg.methods):
@@ -105,6 +106,15 @@ def _check_seeds(cfg: ExperimentConfig, file: str) -> None:
                 f"{file}: seeds[{i}]: expected 0 <= seed < {MIN_EVAL_SEED} (evaluation seeds "
                 f"start there); found {s}"
             )
+
+
+def _check_training(cfg: ExperimentConfig, file: str) -> None:
+    c = cfg.training.state_bound
+    if c is not None and not 0 < c < float("inf"):
+        raise ConfigError(
+            f"{file}: training.state_bound: expected a finite multiple > 0 of the optimal "
+            f"closed loop's state size, or null for no termination; found {c!r}"
+        )
 
 
 def _check_evaluation(cfg: ExperimentConfig, file: str) -> None:

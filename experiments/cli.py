@@ -119,21 +119,38 @@ def _report(args: argparse.Namespace) -> int:
 def _list_envs(args: argparse.Namespace) -> int:
     from lqbench.controllers import optimal_cost
     from lqbench.envs import env_ids, plant_record
+    from lqbench.experiments.protocol import (
+        DEFAULT_STATE_BOUND,
+        default_gamma,
+        discount_floor,
+        state_bound,
+    )
 
     print(
         f"{'id':40s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}"
-        f"  {'reference':10s}  u_scale (input for action 1; clipped on -Sat)"
+        f"  {'reference':10s} {'P(bound)':>8s} {'gamma':>6s} {'floor':>6s}"
+        "  u_scale (input for action 1; clipped on -Sat)"
     )
     for env_id in env_ids(namespace=None):
         record = plant_record(env_id)
         pb = record.problem()
         horizon = f"{pb.horizon}{'' if pb.infinite_horizon else ' (fin)'}"
         scale = " ".join(f"{u:.3g}" for u in pb.u_scale)
+        reach = state_bound(pb, DEFAULT_STATE_BOUND).probability
+        gamma = default_gamma(pb)
+        floor = discount_floor(pb, gamma)
         # on a "bound" task the unconstrained Riccati value only bounds the optimum from below
         print(
             f"{env_id:40s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
-            f"{optimal_cost(pb):10.4g}  {record.reference:10s}  {scale}"
+            f"{optimal_cost(pb):10.4g}  {record.reference:10s} {reach:8.1e} {gamma:6g} "
+            f"{floor:6.2%}  {scale}"
         )
+    print(
+        f"\nP(bound): upper bound on the chance that the optimal policy reaches the training "
+        f"protocol's state bound (c = {DEFAULT_STATE_BOUND:g}) in an episode; gamma: the "
+        "default discount of a learner that discounts; floor: the exact relative regret of "
+        "DiscountedLQR at that gamma."
+    )
     return 0
 
 

@@ -29,12 +29,14 @@ Every unknown key, wrong type, unknown env id or method name fails before any tr
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import yaml
 
 from lqbench.experiments.checks import check_config
 from lqbench.experiments.learners import learner_class
+from lqbench.experiments.protocol import task_default_gamma
 from lqbench.experiments.specs import (
     MIN_EVAL_SEED,
     ActionNoiseSpec,
@@ -46,6 +48,7 @@ from lqbench.experiments.specs import (
     MethodSpec,
     NormalizeSpec,
     RunSpec,
+    TrainingSpec,
     apply_override,
     parse_config,
     to_dict,
@@ -62,6 +65,7 @@ __all__ = [
     "MethodSpec",
     "NormalizeSpec",
     "RunSpec",
+    "TrainingSpec",
     "expand_runs",
     "load_config",
     "resolve_method",
@@ -89,18 +93,28 @@ def load_config(path: str | Path) -> ExperimentConfig:
     return cfg
 
 
-def resolve_method(method: MethodSpec, env_id: str) -> MethodSpec:
-    """The method for ``env_id``: its override merged in, then its learner's defaults
-    (``Learner.resolve``; the SB3 learner fills the default policy and ``VecNormalize``'s
-    discount). A controller keeps its name, label and options."""
-    merged = apply_override(method, env_id)
-    return learner_class(method.name).resolve(merged) if method.learned else merged
+def resolve_method(method: MethodSpec, env: EnvSpec | str) -> MethodSpec:
+    """The method for ``env`` (an ``EnvSpec``, or an env id without kwargs): its override
+    merged in, the task's default discount for a learner that discounts and is given no
+    ``gamma`` (``Learner.discounted``; the protocol's ``task_default_gamma``), then its
+    learner's defaults (``Learner.resolve``; the SB3 learner fills the default policy and
+    ``VecNormalize``). A controller keeps its name, label and options."""
+    env = EnvSpec(env) if isinstance(env, str) else env
+    merged = apply_override(method, env.id)
+    if not method.learned:
+        return merged
+    cls = learner_class(method.name)
+    discounted = getattr(cls, "discounted", None)
+    if "gamma" not in merged.hyperparams and callable(discounted) and discounted(merged):
+        gamma = task_default_gamma(env.id, env.kwargs)
+        merged = dataclasses.replace(merged, hyperparams={**merged.hyperparams, "gamma": gamma})
+    return cls.resolve(merged)
 
 
 def expand_runs(cfg: ExperimentConfig) -> list[RunSpec]:
     """Every run of a config, in config order: env, then method, then seed."""
     return [
-        RunSpec(cfg.name, env, resolve_method(method, env.id), seed, cfg.evaluation)
+        RunSpec(cfg.name, env, resolve_method(method, env), seed, cfg.evaluation, cfg.training)
         for env in cfg.envs
         for method in cfg.methods
         if not method.envs or env.id in method.envs

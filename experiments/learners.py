@@ -11,7 +11,11 @@ learner satisfies the ``Learner`` protocol::
     learner.learn(env_factory, budget, seed, callback=None, log_dir=None)
     learner.policy()                             SB3's predict(obs, state, episode_start, det.)
     learner.save(directory), learner.load(directory)
+    Learner.discounted(method)                   optional: True if it maximises a discounted
+                                                 return with hyperparams["gamma"]
 
+A learner that discounts and is given no ``gamma`` gets the task's default discount of the
+training protocol (``lqbench.experiments.protocol.task_default_gamma``) before ``resolve``.
 ``BaseLearner`` implements the three class methods for a learner whose ``hyperparams`` are
 its constructor's keywords; such a learner writes only ``learn``, ``policy``, ``save`` and
 ``load``. ``EnvFactory`` is what a learner learns on: fresh single envs of the task, or SB3's
@@ -74,33 +78,49 @@ class EnvFactory:
     seed behaves exactly like a new env reset with it). ``vector_env`` returns SB3's batched
     form of the same env.
 
+    A training factory (``state_bound`` given) makes the task under the training protocol's
+    state-bound termination (``lqbench.experiments.protocol.StateBoundWrapper``), single and
+    batched alike; an evaluation factory (``state_bound=None``) makes the registered task.
+
     Args:
         env: The env's registered id and keyword arguments.
+        state_bound: The protocol's multiple ``c`` of the state bound, or None.
     """
 
-    def __init__(self, env: EnvSpec):
+    def __init__(self, env: EnvSpec, state_bound: float | None = None):
         self.spec = env
+        self.state_bound = state_bound
         self._prototype: gym.Env | None = None
 
     def __call__(self) -> gym.Env:
         """A fresh single env."""
         if self._prototype is None:
             self._prototype = make_env(self.spec)
-        return copy.deepcopy(self._prototype)
+        env = copy.deepcopy(self._prototype)
+        return env if self.state_bound is None else self._bounded(env)
+
+    def _bounded(self, env: gym.Env) -> gym.Env:
+        from lqbench.experiments.protocol import StateBoundWrapper, task_state_bound
+
+        bound = task_state_bound(self.spec.id, self.spec.kwargs, self.state_bound)
+        return StateBoundWrapper(env, bound)
 
     def vector_env(self, n_envs: int, seed: int) -> Any:
         """An SB3 ``VecEnv`` of ``n_envs`` envs, env ``i`` seeded ``seed + i``: the native
         batched vector env (``lqbench.envs.sb3_adapter``) where the task's ``PlantRecord`` has
-        one, else SB3's ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
+        one and no state bound ends episodes (its envs run in lockstep), else SB3's
+        ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
 
         This is the only place that builds batched training envs, so the vector env
         implementation is chosen here alone.
         """
         from lqbench.envs.registration import plant_record
 
-        if plant_record(self.spec.id).make_vector_env is None:
+        if self.state_bound is not None or plant_record(self.spec.id).make_vector_env is None:
             from stable_baselines3.common.env_util import make_vec_env
 
+            if self.state_bound is not None:  # each env ends its own episode at the bound
+                return make_vec_env(self, n_envs, seed=seed)
             # a callable, not the id: SB3 would ask the env for render_mode="rgb_array"
             make = functools.partial(gym.make, self.spec.id)
             return make_vec_env(make, n_envs, seed=seed, env_kwargs=self.spec.kwargs)

@@ -23,6 +23,7 @@ from typing import Any
 
 from lqbench.controllers import CONTROLLERS
 from lqbench.envs.registration import task_fingerprint
+from lqbench.experiments.protocol import DEFAULT_STATE_BOUND
 
 #: Evaluation episode seeds start here; training seeds must stay below, so they never overlap.
 MIN_EVAL_SEED = 1_000_000
@@ -201,6 +202,19 @@ def curve_points(budget: int, spacing: str, points_per_decade: int, frequency: i
 
 
 @dataclass(frozen=True)
+class TrainingSpec:
+    """The training protocol every learned method of a config trains under
+    (``lqbench.experiments.protocol``); evaluation always runs the registered task.
+
+    ``state_bound`` is the multiple ``c`` of the state-bound termination (an episode ends with
+    the held-at-the-bound penalty when some ``|x_j|`` exceeds ``c sigma_j``); ``null`` trains
+    on the registered task unchanged.
+    """
+
+    state_bound: float | None = DEFAULT_STATE_BOUND
+
+
+@dataclass(frozen=True)
 class ExperimentConfig:
     """A whole sweep: every env x method x seed."""
 
@@ -209,17 +223,20 @@ class ExperimentConfig:
     methods: list[MethodSpec]
     seeds: list[int]
     evaluation: EvaluationSpec = field(default_factory=EvaluationSpec)
+    training: TrainingSpec = field(default_factory=TrainingSpec)
 
 
 @dataclass(frozen=True)
 class RunSpec:
-    """One run: an env, a method resolved for that env (overrides applied), a seed."""
+    """One run: an env, a method resolved for that env (overrides applied), a seed, and the
+    protocol a learned method trains under."""
 
     config: str
     env: EnvSpec
     method: MethodSpec
     seed: int
     evaluation: EvaluationSpec
+    training: TrainingSpec = field(default_factory=TrainingSpec)
 
     @property
     def name(self) -> str:
@@ -231,8 +248,8 @@ class RunSpec:
         including the task's content (``task_fingerprint``), so that a changed plant does not
         keep the results of the old one.
 
-        Model-based methods have no learning curve, so the curve settings are left out of
-        theirs.
+        Model-based methods have no learning curve and no training protocol, so those
+        settings are left out of theirs.
         """
         ev = self.evaluation
         out: dict[str, Any] = {
@@ -245,6 +262,7 @@ class RunSpec:
         }
         if self.method.learned:
             out["curve"] = ev.curve()
+            out["training"] = to_dict(self.training)
         return out
 
     def resolved_training(self) -> dict[str, Any]:

@@ -103,7 +103,7 @@ def _settings(method: dict, learned: bool) -> str:
         return ", ".join(f"{k}={_compact(v)}" for k, v in options) or "(no options)"
     parts = [p for p in (method["policy"], f"n_envs={method['n_envs']}") if p]
     norm = method.get("normalize")
-    if norm:
+    if norm and (norm["norm_obs"] or norm["norm_reward"]):
         what = "+".join(k[5:] for k in ("norm_obs", "norm_reward") if norm[k])
         parts.append(f"VecNormalize({what}, gamma={norm['gamma']:g})")
     noise = method.get("action_noise")

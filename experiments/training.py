@@ -102,6 +102,9 @@ class ProgressBar:
 def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame:
     """Train one run's learner on its env, save it into ``directory``.
 
+    The learner learns on the task under the run's training protocol (``run.training``:
+    state-bound termination); its learning curve evaluates the registered task.
+
     Seeding: the learner is seeded with the run's seed (``Learner.learn``), and nothing else
     is random in training.
 
@@ -113,7 +116,8 @@ def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame
             callback (``final=True``), so the curve has no final point; nothing is saved.
     """
     method, ev = run.method, run.evaluation
-    factory = EnvFactory(run.env)
+    factory = EnvFactory(run.env)  # evaluation: the registered task
+    training = EnvFactory(run.env, state_bound=run.training.state_bound)
     points = curve_points(
         method.total_timesteps, ev.curve_spacing, ev.points_per_decade, ev.frequency
     )
@@ -127,7 +131,7 @@ def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame
         bar(steps, policy, final)
 
     learner = build_learner(method)
-    learner.learn(factory, method.total_timesteps, run.seed, report, log_dir=directory)
+    learner.learn(training, method.total_timesteps, run.seed, report, log_dir=directory)
     if not curve.finished:
         raise RuntimeError(
             f"{run.name}: {type(learner).__name__}.learn returned without calling its callback "

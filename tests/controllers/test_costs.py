@@ -118,3 +118,46 @@ def test_lqr_predict_single_and_batched_agree(di):
 def test_overflowing_time_varying_gains_cost_inf_not_nan(di):
     K = np.broadcast_to(np.array([[-1e80, -1e80]]), (di.horizon, 1, 2))
     assert linear_policy_cost(di, K) == np.inf
+
+
+@pytest.mark.parametrize(
+    "problem",
+    [
+        random_problem(3, n=3, m=1, horizon=12, Qf=np.eye(3)),  # finite: time-varying gains
+        random_problem(4, n=3, m=2, horizon=12, C=np.array([[1.0, 0.0, 0.5]]), V=[[0.2]]),
+    ],
+    ids=["finite-state", "infinite-output"],
+)
+def test_optimal_state_moments_match_monte_carlo(problem):
+    """The state mean and variance under the optimal policy (LQR, or LQG with the
+    time-varying filter) against 4000 simulated episodes: each sample mean within its 99.9%
+    z-interval and each sample variance within its chi-square interval, Bonferroni-corrected
+    over the (step, state) pairs tested."""
+    from lqbench.controllers import LQG
+    from lqbench.controllers.costs import optimal_state_moments
+    from lqbench.envs import LinearQuadraticVectorEnv
+
+    mean, variance = optimal_state_moments(problem)
+    assert mean.shape == variance.shape == (problem.horizon + 1, problem.n)
+    episodes = 4000
+    env = LinearQuadraticVectorEnv(problem, episodes)  # resets on the step after the last
+    policy = LQG.from_problem(problem)
+    obs, _ = env.reset(seed=11)
+    states, state, start = [env.states], None, np.ones(episodes, dtype=bool)
+    for _ in range(problem.horizon):
+        action, state = policy.predict(obs, state, episode_start=start)
+        obs, *_ = env.step(action)
+        start = np.zeros(episodes, dtype=bool)
+        states.append(env.states)
+    x = np.stack(states)  # (T + 1, episodes, n)
+    tests = x.shape[0] * problem.n
+    z = scipy.stats.norm.ppf(1 - 0.001 / (2 * tests))
+    sample_mean, sample_var = x.mean(axis=1), x.var(axis=1, ddof=1)
+    assert np.all(np.abs(sample_mean - mean) <= z * np.sqrt(variance / episodes))
+    lo = scipy.stats.chi2.ppf(0.001 / (2 * tests), episodes - 1) / (episodes - 1)
+    hi = scipy.stats.chi2.ppf(1 - 0.001 / (2 * tests), episodes - 1) / (episodes - 1)
+    assert np.all((sample_var >= lo * variance) & (sample_var <= hi * variance))
+    # the estimate adds variance: more than the full-information closed loop's
+    if not problem.fully_observed:
+        full = optimal_state_moments(problem.replace(C=np.eye(problem.n), V=np.zeros((3, 3))))
+        assert np.all(variance[2:] >= full[1][2:])

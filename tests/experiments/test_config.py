@@ -411,7 +411,8 @@ def test_overrides_are_merged_per_env(tmp_path):
 def test_normalize_false_in_an_override_switches_it_off(tmp_path):
     method = _ppo(normalize=True, overrides={DI: {"normalize": False}})
     cfg = load_config(write_config(tmp_path, _with(methods=[method])))
-    assert resolve_method(cfg.methods[0], DI).normalize is None
+    normalize = resolve_method(cfg.methods[0], DI).normalize
+    assert not normalize.norm_obs and not normalize.norm_reward
 
 
 def test_recurrent_ppo_defaults_to_the_lstm_policy(tmp_path):

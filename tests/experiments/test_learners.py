@@ -38,7 +38,15 @@ def _config(**toy):
         "envs": [{"id": DI}],
         "methods": [{"name": "LQR"}, method],
         "seeds": [0, 1],
-        "evaluation": {"episodes": 20, "seed": 1_000_000, "curve_episodes": 4, "frequency": 200},
+        "evaluation": {
+            "episodes": 20,
+            "seed": 1_000_000,
+            "curve_episodes": 4,
+            "curve_spacing": "linear",
+            "frequency": 200,
+        },
+        # whole 200-step episodes: the toy learner refits at each episode's end
+        "training": {"state_bound": None},
     }
 
 

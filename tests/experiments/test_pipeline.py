@@ -344,15 +344,26 @@ def test_subcommands_have_help(capsys):
 
 
 def test_list_envs(capsys):
+    from lqbench.experiments.protocol import (
+        DEFAULT_STATE_BOUND,
+        default_gamma,
+        discount_floor,
+        state_bound,
+    )
+
     assert main(["list-envs"]) == 0
     out = capsys.readouterr().out
     assert "lqbench/DoubleIntegrator-v1" in out and "E[J*]" in out
-    rows = {line.split()[0]: line for line in out.splitlines()[1:]}
+    rows = {line.split()[0]: line.split() for line in out.splitlines()[1:] if line}
     sat = make_task("CartPole", "sat")
-    assert rows["lqbench/CartPole-Sat-v1"].endswith(f"  bound       {sat.u_scale[0]:.3g}")
-    assert rows["lqbench/CartPole-v1"].endswith(
-        f"  exact       {make_task('CartPole').u_scale[0]:.3g}"
-    )
+    reach = state_bound(sat, DEFAULT_STATE_BOUND).probability
+    floor = discount_floor(sat, default_gamma(sat))
+    expected = ["bound", f"{reach:.1e}", f"{default_gamma(sat):g}", f"{floor:.2%}"]
+    assert rows["lqbench/CartPole-Sat-v1"][-5:-1] == expected
+    assert rows["lqbench/CartPole-Sat-v1"][-1] == f"{sat.u_scale[0]:.3g}"
+    assert rows["lqbench/CartPole-v1"][-5] == "exact"
+    assert rows["lqbench/CartPole-v1"][-1] == f"{make_task('CartPole').u_scale[0]:.3g}"
+    assert "P(bound): upper bound on the chance" in out
 
 
 def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
