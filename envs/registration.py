@@ -400,6 +400,32 @@ def env_id(plant: str, variant: str = "nominal") -> str:
     return f"lqbench/{plant}{suffix}-v{PLANT_VERSIONS[plant]}"
 
 
+def plant_family(env_id: str) -> str:
+    """The plant family of a task id: the id without its ``module:`` prefix, its variant suffix
+    (``VARIANTS``) and its version, e.g. ``lqbench/CartPole`` for ``lqbench/CartPole-v1``,
+    ``-Sat-v1``, ``-PO-v1`` and ``-Finite-v1``.
+
+    Tasks of one family share the plant and differ in the task built around it, so
+    hyperparameters tuned on one of them transfer to the others
+    (``lqbench.experiments.tuning``).
+
+    Raises:
+        ValueError: ``env_id`` does not look like ``[module:]namespace/Name-v<k>``.
+    """
+    match = _ID.match(env_id) if isinstance(env_id, str) else None
+    if match is None:
+        raise ValueError(
+            f"plant_family: env_id: expected 'namespace/Name-v0' (optionally 'module:' first); "
+            f"found {env_id!r}"
+        )
+    name = match["name"]
+    for suffix in VARIANTS.values():
+        plant = name.removesuffix(suffix)
+        if suffix and plant != name and not plant.endswith("/"):
+            return plant
+    return name
+
+
 def env_ids(namespace: str | None = "lqbench") -> list[str]:
     """The registered task ids of a namespace: by default the catalogue's (``lqbench/...``);
     ``None`` for every task with a record, those of other modules included."""
