@@ -4,6 +4,10 @@ Each failure raises ``ConfigError`` naming the file, the key path, what was expe
 was found, with the closest valid name where one applies. The checks common to every learner
 (budget, training env seeds) are here; each learner checks the rest of its entry itself
 (``Learner.validate``).
+
+The tuning section's are here too (``_check_tuning``); those of the tuned files a config uses
+are ``lqbench.experiments.tuned``'s, and the values read from them are checked here with the
+rest of each method.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ import re
 import gymnasium as gym
 
 from lqbench.controllers import CONTROLLERS
-from lqbench.envs import env_ids, plant_record
+from lqbench.envs import env_ids, plant_family, plant_record
 from lqbench.experiments.learners import LEARNERS, EnvFactory, LearnerError, learner_class
 from lqbench.experiments.specs import (
     CURVE_SPACINGS,
@@ -52,6 +56,7 @@ def check_config(cfg: ExperimentConfig, file: str) -> None:
     _check_envs(cfg, file)
     _check_seeds(cfg, file)
     _check_evaluation(cfg, file)
+    _check_tuning(cfg, file)
     if not cfg.methods:
         raise ConfigError(f"{file}: methods: expected at least one method")
     for i, method in enumerate(cfg.methods):
@@ -135,6 +140,67 @@ def _check_evaluation(cfg: ExperimentConfig, file: str) -> None:
         )
 
 
+def _check_tuning(cfg: ExperimentConfig, file: str) -> None:
+    """The tuning section: budgets of at least 1, at least two training seeds apart from the
+    runs' and below the evaluation seeds, tuned envs of the config (one per plant family),
+    and a sqlite storage."""
+    tuning = cfg.tuning
+    if tuning is None:
+        return
+    for key in ("trials", "steps"):
+        if getattr(tuning, key) < 1:
+            raise ConfigError(
+                f"{file}: tuning.{key}: expected an integer >= 1; found {getattr(tuning, key)}"
+            )
+    seeds = tuning.seeds
+    if len(seeds) < 2 or len(set(seeds)) != len(seeds):
+        raise ConfigError(
+            f"{file}: tuning.seeds: expected at least 2 distinct training seeds (the objective "
+            f"is their median); found {seeds}"
+        )
+    for i, s in enumerate(seeds):
+        if not 0 <= s < MIN_EVAL_SEED:
+            raise ConfigError(
+                f"{file}: tuning.seeds[{i}]: expected 0 <= seed < {MIN_EVAL_SEED} (evaluation "
+                f"seeds start there); found {s}"
+            )
+        if s in cfg.seeds:
+            raise ConfigError(
+                f"{file}: tuning.seeds[{i}]: {s} is also a seed of the config's runs (seeds: "
+                f"{cfg.seeds}); tuning seeds must differ, so runs are not scored on the seeds "
+                "their hyperparameters were chosen on"
+            )
+    if not tuning.envs:
+        raise ConfigError(f"{file}: tuning.envs: expected at least one env id of the config")
+    ids = [e.id for e in cfg.envs]
+    families: dict[str, str] = {}
+    for i, env_id in enumerate(tuning.envs):
+        if env_id not in ids:
+            raise ConfigError(
+                f"{file}: tuning.envs[{i}]: {env_id!r} is not an env of this config"
+                f"{closest(env_id, sorted(set(ids)))} (envs: {sorted(set(ids))})"
+            )
+        if ids.count(env_id) > 1:
+            raise ConfigError(
+                f"{file}: tuning.envs[{i}]: {env_id} appears {ids.count(env_id)} times in envs "
+                "(with different kwargs); expected an env that names one of them"
+            )
+        family = plant_family(env_id)
+        if family in families:
+            raise ConfigError(
+                f"{file}: tuning.envs[{i}]: {env_id} is of plant family {family}, as "
+                f"{families[family]} is; expected one env per family (its best "
+                "hyperparameters apply to every env of the family)"
+            )
+        families[family] = env_id
+    storage = tuning.storage
+    if "://" in storage and not storage.startswith("sqlite:///"):
+        raise ConfigError(
+            f"{file}: tuning.storage: expected a sqlite file path or 'sqlite:///' URL (studies "
+            f"are locked through their file); found {storage!r}"
+        )
+
+
 def _check_method(cfg: ExperimentConfig, method: MethodSpec, key: str) -> None:
     valid = sorted([*CONTROLLERS, *LEARNERS])
     if method.name not in valid and ":" not in method.name:
@@ -166,6 +232,11 @@ def _check_method(cfg: ExperimentConfig, method: MethodSpec, key: str) -> None:
 
 
 def _check_controller(cfg: ExperimentConfig, method: MethodSpec, cls: type, key: str) -> None:
+    if method.tuned:
+        raise ConfigError(
+            f"{key}.tuned: {method.name} is a model-based controller; only learned methods are "
+            f"tuned (found tuned: {method.tuned!r})"
+        )
     annotations = keyword_annotations(cls.__init__, exclude=_FROM_ENV)
     for where, part in method_parts(method, key):
         training = training_keys(part)

@@ -20,6 +20,11 @@ rl-baselines3-zoo style hyperparameters with a per-env override table::
         hyperparams: {exploration: 0.5}
     seeds: [0, 1]
     evaluation: {episodes: 100, seed: 1000000, curve_episodes: 20, frequency: 5000}
+    tuning: {trials: 20, steps: 50000, seeds: [100, 101], envs: [lqbench/DoubleIntegrator-v1]}
+
+``tuning`` is the budget of ``lqbench tune`` (``lqbench.experiments.tuning``), one for every
+learned method; a method uses what it found with ``tuned: tuned/PPO.yaml``
+(``lqbench.experiments.tuned``).
 
 Every unknown key, wrong type, unknown env id or method name fails before any training with a
 ``ConfigError`` naming the file, the key path and the closest valid name. The schema is
@@ -30,8 +35,6 @@ Every unknown key, wrong type, unknown env id or method name fails before any tr
 from __future__ import annotations
 
 from pathlib import Path
-
-import yaml
 
 from lqbench.experiments.checks import check_config
 from lqbench.experiments.learners import learner_class
@@ -46,10 +49,13 @@ from lqbench.experiments.specs import (
     MethodSpec,
     NormalizeSpec,
     RunSpec,
+    TuningSpec,
     apply_override,
     parse_config,
+    read_yaml,
     to_dict,
 )
+from lqbench.experiments.tuned import apply_tuned_files
 
 __all__ = [
     "MIN_EVAL_SEED",
@@ -62,6 +68,7 @@ __all__ = [
     "MethodSpec",
     "NormalizeSpec",
     "RunSpec",
+    "TuningSpec",
     "expand_runs",
     "load_config",
     "resolve_method",
@@ -69,22 +76,23 @@ __all__ = [
 ]
 
 
-def load_config(path: str | Path) -> ExperimentConfig:
+def load_config(path: str | Path, tuned: bool = True) -> ExperimentConfig:
     """Read and validate an experiment config.
 
+    Args:
+        path: The YAML file.
+        tuned: Read the tuned files that methods name (``tuned:``, relative to the config's
+            folder) into their per-env entries (``lqbench.experiments.tuned``); False leaves
+            them unread (``lqbench tune``, which writes them).
+
     Raises:
-        ConfigError: Unreadable file, invalid YAML, or any schema or semantic error.
+        ConfigError: Unreadable file, invalid YAML, any schema or semantic error, or a
+            missing, malformed or unequal tuned file.
     """
     file = str(path)
-    try:
-        text = Path(path).read_text()
-    except OSError as exc:
-        raise ConfigError(f"{file}: cannot read config: {exc.strerror}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        raise ConfigError(f"{file}: invalid YAML: {exc}") from None
-    cfg = parse_config(data, file)
+    cfg = parse_config(read_yaml(path, file, "config"), file)
+    if tuned:
+        cfg = apply_tuned_files(cfg, file)
     check_config(cfg, file)
     return cfg
 

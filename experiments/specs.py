@@ -19,7 +19,10 @@ import types
 import typing
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from pathlib import Path
+from typing import Any, ClassVar
+
+import yaml
 
 from lqbench.controllers import CONTROLLERS
 from lqbench.envs.registration import task_fingerprint
@@ -33,6 +36,13 @@ TRAINING_FIELDS = (
 )  # fmt: skip
 
 _LINEAR = re.compile(r"lin_([-+0-9.eE]+)")
+#: Why a method entry may not carry a tuning budget of its own (``REFUSED_KEYS``).
+_EQUAL_TUNING = (
+    "the tuning budget is the same for every learned method: set it once in the config's "
+    "'tuning' section (tuning.trials, tuning.steps)"
+)
+#: Metadata of a dataclass field that the config loader fills in and YAML may not set.
+DERIVED = {"derived": True}
 
 
 class ConfigError(ValueError):
@@ -91,6 +101,13 @@ class MethodOverride:
     action_noise: ActionNoiseSpec | None = None
     hyperparams: dict[str, Any] = field(default_factory=dict)
     options: dict[str, Any] = field(default_factory=dict)
+    #: The tuning record of an entry read from a tuned file (``lqbench.experiments.tuned``);
+    #: never written in a config.
+    tuning: dict[str, Any] | None = field(default=None, metadata=DERIVED)
+
+    REFUSED_KEYS: ClassVar[dict[str, str]] = dict.fromkeys(
+        ("trials", "n_trials", "tuning"), _EQUAL_TUNING
+    )
 
 
 @dataclass(frozen=True)
@@ -112,6 +129,12 @@ class MethodSpec:
     ids (empty: all). ``label`` names the method in the run store and the report (default:
     ``name``, or the class name of an import path), so the same learner may appear twice with
     different settings.
+
+    ``tuned`` names a tuned file written by ``lqbench tune`` (a path relative to the config
+    file's folder). Loading the config reads it into ``tuned_overrides`` (one entry per env of
+    the config), which ``apply_override`` merges under ``overrides``: explicit overrides win.
+    A method resolved for one env carries the tuning record of its entry in ``tuning``
+    (``lqbench.experiments.tuned.tuning_record``).
     """
 
     name: str
@@ -126,6 +149,11 @@ class MethodSpec:
     hyperparams: dict[str, Any] = field(default_factory=dict)
     overrides: dict[str, MethodOverride] = field(default_factory=dict)
     envs: list[str] = field(default_factory=list)
+    tuned: str = ""
+    tuned_overrides: dict[str, MethodOverride] = field(default_factory=dict, metadata=DERIVED)
+    tuning: dict[str, Any] | None = field(default=None, metadata=DERIVED)
+
+    REFUSED_KEYS: ClassVar[dict[str, str]] = MethodOverride.REFUSED_KEYS
 
     @property
     def learned(self) -> bool:
@@ -201,14 +229,36 @@ def curve_points(budget: int, spacing: str, points_per_decade: int, frequency: i
 
 
 @dataclass(frozen=True)
+class TuningSpec:
+    """The tuning budget of a config (``lqbench tune``), one for every learned method.
+
+    Each learned method is tuned with ``trials`` Optuna trials on each env of ``envs`` (ids of
+    the config's envs, one per plant family: the best hyperparameters found on it apply to
+    every env of its family, ``lqbench.envs.plant_family``). A trial trains once per seed of
+    ``seeds`` (at least two, below ``MIN_EVAL_SEED``, none of them a seed of the config's
+    runs) for ``steps`` environment steps and is scored on the learning-curve episodes
+    (``lqbench.experiments.tuning``). ``storage`` is the studies' database, a sqlite file
+    path or ``sqlite:///`` URL relative to the current folder (default
+    ``runs/tuning/<config name>.db``).
+    """
+
+    trials: int
+    steps: int
+    seeds: list[int]
+    envs: list[str]
+    storage: str = ""
+
+
+@dataclass(frozen=True)
 class ExperimentConfig:
-    """A whole sweep: every env x method x seed."""
+    """A whole sweep: every env x method x seed; ``tuning`` is the budget of ``lqbench tune``."""
 
     name: str
     envs: list[EnvSpec]
     methods: list[MethodSpec]
     seeds: list[int]
     evaluation: EvaluationSpec = field(default_factory=EvaluationSpec)
+    tuning: TuningSpec | None = None
 
 
 @dataclass(frozen=True)
@@ -232,14 +282,20 @@ class RunSpec:
         keep the results of the old one.
 
         Model-based methods have no learning curve, so the curve settings are left out of
-        theirs.
+        theirs. The tuning entries of a method are left out where they are empty (an untuned
+        method hashes as it did before tuning existed); a tuned method's ``tuning`` record
+        stays.
         """
         ev = self.evaluation
+        method = to_dict(self.method)
+        for key in ("tuned", "tuned_overrides", "tuning"):
+            if not method[key]:
+                del method[key]
         out: dict[str, Any] = {
             "config": self.config,
             "env": to_dict(self.env),
             "task": task_fingerprint(self.env.id, **self.env.kwargs),
-            "method": to_dict(self.method),
+            "method": method,
             "seed": self.seed,
             "evaluation": {"episodes": ev.episodes, "seed": ev.seed},
         }
@@ -260,37 +316,51 @@ def method_key(name: str, label: str = "") -> str:
 
 
 def apply_override(method: MethodSpec, env_id: str) -> MethodSpec:
-    """The method with its override for ``env_id`` merged in, before any learner defaults.
+    """The method with its tuned entry and its override for ``env_id`` merged in, before any
+    learner defaults.
 
-    Unset override entries keep the method's value; ``options`` and ``hyperparams`` are merged
-    key by key. The result has no overrides and no env restriction left. A controller keeps
-    only its name, label and options (it takes no training entries).
+    Precedence, lowest first: the method's own values, its tuned entry for the env
+    (``tuned_overrides``), its explicit override (``overrides``). Unset entries keep the value
+    below; ``options`` and ``hyperparams`` are merged key by key. The result has no overrides
+    and no env restriction left, and carries the tuned entry's record in ``tuning``. A
+    controller keeps only its name, label and options (it takes no training entries).
     """
+    t = method.tuned_overrides.get(env_id, MethodOverride())
     o = method.overrides.get(env_id, MethodOverride())
     options = {**method.options, **o.options}
     if not method.learned:
         return MethodSpec(name=method.name, label=method.label, options=options)
+
+    def pick(name: str) -> Any:
+        for part in (o, t):
+            if getattr(part, name) is not None:
+                return getattr(part, name)
+        return getattr(method, name)
+
     return MethodSpec(
         name=method.name,
         label=method.label,
         options=options,
-        policy=o.policy or method.policy,
-        n_envs=o.n_envs if o.n_envs is not None else method.n_envs,
-        total_timesteps=(
-            o.total_timesteps if o.total_timesteps is not None else method.total_timesteps
-        ),
-        normalize=o.normalize if o.normalize is not None else method.normalize,
-        action_noise=o.action_noise if o.action_noise is not None else method.action_noise,
+        policy=o.policy or t.policy or method.policy,
+        n_envs=pick("n_envs"),
+        total_timesteps=pick("total_timesteps"),
+        normalize=pick("normalize"),
+        action_noise=pick("action_noise"),
         frame_stack=method.frame_stack,
-        hyperparams={**method.hyperparams, **o.hyperparams},
+        hyperparams={**method.hyperparams, **t.hyperparams, **o.hyperparams},
+        tuning=t.tuning,
     )
 
 
 def method_parts(method: MethodSpec, where: str) -> list[tuple[str, MethodSpec | MethodOverride]]:
-    """The method entry and each of its per-env overrides, with their key paths, for checks
-    that name where a bad value was written."""
+    """The method entry, each of its per-env overrides and each entry read from its tuned
+    file, with their key paths, for checks that name where a bad value was written."""
     parts: list[tuple[str, MethodSpec | MethodOverride]] = [(where, method)]
     parts += [(f"{where}.overrides[{e!r}]", o) for e, o in method.overrides.items()]
+    parts += [
+        (f"{where}.tuned ({method.tuned}): envs[{e!r}]", t)
+        for e, t in method.tuned_overrides.items()
+    ]
     return parts
 
 
@@ -322,8 +392,11 @@ def build(tp: Any, data: Any, path: str, file: str) -> Any:
         if not isinstance(data, dict):
             raise ConfigError(f"{where}: expected a mapping; found {type(data).__name__}")
         hints = typing.get_type_hints(tp)
-        fields = {f.name: f for f in dataclasses.fields(tp)}
+        fields = {f.name: f for f in dataclasses.fields(tp) if not f.metadata.get("derived")}
+        refused = getattr(tp, "REFUSED_KEYS", {})
         for key in data:
+            if key in refused:
+                raise ConfigError(f"{where}: {key!r} is not accepted here: {refused[key]}")
             if key not in fields:
                 close = difflib.get_close_matches(str(key), fields, n=1)
                 hint = f"; did you mean {close[0]!r}?" if close else ""
@@ -360,6 +433,27 @@ def build(tp: Any, data: Any, path: str, file: str) -> Any:
     if not ok:
         raise ConfigError(f"{where}: expected {_type_name(tp)}; found {data!r}")
     return float(data) if tp is float else data
+
+
+def read_yaml(path: str | Path, shown: str, what: str) -> Any:
+    """What ``yaml.safe_load`` reads from a file.
+
+    Args:
+        path: The file.
+        shown: Its name in messages.
+        what: What it holds, for messages (``"config"``, ``"tuned file"``).
+
+    Raises:
+        ConfigError: The file cannot be read or is not valid YAML, naming ``shown``.
+    """
+    try:
+        text = Path(path).read_text()
+    except OSError as exc:
+        raise ConfigError(f"{shown}: cannot read {what}: {exc.strerror}") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"{shown}: invalid YAML: {exc}") from None
 
 
 def parse_config(data: Any, file: str) -> ExperimentConfig:

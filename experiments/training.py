@@ -7,7 +7,7 @@ training function, loading a trained run's policy. The learner itself (SB3 or an
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -33,10 +33,20 @@ class LearningCurve:
             protocol's).
         seeds: Episode seeds (disjoint from training and from the final evaluation).
         points: Increasing steps at which a point is due.
+        on_point: Called as ``on_point(steps, episodes)`` after each point is evaluated, with
+            that point's rows of ``episodes()``; it may raise to stop learning (tuning prunes
+            a trial this way, ``lqbench.experiments.tuning``).
     """
 
-    def __init__(self, make_env: EnvFactory, seeds: Sequence[int], points: Sequence[int]):
+    def __init__(
+        self,
+        make_env: EnvFactory,
+        seeds: Sequence[int],
+        points: Sequence[int],
+        on_point: Callable[[int, pd.DataFrame], None] | None = None,
+    ):
         self.make_env = make_env
+        self.on_point = on_point
         self.seeds = np.asarray(seeds)
         self.points = np.asarray(points, dtype=np.int64)
         probe = make_env()
@@ -67,6 +77,8 @@ class LearningCurve:
         self._last = steps
         later = self.points[self.points > steps]
         self._next = int(later[0]) if later.size else np.iinfo(np.int64).max
+        if self.on_point is not None:
+            self.on_point(steps, self.rows[-1])
 
     def episodes(self) -> pd.DataFrame:
         """One row per (evaluation step, episode): steps, episode_seed, J, J_optimal, regret."""
@@ -99,11 +111,16 @@ class ProgressBar:
             self.bar.close()
 
 
-def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame:
+def train(
+    run: RunSpec,
+    directory: Path,
+    progress: bool = False,
+    on_point: Callable[[int, pd.DataFrame], None] | None = None,
+) -> pd.DataFrame:
     """Train one run's learner on its env, save it into ``directory``.
 
     Seeding: the learner is seeded with the run's seed (``Learner.learn``), and nothing else
-    is random in training.
+    is random in training. ``on_point`` is the learning curve's (``LearningCurve``).
 
     Returns:
         The learning curve's episodes (see ``LearningCurve.episodes``).
@@ -118,7 +135,7 @@ def train(run: RunSpec, directory: Path, progress: bool = False) -> pd.DataFrame
         method.total_timesteps, ev.curve_spacing, ev.points_per_decade, ev.frequency
     )
     curve = LearningCurve(
-        factory, np.arange(ev.curve_seed, ev.curve_seed + ev.curve_episodes), points
+        factory, np.arange(ev.curve_seed, ev.curve_seed + ev.curve_episodes), points, on_point
     )
     bar = ProgressBar(method.total_timesteps, run.name, enabled=progress)
 

@@ -1,0 +1,266 @@
+"""Tuned files: the best hyperparameters per env that ``lqbench tune`` writes, and how a config
+uses them.
+
+``lqbench tune CONFIG`` writes ``configs/tuned/<method key>.yaml``, one entry per env in the
+rl-baselines3-zoo style, under a header that records how the values were found::
+
+    learner: PPO                    # the method's name (a registered learner or import path)
+    method: PPO                     # its key (label) in the config
+    config: quick
+    trials: 20                      # trials done on each tuned env (complete, pruned, failed)
+    steps: 50000                    # environment steps of each trial, per training seed
+    seeds: [100, 101]               # the training seeds of every trial
+    objective: log10 of the median over seeds of the final relative regret ...
+    studies:                        # one Optuna study per tuned env
+      lqbench/DoubleIntegrator-v1:
+        study: quick/PPO/lqbench/DoubleIntegrator-v1
+        storage: runs/tuning/quick.db
+        complete: 18
+        pruned: 1
+        failed: 1
+        best_trial: 12
+        best_value: -2.14           # the objective of the best trial
+        cpu_seconds: 812.4          # CPU time of all its trials (all processes that ran them)
+        wall_seconds: 845.0
+    envs:                           # every env of each tuned plant family
+      lqbench/DoubleIntegrator-v1:
+        tuned_on: lqbench/DoubleIntegrator-v1
+        n_envs: 4
+        hyperparams: {gamma: 0.99, learning_rate: 0.0003, ...}
+      lqbench/DoubleIntegrator-Sat-v1:
+        tuned_on: lqbench/DoubleIntegrator-v1
+        ...
+
+A method of a config uses such a file with ``tuned: tuned/PPO.yaml``, a path relative to the
+config file's folder (so a config and its tuned files move together, whatever the current
+folder). Loading the config (``apply_tuned_files``) reads the entry of each of the method's
+envs into ``MethodSpec.tuned_overrides``, merged under the method's explicit ``overrides``
+(``apply_override``: explicit overrides win, ``hyperparams`` key by key), and gives each entry
+the tuning record ``{"file", "trials", "steps", "env"}``, which the resolved method keeps, so
+the run hash covers the tuned values and how they were found and the report can say whether a
+row was tuned (``tuning_record``). Equal tuning is enforced there: every learned method of a
+config that uses tuned files uses one, and all of them record the same trials and steps, those
+of the config's ``tuning`` section where it has one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from lqbench.envs import plant_family
+from lqbench.experiments.specs import (
+    ActionNoiseSpec,
+    ConfigError,
+    ExperimentConfig,
+    MethodOverride,
+    MethodSpec,
+    build,
+    read_yaml,
+)
+from lqbench.experiments.store import atomic_write
+
+#: Default folder of the tuned files, relative to the current folder (``lqbench tune --out``).
+TUNED_DIR = "configs/tuned"
+
+
+@dataclass(frozen=True)
+class TunedStudy:
+    """What one study (one learner on one tuned env) did; see the module for the fields."""
+
+    study: str
+    storage: str
+    complete: int
+    pruned: int
+    failed: int
+    best_trial: int
+    best_value: float
+    cpu_seconds: float
+    wall_seconds: float
+
+
+@dataclass(frozen=True)
+class TunedEntry:
+    """The tuned values for one env: the best trial's of the study on ``tuned_on``."""
+
+    tuned_on: str
+    n_envs: int | None = None
+    action_noise: ActionNoiseSpec | None = None
+    hyperparams: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class TunedFile:
+    """A whole tuned file; see the module."""
+
+    learner: str
+    method: str
+    config: str
+    trials: int
+    steps: int
+    seeds: list[int]
+    objective: str
+    studies: dict[str, TunedStudy]
+    envs: dict[str, TunedEntry]
+
+
+def read_tuned_file(path: Path, shown: str) -> TunedFile:
+    """Read and check a tuned file.
+
+    Args:
+        path: The file.
+        shown: Its name in messages.
+
+    Raises:
+        ConfigError: Unreadable, not YAML, an unknown or missing key or a wrong type (naming
+            the key, and the closest valid one), a budget below 1, or an entry tuned on an env
+            the header has no study of.
+    """
+    tuned = build(TunedFile, read_yaml(path, shown, "tuned file"), "", shown)
+    for key in ("trials", "steps"):
+        if getattr(tuned, key) < 1:
+            raise ConfigError(
+                f"{shown}: {key}: expected an integer >= 1; found {getattr(tuned, key)}"
+            )
+    for env_id, entry in tuned.envs.items():
+        if entry.tuned_on not in tuned.studies:
+            raise ConfigError(
+                f"{shown}: envs[{env_id!r}].tuned_on: {entry.tuned_on!r} has no study in "
+                f"'studies' (found {sorted(tuned.studies)})"
+            )
+    return tuned
+
+
+def write_tuned_file(path: Path, tuned: TunedFile) -> None:
+    """Write a tuned file atomically (``read_tuned_file`` reads it back unchanged)."""
+    header = (
+        "# Written by `lqbench tune`: the best hyperparameters per env, found with the same\n"
+        "# number of trials and steps per trial on each tuned env. A config uses them with\n"
+        "# `tuned: <path of this file, relative to the config's folder>` on its method.\n"
+    )
+    data = dataclasses.asdict(tuned)
+    data["envs"] = {  # unset entries left out, as a config would write them
+        env_id: {k: v for k, v in entry.items() if v is not None}
+        for env_id, entry in data["envs"].items()
+    }
+    body = yaml.dump(data, Dumper=_Dumper, sort_keys=False, width=100)
+    atomic_write(path, header + body)
+
+
+class _Dumper(yaml.SafeDumper):
+    """Block style, with lists of numbers and strings on one line (``net_arch: [64, 64]``)."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list) -> yaml.Node:
+    flat = all(isinstance(v, int | float | str | bool) or v is None for v in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flat)
+
+
+_Dumper.add_representer(list, _represent_list)
+
+
+def tuning_record(resolved_method: dict[str, Any]) -> dict[str, Any] | None:
+    """How a run's method was tuned, from its resolved method (``RunSpec.resolved()["method"]``,
+    the ``method`` entry of a run's stored ``config.json``).
+
+    Returns:
+        ``{"file": ..., "trials": ..., "steps": ..., "env": ...}``: the tuned file as the
+        config names it, the trials done and the steps per trial of its study, and the env
+        it was tuned on; None for a method that was not tuned.
+    """
+    record = resolved_method.get("tuning")
+    return dict(record) if isinstance(record, dict) else None
+
+
+def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:
+    """The config with each method's tuned file read into its ``tuned_overrides``.
+
+    Args:
+        cfg: A parsed config.
+        file: Its path; ``tuned`` paths are relative to its folder.
+
+    Raises:
+        ConfigError: A missing or malformed tuned file, one
+            tuned for another learner or without an entry for one of the method's envs, or
+            unequal tuning: learned methods without a tuned file beside ones with it, or
+            tuned files whose trials or steps differ from each other's or from the config's
+            ``tuning`` section.
+    """
+    methods = [
+        _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)
+        if m.tuned and m.learned  # a controller with ``tuned`` is refused by check_config
+        else m
+        for i, m in enumerate(cfg.methods)
+    ]
+    _check_equal_tuning(cfg, methods, file)
+    return dataclasses.replace(cfg, methods=methods)
+
+
+def _with_tuned(cfg: ExperimentConfig, method: MethodSpec, where: str, folder: Path) -> MethodSpec:
+    """The method with the entries of its tuned file for each of its envs."""
+    shown = f"{where}.tuned: {folder / method.tuned}"
+    tuned = read_tuned_file(folder / method.tuned, shown)
+    if tuned.learner != method.name:
+        raise ConfigError(
+            f"{shown}: learner: tuned for {tuned.learner!r}; the method is {method.name!r}"
+        )
+    entries = {}
+    for env in cfg.envs:
+        if method.envs and env.id not in method.envs:
+            continue
+        entry = tuned.envs.get(env.id.rpartition(":")[2])
+        if entry is None:
+            families = sorted({plant_family(e) for e in tuned.studies})
+            raise ConfigError(
+                f"{shown}: envs: no entry for {env.id} (of plant family "
+                f"{plant_family(env.id)}; tuned families: {families}); tune on an env of its "
+                f"family (tuning.envs), or leave it out of the method ('envs')"
+            )
+        record = {"file": method.tuned, "trials": tuned.trials, "steps": tuned.steps}
+        entries[env.id] = MethodOverride(
+            n_envs=entry.n_envs,
+            action_noise=entry.action_noise,
+            hyperparams=dict(entry.hyperparams),
+            tuning={**record, "env": entry.tuned_on},
+        )
+    return dataclasses.replace(method, tuned_overrides=entries)
+
+
+def _budget(method: MethodSpec) -> tuple[int, int] | None:
+    """(trials, steps) of a method's tuned entries, None without any."""
+    for entry in method.tuned_overrides.values():
+        if entry.tuning is not None:
+            return entry.tuning["trials"], entry.tuning["steps"]
+    return None
+
+
+def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: str) -> None:
+    """Every learned method tuned with one budget, or none tuned (see ``apply_tuned_files``)."""
+    learned = [(i, m) for i, m in enumerate(methods) if m.learned]
+    tuned = [(i, m, _budget(m)) for i, m in learned if m.tuned]
+    if not tuned:
+        return
+    untuned = [m.key for _, m in learned if not m.tuned]
+    if untuned:
+        raise ConfigError(
+            f"{file}: methods: {untuned} have no 'tuned' file while "
+            f"{[m.key for _, m, _ in tuned]} have one: equal tuning needs every learned "
+            f"method tuned with the same budget (`lqbench tune {file}`), or none"
+        )
+    if cfg.tuning is not None:
+        expected, against = (cfg.tuning.trials, cfg.tuning.steps), "the config's tuning section"
+    else:
+        first = tuned[0]
+        expected, against = first[2], f"methods[{first[0]}] ({first[1].tuned})"
+    for i, m, budget in tuned:
+        if budget is not None and budget != expected:
+            raise ConfigError(
+                f"{file}: methods[{i}].tuned: {m.tuned} was tuned with {budget[0]} trials of "
+                f"{budget[1]} steps; {against} has {expected[0]} trials of {expected[1]} "
+                "steps: every learned method needs the same tuning budget (rerun `lqbench "
+                "tune`, which resumes its studies)"
+            )
