@@ -1,5 +1,5 @@
-"""Experiment configs, learners, training, paired regret evaluation, the run store, reports and
-the CLI."""
+"""Experiment configs, learners, training, tuning, paired regret evaluation, the run store,
+reports and the CLI."""
 
 from __future__ import annotations
 
@@ -35,6 +35,7 @@ from lqbench.experiments.learners import (
 )
 from lqbench.experiments.report import write_report
 from lqbench.experiments.runner import RunResult, evaluate_run, execute_run, run_sweep, train_run
+from lqbench.experiments.tuned import tuning_record
 
 __all__ = [
     "LEARNERS",
@@ -66,5 +67,6 @@ __all__ = [
     "run_sweep",
     "steps_to_reach",
     "train_run",
+    "tuning_record",
     "write_report",
 ]

@@ -2,7 +2,9 @@
 
 ``lqbench run CONFIG`` is the whole pipeline (train, evaluate, report); ``train`` and
 ``evaluate`` run one stage for all or some runs of a config; ``report`` rebuilds a report from
-a run store; ``list-envs`` prints the registered tasks; ``bench`` runs ``benchmarks/bench_*.py``.
+a run store; ``tune`` tunes every learned method with the config's tuning budget and writes
+their tuned files; ``list-envs`` prints the registered tasks; ``bench`` runs
+``benchmarks/bench_*.py``.
 Exit codes: 0 success, 1 failure (runs that failed, with or without this call, or runs left
 untrained), 2 bad config or arguments. A failing run does not stop a sweep: the other runs
 and the report are done first, then the command names the failed runs and exits 1.
@@ -12,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -114,6 +117,39 @@ def _report(args: argparse.Namespace) -> int:
         return 2
     print(f"report: {report}")
     return 0
+
+
+def _tune(args: argparse.Namespace) -> int:
+    """``lqbench tune``: exit 1 when a method got no tuned file (no counted trial of one of
+    its studies completed) or a study is locked by another process."""
+    from lqbench.experiments.config import load_config
+    from lqbench.experiments.locks import LockedRunError
+    from lqbench.experiments.tuning import tune_config
+
+    cfg = load_config(args.config, tuned=False)  # the tuned files may not exist yet
+    try:
+        results = tune_config(
+            cfg,
+            args.config,
+            learners=args.learner or (),
+            trials=args.trials,
+            storage=args.storage,
+            out=Path(args.out) if args.out else None,
+        )
+    except LockedRunError as exc:
+        print(f"lqbench: tune: a study is being tuned by another process: {exc}", file=sys.stderr)
+        return 1
+    status = 0
+    for result in results:
+        for outcome in result.outcomes:
+            (log.warning if outcome.errors else log.info)("%s", outcome.summary(result.method.key))
+        if result.path is None:
+            log.error("%s: no tuned file written: a study had no complete trial", result.method.key)
+            status = 1
+            continue
+        use = os.path.relpath(result.path, Path(args.config).parent)
+        print(f"{result.method.key}: {result.path} (a method uses it with `tuned: {use}`)")
+    return status
 
 
 def _list_envs(args: argparse.Namespace) -> int:
@@ -229,6 +265,32 @@ def build_parser() -> argparse.ArgumentParser:
         "when the store does not hold its runs)",
     )
     report.set_defaults(func=_report)
+
+    tune = sub.add_parser(
+        "tune",
+        help="tune every learned method with the config's tuning budget (Optuna)",
+        description="Tune each learned method of a config with the same budget (the config's "
+        "tuning section: trials, steps per trial, seeds, envs) by Optuna's TPE sampler and "
+        "median pruner; studies resume from their storage; writes one tuned file per method.",
+    )
+    tune.add_argument("config", help="YAML experiment config with a tuning section")
+    tune.add_argument(
+        "--learner",
+        action="append",
+        metavar="KEY",
+        help="only this learned method (its key; repeatable; default: all)",
+    )
+    tune.add_argument("--trials", type=int, help="trials per study (default: tuning.trials)")
+    tune.add_argument(
+        "--storage",
+        metavar="URL",
+        help="sqlite file or sqlite:/// URL of the studies (default: tuning.storage, else "
+        "runs/tuning/<config name>.db)",
+    )
+    tune.add_argument(
+        "--out", metavar="DIR", help="folder of the tuned files (default: tuned/ beside CONFIG)"
+    )
+    tune.set_defaults(func=_tune)
 
     list_envs = sub.add_parser(
         "list-envs",

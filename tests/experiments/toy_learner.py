@@ -237,3 +237,37 @@ class Failing(LeastSquaresLQR):
         """``LeastSquaresLQR.load``, failing for the run of ``fail_seed`` (``seed<k>``)."""
         self._fail("load", int(directory.name.removeprefix("seed")))
         super().load(directory)
+
+
+class Tunable(LeastSquaresLQR):
+    """``LeastSquaresLQR`` with a search space of its own (the extension point of
+    ``lqbench tune``): the exploration level, log-uniform in [0.1, 3]."""
+
+    @classmethod
+    def search_space(cls, trial: Any, method: Any) -> dict[str, Any]:
+        """The exploration level."""
+        return {
+            "hyperparams": {"exploration": trial.suggest_float("exploration", 0.1, 3.0, log=True)}
+        }
+
+
+class TunableFailing(Failing):
+    """``Failing`` with ``Tunable``'s search space; the odd-numbered trials set ``fail_seed``
+    to the first tuning seed (100), so their training raises."""
+
+    @classmethod
+    def search_space(cls, trial: Any, method: Any) -> dict[str, Any]:
+        """The exploration level, and a failing seed on odd trials."""
+        values = Tunable.search_space(trial, method)
+        values["hyperparams"]["fail_seed"] = 100 if trial.number % 2 else -1
+        return values
+
+
+class BadSpace(LeastSquaresLQR):
+    """A search space that draws a value the learner refuses (``exploration`` must be > 0),
+    so every trial fails."""
+
+    @classmethod
+    def search_space(cls, trial: Any, method: Any) -> dict[str, Any]:
+        """A negative exploration level."""
+        return {"hyperparams": {"exploration": -trial.suggest_float("exploration", 0.1, 1.0)}}

@@ -1,0 +1,587 @@
+"""Equal tuning: ``lqbench tune CONFIG`` gives every learned method the same Optuna budget.
+
+A config's ``tuning`` section (``lqbench.experiments.specs.TuningSpec``) fixes the budget once
+for all learned methods: ``trials`` trials of ``steps`` environment steps per training seed on
+each env of ``tuning.envs`` (one per plant family). Each (method, tuned env) is one Optuna
+study, named ``<config>/<method key>/<env id>``, in a sqlite database (``tuning.storage``,
+default ``runs/tuning/<config name>.db``), sampled by TPE and pruned by the median rule.
+
+The objective of a trial (minimised), ``tuning_value``: train once per seed of
+``tuning.seeds`` with the trial's values, take each seed's final learning-curve point (the
+policy at the end of training on the config's learning-curve episodes, ``curve_seed``..., never
+the final-evaluation seeds) and its relative regret ``mean_i (J_i - J_i*) / E[J*]`` over those
+episodes, lost and diverged ones counted (a diverged episode has ``J = inf``, so its seed's
+relative regret is ``inf``); the trial's value is ``log10`` of the median of these over the
+seeds, with a median below ``REGRET_FLOOR`` counted as ``REGRET_FLOOR`` (a policy matching or
+beating the reference on those episodes) and a median that is not finite mapped to
+``DIVERGED_VALUE`` (309, above ``log10`` of the largest finite float, so the map stays monotone
+and Optuna gets a finite number). With two seeds the median is their mean: one diverged seed
+gives the trial ``DIVERGED_VALUE``.
+
+Seeds and pruning: the seeds train one after the other. Every learning-curve point (the steps
+of ``curve_points(steps, ...)``, the same for every trial) is reported to Optuna as the
+intermediate value ``log10`` of the median over the finished seeds' final relative regrets and
+the current seed's relative regret at that point, at step ``j * (steps + 1) + point`` for the
+``j``-th seed; so the last report of a trial is its objective, and the median pruner compares
+trials at the same seed and the same number of steps. A point that one evaluation covers
+together with the next (a learner that reports once per long rollout) is reported at each of
+them. Pruning starts after ``STARTUP_TRIALS`` complete trials and the first third of the first
+seed.
+
+Resuming: a study is loaded if it exists; the trials already finished (complete, pruned or
+failed) count toward ``trials`` and only the missing ones run. A trial left running by a
+process that was killed is marked failed with the user attribute ``interrupted`` and does not
+count. The best trial is the best complete one among the first ``trials`` counted, so the file
+always reflects exactly ``trials`` trials per tuned env. A study holds its lock
+(``lqbench.experiments.locks``) while it runs, and records the settings its trials depend on
+(the method, the env, the task, steps, seeds, the curve): resuming with other settings is
+refused rather than mixing trials of different budgets. TPE is seeded from the study's name
+and the number of its trials, so a study and its resumption draw reproducibly and a resumed
+study does not repeat the random start-up draws of the first run.
+
+Failures: a trial whose training raises is marked failed, with the error's first line as its
+user attribute ``error``; the study goes on, and ``lqbench tune`` says how many failed.
+
+Output: per method, a tuned file (``lqbench.experiments.tuned``) with the best values of each
+tuned env for every env of its plant family, and a header with the trials, the steps, the
+seeds, the best objective and the CPU and wall-clock seconds of each study's trials.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import logging
+import math
+import re
+import tempfile
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import optuna
+import pandas as pd
+from optuna.trial import TrialState
+
+from lqbench.controllers import optimal_cost
+from lqbench.envs import env_ids, plant_family
+from lqbench.experiments.config import resolve_method
+from lqbench.experiments.learners import EnvFactory, learner_class, make_env
+from lqbench.experiments.locks import RunLock
+from lqbench.experiments.runner import cpu_seconds, first_line
+from lqbench.experiments.search_spaces import TUNABLE, SearchSpace, search_space_for
+from lqbench.experiments.specs import (
+    MIN_EVAL_SEED,
+    ConfigError,
+    EnvSpec,
+    ExperimentConfig,
+    MethodOverride,
+    MethodSpec,
+    RunSpec,
+    build,
+    closest,
+    curve_points,
+)
+from lqbench.experiments.store import config_hash
+from lqbench.experiments.training import train
+from lqbench.experiments.tuned import TunedEntry, TunedFile, TunedStudy, write_tuned_file
+
+log = logging.getLogger("lqbench")
+
+#: Relative regrets below this count as it in the objective (``log10`` needs a positive number).
+REGRET_FLOOR = 1e-9
+#: The objective of a median relative regret that is not finite (a diverged seed): above
+#: ``log10`` of any finite float (at most 308.3), so the map stays monotone.
+DIVERGED_VALUE = 309.0
+#: Complete trials before TPE models the space and before the median pruner prunes.
+STARTUP_TRIALS = 5
+#: The objective, in words, for the tuned file's header.
+OBJECTIVE = (
+    "log10 of the median over the tuning seeds of the final relative regret on the "
+    f"learning-curve episodes (lost and diverged episodes counted; below {REGRET_FLOOR:g} counts "
+    f"as {REGRET_FLOOR:g}, not finite as 10^{DIVERGED_VALUE:g})"
+)
+_SAFE = re.compile(r"[^\w.-]+")
+
+
+def tuning_value(relative_regret: float) -> float:
+    """The objective of a (median) relative regret: monotone, always finite.
+
+    ``log10(max(r, REGRET_FLOOR))`` for a finite ``r``; ``DIVERGED_VALUE`` for ``inf`` and
+    ``nan`` (a diverged episode makes its seed's mean regret infinite).
+    """
+    if not math.isfinite(relative_regret):
+        return DIVERGED_VALUE
+    return math.log10(max(relative_regret, REGRET_FLOOR))
+
+
+def relative_regret(episodes: pd.DataFrame, optimal: float) -> float:
+    """Mean paired regret over a learning-curve point's episodes over ``E[J*]`` (``inf`` when
+    one diverged)."""
+    return float(np.mean(episodes["regret"].to_numpy())) / optimal
+
+
+def study_name(config: str, method_key: str, env_id: str) -> str:
+    """The study of one method on one tuned env: ``<config>/<method key>/<env id>``."""
+    return f"{config}/{method_key}/{env_id}"
+
+
+def default_storage(config: str) -> str:
+    """The studies' database when the config names none: ``runs/tuning/<config>.db``."""
+    return f"runs/tuning/{config}.db"
+
+
+def storage_location(storage: str) -> tuple[str, Path]:
+    """The SQLAlchemy URL and the file of a sqlite storage given as a path or a
+    ``sqlite:///`` URL.
+
+    Raises:
+        ConfigError: Another kind of URL (studies are locked through their file).
+    """
+    if storage.startswith("sqlite:///"):
+        path = Path(storage.removeprefix("sqlite:///"))
+    elif "://" in storage:
+        raise ConfigError(
+            f"--storage: expected a sqlite file path or 'sqlite:///' URL; found {storage!r}"
+        )
+    else:
+        path = Path(storage)
+    return f"sqlite:///{path}", path
+
+
+@dataclass(frozen=True)
+class StudyOutcome:
+    """What tuning one method on one env gave.
+
+    Attributes:
+        env: The tuned env.
+        study: Its header entry (counts, best trial, objective, seconds).
+        values: The best trial's values (a tuned entry's ``n_envs``, ``action_noise``,
+            ``hyperparams``), or None when no counted trial completed.
+        new_trials: Trials run by this call.
+        errors: The errors of the failed trials among those counted.
+    """
+
+    env: EnvSpec
+    study: TunedStudy
+    values: dict[str, Any] | None
+    new_trials: int
+    errors: list[str]
+
+    def summary(self, method_key: str) -> str:
+        """One line for the log: trials by end, failures, the best, the seconds."""
+        st = self.study
+        done = st.complete + st.pruned + st.failed
+        failed = f" (first: {self.errors[0]})" if self.errors else ""
+        best = "no complete trial"
+        if self.values is not None:
+            best = f"best {st.best_value:.4g} (trial {st.best_trial})"
+        return (
+            f"{method_key} on {self.env.id}: {done} trials ({self.new_trials} run now): "
+            f"{st.complete} complete, {st.pruned} pruned, {st.failed} failed{failed}; {best}; "
+            f"{st.cpu_seconds:.1f} CPU s, {st.wall_seconds:.1f} s wall-clock"
+        )
+
+
+class _CurveReporter:
+    """The ``on_point`` hook of one seed's training in a trial: reports each learning-curve
+    point to Optuna and prunes (see the module).
+
+    Args:
+        trial: The Optuna trial.
+        offset: ``j * (steps + 1)`` for the ``j``-th seed.
+        earlier: The final relative regrets of the seeds trained before.
+        optimal: ``E[J*]`` of the env.
+        points: The learning curve's due steps.
+    """
+
+    def __init__(
+        self,
+        trial: optuna.Trial,
+        offset: int,
+        earlier: Sequence[float],
+        optimal: float,
+        points: Sequence[int],
+    ):
+        self.trial, self.offset, self.earlier, self.optimal = trial, offset, earlier, optimal
+        self.points = list(points)
+        self._next = 0
+
+    def __call__(self, steps: int, episodes: pd.DataFrame) -> None:
+        """Report the point at ``steps`` for every due point it covers; prune if Optuna says
+        so."""
+        value = tuning_value(_median([*self.earlier, relative_regret(episodes, self.optimal)]))
+        while self._next < len(self.points) and self.points[self._next] <= steps:
+            self.trial.report(value, self.offset + self.points[self._next])
+            self._next += 1
+        if self.trial.should_prune():
+            raise optuna.TrialPruned(f"pruned at {steps} steps (objective so far {value:.4g})")
+
+
+def _median(values: Sequence[float]) -> float:
+    with np.errstate(invalid="ignore"):
+        return float(np.median(np.asarray(values, dtype=np.float64)))
+
+
+def tuning_base(method: MethodSpec, env: EnvSpec, steps: int) -> MethodSpec:
+    """The method as a trial on ``env`` starts from: its own values and its explicit override
+    for ``env`` (whose keys are then not tuned there), no tuned file, ``steps`` steps."""
+    override = method.overrides.get(env.id)
+    overrides = {}
+    if override is not None:  # a trial's budget is the tuning's
+        overrides[env.id] = dataclasses.replace(override, total_timesteps=None)
+    return dataclasses.replace(
+        method,
+        total_timesteps=steps,
+        overrides=overrides,
+        envs=[],
+        tuned="",
+        tuned_overrides={},
+    )
+
+
+def trial_method(base: MethodSpec, env: EnvSpec, values: dict[str, Any], where: str) -> MethodSpec:
+    """The method of a trial: ``base`` with a search space's ``values`` as its tuned entry for
+    ``env`` (merged as a tuned file's would be), checked as a config entry is.
+
+    Raises:
+        ConfigError: The values have keys outside ``TUNABLE``, the wrong types, or values
+            the learner refuses (``Learner.validate``).
+    """
+    unknown = sorted(set(values) - set(TUNABLE))
+    if unknown:
+        raise ConfigError(f"{where}: the search space set {unknown}; it may set {list(TUNABLE)}")
+    override = build(MethodOverride, values, "", where)
+    method = dataclasses.replace(base, tuned_overrides={env.id: override})
+    learner_class(method.name).validate(method, where, [EnvFactory(env)])
+    return method
+
+
+def _settings(
+    cfg: ExperimentConfig, base: MethodSpec, env: EnvSpec, seeds: list[int]
+) -> dict[str, Any]:
+    """What a study's trials depend on, besides their values: the resolved training config of
+    the base method (method, env, task, curve), the steps and the seeds."""
+    run = RunSpec(cfg.name, env, resolve_method(base, env.id), seeds[0], cfg.evaluation)
+    settings = {k: v for k, v in run.resolved_training().items() if k != "seed"}
+    extra = {"steps": base.total_timesteps, "seeds": seeds, "objective": OBJECTIVE}
+    return json.loads(json.dumps({**settings, **extra}))
+
+
+def _run_trial(
+    trial: optuna.Trial,
+    cfg: ExperimentConfig,
+    base: MethodSpec,
+    env: EnvSpec,
+    space: SearchSpace,
+    optimal: float,
+) -> float:
+    """One trial: draw values, train on each tuning seed in turn, return the objective."""
+    tuning = cfg.tuning
+    assert tuning is not None
+    where = f"trial {trial.number} of {trial.study.study_name}"
+    values = space(trial, resolve_method(base, env.id))
+    trial.set_user_attr("values", values)
+    method = resolve_method(trial_method(base, env, values, where), env.id)
+    ev = cfg.evaluation
+    points = curve_points(tuning.steps, ev.curve_spacing, ev.points_per_decade, ev.frequency)
+    finals: list[float] = []
+    for j, seed in enumerate(tuning.seeds):
+        if seed + method.n_envs - 1 >= MIN_EVAL_SEED:
+            raise ConfigError(
+                f"{where}: training env seeds run up to seed + n_envs - 1 = "
+                f"{seed + method.n_envs - 1}; expected them below {MIN_EVAL_SEED}"
+            )
+        run = RunSpec(cfg.name, env, method, seed, ev)
+        reporter = _CurveReporter(trial, j * (tuning.steps + 1), finals, optimal, points)
+        with tempfile.TemporaryDirectory(prefix="lqbench-tune-") as directory:
+            episodes = train(run, Path(directory), on_point=reporter)
+        finals.append(
+            relative_regret(episodes[episodes["steps"] == episodes["steps"].max()], optimal)
+        )
+    return tuning_value(_median(finals))
+
+
+def _counted(study: optuna.Study) -> list[optuna.trial.FrozenTrial]:
+    """The finished trials that count toward the budget (not interrupted), in order."""
+    finished = (TrialState.COMPLETE, TrialState.PRUNED, TrialState.FAIL)
+    trials = study.get_trials(deepcopy=False, states=finished)
+    return sorted(
+        (t for t in trials if not t.user_attrs.get("interrupted")), key=lambda t: t.number
+    )
+
+
+def _mark_interrupted(study: optuna.Study, storage: optuna.storages.BaseStorage) -> None:
+    """Mark the trials left running by a killed process (the caller holds the study's lock)
+    as failed and interrupted."""
+    study_id = storage.get_study_id_from_name(study.study_name)
+    for t in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        trial_id = storage.get_trial_id_from_study_id_trial_number(study_id, t.number)
+        storage.set_trial_user_attr(trial_id, "interrupted", True)
+        storage.set_trial_state_values(trial_id, TrialState.FAIL)
+        log.warning("%s: trial %d was interrupted; it does not count", study.study_name, t.number)
+
+
+def _check_settings(study: optuna.Study, settings: dict, shown: str) -> None:
+    """Record the study's settings, or refuse to resume it with others."""
+    stored = study.user_attrs.get("settings")
+    if stored is None:
+        study.set_user_attr("settings", settings)
+        return
+    if config_hash(stored) != config_hash(settings):
+        changed = sorted(k for k in {*stored, *settings} if stored.get(k) != settings.get(k))
+        raise ConfigError(
+            f"{shown}: study {study.study_name!r} was run with other settings (changed: "
+            f"{changed}); resuming it would mix trials of different budgets: tune into another "
+            "storage (--storage) or delete the study (optuna delete-study)"
+        )
+
+
+def _sampler_seed(name: str, n_trials: int) -> int:
+    return int(hashlib.sha256(f"{name}#{n_trials}".encode()).hexdigest()[:8], 16)
+
+
+def _one_trial(study: optuna.Study, run: Any) -> TrialState:
+    """Ask for a trial, run it, tell its end: complete, pruned or failed (the error's first
+    line in the user attribute ``error``); an interrupt marks it interrupted and propagates.
+    Its CPU and wall-clock seconds go into user attributes either way."""
+    trial = study.ask()
+    start, cpu = time.perf_counter(), cpu_seconds()
+    value, state = None, TrialState.FAIL
+
+    def timed() -> None:
+        trial.set_user_attr("cpu_seconds", cpu_seconds() - cpu)
+        trial.set_user_attr("wall_seconds", time.perf_counter() - start)
+
+    try:
+        value, state = run(trial), TrialState.COMPLETE
+    except optuna.TrialPruned:
+        state = TrialState.PRUNED
+    except Exception as exc:
+        trial.set_user_attr("error", first_line(f"{type(exc).__name__}: {exc}"))
+    except BaseException:
+        timed()
+        trial.set_user_attr("interrupted", True)
+        study.tell(trial, state=TrialState.FAIL)
+        raise
+    timed()
+    study.tell(trial, value, state=state)
+    log.info("%s: trial %d %s", study.study_name, trial.number, _describe(study, trial.number))
+    return state
+
+
+def _describe(study: optuna.Study, number: int) -> str:
+    t = study.trials[number]
+    state = {TrialState.COMPLETE: "complete", TrialState.PRUNED: "pruned"}.get(t.state, "failed")
+    value = "" if t.value is None else f" {t.value:.4g}"
+    error = f": {t.user_attrs['error']}" if "error" in t.user_attrs else ""
+    return f"{state}{value} ({t.user_attrs.get('cpu_seconds', 0):.1f} CPU s){error}"
+
+
+def tune_study(
+    cfg: ExperimentConfig, method: MethodSpec, env: EnvSpec, trials: int, storage: str
+) -> StudyOutcome:
+    """Tune one learned method on one env of the config's tuning section until ``trials``
+    trials count (see the module).
+
+    Raises:
+        ConfigError: The method has no search space, or the stored study has other settings.
+        LockedRunError: Another process is tuning this study.
+    """
+    tuning = cfg.tuning
+    assert tuning is not None
+    space = search_space_for(method, f"method {method.key}")
+    base = tuning_base(method, env, tuning.steps)
+    url, path = storage_location(storage)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    name = study_name(cfg.name, method.key, env.id)
+    optimal = optimal_cost(make_env(env).unwrapped.problem)
+    with RunLock(path.with_name(f"{path.name}.{_SAFE.sub('_', name)}")):
+        rdb = optuna.storages.RDBStorage(url)
+        pruner = optuna.pruners.MedianPruner(
+            n_startup_trials=STARTUP_TRIALS, n_warmup_steps=tuning.steps // 3
+        )
+        study = optuna.create_study(
+            storage=rdb, study_name=name, direction="minimize", pruner=pruner, load_if_exists=True
+        )
+        _check_settings(study, _settings(cfg, base, env, tuning.seeds), str(path))
+        _mark_interrupted(study, rdb)
+        missing = trials - len(_counted(study))
+        study.sampler = optuna.samplers.TPESampler(
+            n_startup_trials=STARTUP_TRIALS, seed=_sampler_seed(name, len(study.trials))
+        )
+        for _ in range(max(missing, 0)):
+            _one_trial(study, lambda t: _run_trial(t, cfg, base, env, space, optimal))
+        counted = _counted(study)[:trials]
+    return _outcome(env, name, storage, counted, max(missing, 0))
+
+
+def _outcome(
+    env: EnvSpec, name: str, storage: str, counted: list[optuna.trial.FrozenTrial], new: int
+) -> StudyOutcome:
+    """The outcome of a study from the trials that count."""
+    states = [t.state for t in counted]
+    complete = [t for t in counted if t.state == TrialState.COMPLETE]
+    best = min(complete, key=lambda t: (t.value, t.number)) if complete else None
+    study = TunedStudy(
+        study=name,
+        storage=storage,
+        complete=states.count(TrialState.COMPLETE),
+        pruned=states.count(TrialState.PRUNED),
+        failed=states.count(TrialState.FAIL),
+        best_trial=-1 if best is None else best.number,
+        best_value=math.nan if best is None else float(best.value),
+        cpu_seconds=round(sum(t.user_attrs.get("cpu_seconds", 0.0) for t in counted), 3),
+        wall_seconds=round(sum(t.user_attrs.get("wall_seconds", 0.0) for t in counted), 3),
+    )
+    errors = [
+        t.user_attrs.get("error", "no error recorded")
+        for t in counted
+        if t.state == TrialState.FAIL
+    ]
+    values = None if best is None else best.user_attrs["values"]
+    return StudyOutcome(env, study, values, new, errors)
+
+
+def family_env_ids(cfg: ExperimentConfig, env_id: str) -> list[str]:
+    """Every env of ``env_id``'s plant family: those registered and those of the config (ids
+    without a ``module:`` prefix), sorted."""
+    family = plant_family(env_id)
+    ids = {i for i in env_ids(namespace=None) if plant_family(i) == family}
+    ids |= {e.id.rpartition(":")[2] for e in cfg.envs if plant_family(e.id) == family}
+    return sorted(ids)
+
+
+def tuned_file(
+    cfg: ExperimentConfig, method: MethodSpec, outcomes: list[StudyOutcome], trials: int
+) -> TunedFile:
+    """The tuned file of a method from its studies' outcomes (each with a best trial): the
+    best values of each tuned env for every env of its family."""
+    tuning = cfg.tuning
+    assert tuning is not None
+    envs = {}
+    for o in outcomes:
+        assert o.values is not None
+        entry = {"tuned_on": o.env.id, **o.values}
+        for env_id in family_env_ids(cfg, o.env.id):
+            envs[env_id] = build(TunedEntry, entry, "", f"the best values of {o.study.study}")
+    return TunedFile(
+        learner=method.name,
+        method=method.key,
+        config=cfg.name,
+        trials=trials,
+        steps=tuning.steps,
+        seeds=list(tuning.seeds),
+        objective=OBJECTIVE,
+        studies={o.env.id: o.study for o in outcomes},
+        envs=envs,
+    )
+
+
+@dataclass(frozen=True)
+class TuneResult:
+    """What ``tune_config`` did for one method: its studies and its tuned file (None when a
+    study had no complete trial among those counted, so no file was written)."""
+
+    method: MethodSpec
+    outcomes: list[StudyOutcome]
+    path: Path | None
+
+
+def tuned_methods(
+    cfg: ExperimentConfig, file: str, learners: Sequence[str] = ()
+) -> list[tuple[MethodSpec, list[EnvSpec]]]:
+    """The learned methods to tune, with the tuned envs of each, all checked before any
+    training: ``learners`` (method keys; empty: every learned method) must name learned
+    methods of the config, each with a search space. A method is tuned on each env of
+    ``tuning.envs`` of whose plant family it runs on an env (that env itself or another
+    variant: its values transfer), and must run on at least one such family.
+
+    Returns:
+        ``[(method, [EnvSpec, ...]), ...]`` in config order.
+
+    Raises:
+        ConfigError: No tuning section, an unknown or model-based ``learners`` key, a learner
+            without a search space, or a method that runs on no family of ``tuning.envs``.
+    """
+    if cfg.tuning is None:
+        raise ConfigError(
+            f"{file}: tuning: the config has no tuning section (expected e.g. tuning: "
+            "{trials: 20, steps: 50000, seeds: [100, 101], envs: [lqbench/DoubleIntegrator-v1]})"
+        )
+    keys = [m.key for m in cfg.methods]
+    learned = [m.key for m in cfg.methods if m.learned]
+    for key in learners:
+        if key not in learned:
+            kind = "a model-based controller: nothing to tune" if key in keys else "not a method"
+            raise ConfigError(
+                f"{file}: --learner {key!r} is {kind} of the config{closest(key, learned)} "
+                f"(learned methods: {learned})"
+            )
+    chosen = []
+    for i, method in enumerate(cfg.methods):
+        if not method.learned or (learners and method.key not in learners):
+            continue
+        search_space_for(method, f"{file}: methods[{i}]")
+        families = {plant_family(e.id) for e in cfg.envs if not method.envs or e.id in method.envs}
+        envs = [
+            next(e for e in cfg.envs if e.id == env_id)
+            for env_id in cfg.tuning.envs
+            if plant_family(env_id) in families
+        ]
+        if not envs:
+            raise ConfigError(
+                f"{file}: methods[{i}].envs: {method.key} runs on no plant family of "
+                f"tuning.envs {cfg.tuning.envs}; expected at least one to tune it on"
+            )
+        chosen.append((method, envs))
+    return chosen
+
+
+def tune_config(
+    cfg: ExperimentConfig,
+    file: str,
+    learners: Sequence[str] = (),
+    trials: int | None = None,
+    storage: str | None = None,
+    out: Path | None = None,
+) -> list[TuneResult]:
+    """Tune the learned methods of a config, each with the same budget, and write their tuned
+    files (see the module).
+
+    Args:
+        cfg: The config (loaded without its tuned files: ``load_config(path, tuned=False)``).
+        file: Its path.
+        learners: Method keys to tune; empty: every learned method.
+        trials: Trials per study (default ``tuning.trials``).
+        storage: The studies' database (default ``tuning.storage``, else
+            ``default_storage``).
+        out: Folder of the tuned files ``<method key>.yaml`` (default: ``tuned/`` beside the
+            config file).
+
+    Raises:
+        ConfigError: See ``tuned_methods``, ``tune_study``; ``trials`` below 1.
+        LockedRunError: Another process is tuning one of the studies.
+    """
+    chosen = tuned_methods(cfg, file, learners)
+    assert cfg.tuning is not None
+    trials = cfg.tuning.trials if trials is None else trials
+    if trials < 1:
+        raise ConfigError(f"--trials: expected an integer >= 1; found {trials}")
+    storage = storage or cfg.tuning.storage or default_storage(cfg.name)
+    storage_location(storage)
+    out = Path(file).parent / "tuned" if out is None else out
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    results = []
+    for method, envs in chosen:
+        outcomes = [tune_study(cfg, method, env, trials, storage) for env in envs]
+        path = None
+        if all(o.values is not None for o in outcomes):
+            path = out / f"{method.key}.yaml"
+            write_tuned_file(path, tuned_file(cfg, method, outcomes, trials))
+        results.append(TuneResult(method, outcomes, path))
+    return results

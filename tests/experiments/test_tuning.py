@@ -1,0 +1,573 @@
+"""Equal tuning: the tuning section and its errors, plant families, the objective, the search
+spaces, studies that resume and record failures, tuned files and the configs that use them,
+and ``lqbench tune`` at the command line."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import optuna
+import pandas as pd
+import pytest
+import yaml
+
+from lqbench.envs import VARIANTS, env_ids, plant_family
+from lqbench.experiments.cli import main
+from lqbench.experiments.config import ConfigError, expand_runs, load_config
+from lqbench.experiments.learners import SB3_ALGORITHMS
+from lqbench.experiments.search_spaces import SB3_SEARCH_SPACES, search_space_for
+from lqbench.experiments.specs import (
+    MethodSpec,
+    TuningSpec,
+    check_keywords,
+    curve_points,
+    keyword_annotations,
+)
+from lqbench.experiments.store import config_hash
+from lqbench.experiments.tuned import (
+    TunedEntry,
+    TunedFile,
+    TunedStudy,
+    read_tuned_file,
+    tuning_record,
+    write_tuned_file,
+)
+from lqbench.experiments.tuning import (
+    DIVERGED_VALUE,
+    REGRET_FLOOR,
+    relative_regret,
+    study_name,
+    trial_method,
+    tune_config,
+    tuned_methods,
+    tuning_base,
+    tuning_value,
+)
+from tests.experiments.test_config import DI, write_config
+
+DI_SAT = "lqbench/DoubleIntegrator-Sat-v1"
+TOY = "tests.experiments.toy_learner:Tunable"
+DI_FAMILY = sorted(f"lqbench/DoubleIntegrator{suffix}-v1" for suffix in VARIANTS.values())
+
+
+def _toy(name: str = TOY, **changes) -> dict:
+    method = {"name": name, "total_timesteps": 400, "hyperparams": {"exploration": 1.0}}
+    method.update(changes)
+    return method
+
+
+def _config(tmp_path, methods=None, tuning=None, **changes) -> dict:
+    """LQR and the tunable toy learner on two envs of one family; tuning: 3 trials of 400
+    steps on two seeds, on the nominal env, into a storage under ``tmp_path``."""
+    data = {
+        "name": "t",
+        "envs": [{"id": DI}, {"id": DI_SAT}],
+        "methods": [{"name": "LQR"}, *(methods or [_toy()])],
+        "seeds": [0, 1],
+        "evaluation": {"episodes": 4, "curve_episodes": 2, "points_per_decade": 1},
+        "tuning": {
+            "trials": 3,
+            "steps": 400,
+            "seeds": [100, 101],
+            "envs": [DI],
+            "storage": str(tmp_path / "studies.db"),
+            **(tuning or {}),
+        },
+    }
+    data.update(changes)
+    return data
+
+
+def _load(tmp_path, data, tuned=True):
+    path = write_config(tmp_path, data)
+    return load_config(path, tuned=tuned), str(path)
+
+
+def _study(tmp_path, key="Tunable", env=DI) -> optuna.Study:
+    return optuna.load_study(
+        study_name=study_name("t", key, env), storage=f"sqlite:///{tmp_path / 'studies.db'}"
+    )
+
+
+# the schema and its checks
+
+
+def test_tuning_section_parses(tmp_path):
+    cfg, _ = _load(tmp_path, _config(tmp_path))
+    assert cfg.tuning == TuningSpec(
+        trials=3, steps=400, seeds=[100, 101], envs=[DI], storage=str(tmp_path / "studies.db")
+    )
+    cfg, _ = _load(tmp_path, {k: v for k, v in _config(tmp_path).items() if k != "tuning"})
+    assert cfg.tuning is None
+
+
+BAD_TUNING = [
+    ({"trial": 3}, r"cfg.yaml: tuning: unknown key 'trial'; did you mean 'trials'\?"),
+    ({"storag": "x.db"}, r"tuning: unknown key 'storag'; did you mean 'storage'\?"),
+    ({"trials": "3"}, r"tuning.trials: expected int; found '3'"),
+    ({"trials": 0}, r"tuning.trials: expected an integer >= 1; found 0"),
+    ({"steps": 0}, r"tuning.steps: expected an integer >= 1; found 0"),
+    ({"seeds": [100]}, r"tuning.seeds: expected at least 2 distinct training seeds .*\[100\]"),
+    ({"seeds": [100, 100]}, r"tuning.seeds: expected at least 2 distinct"),
+    ({"seeds": [100, 1]}, r"tuning.seeds\[1\]: 1 is also a seed of the config's runs"),
+    ({"seeds": [100, 1_000_000]}, r"tuning.seeds\[1\]: expected 0 <= seed < 1000000"),
+    ({"envs": []}, r"tuning.envs: expected at least one env id of the config"),
+    (
+        {"envs": ["lqbench/DoubleIntegrator-v0"]},
+        r"tuning.envs\[0\]: 'lqbench/DoubleIntegrator-v0' is not an env of this config; "
+        r"did you mean 'lqbench/DoubleIntegrator-v1'\?",
+    ),
+    (
+        {"envs": [DI, DI_SAT]},
+        r"tuning.envs\[1\]: lqbench/DoubleIntegrator-Sat-v1 is of plant family "
+        r"lqbench/DoubleIntegrator, as lqbench/DoubleIntegrator-v1 is; expected one env per",
+    ),
+    ({"storage": "postgresql://db/x"}, r"tuning.storage: expected a sqlite file path"),
+]
+
+
+@pytest.mark.parametrize(("tuning", "match"), BAD_TUNING)
+def test_bad_tuning_sections_are_refused(tmp_path, tuning, match):
+    with pytest.raises(ConfigError, match=match):
+        _load(tmp_path, _config(tmp_path, tuning=tuning))
+
+
+def test_a_missing_tuning_key_is_named(tmp_path):
+    data = _config(tmp_path)
+    del data["tuning"]["steps"]
+    with pytest.raises(ConfigError, match=r"cfg.yaml: tuning.steps: required key is missing"):
+        _load(tmp_path, data)
+
+
+@pytest.mark.parametrize(
+    ("method", "where"),
+    [
+        (_toy(trials=5), r"methods\[1\]"),
+        (_toy(tuning={"trials": 5}), r"methods\[1\]"),
+        (_toy(overrides={DI: {"trials": 5}}), r"methods\[1\].overrides\['lqbench/Double"),
+        (_toy(overrides={DI: {"tuning": {"steps": 10}}}), r"methods\[1\].overrides"),
+    ],
+)
+def test_a_tuning_budget_per_method_is_refused(tmp_path, method, where):
+    with pytest.raises(
+        ConfigError,
+        match=where + r".*: '(trials|tuning)' is not accepted here: the tuning budget is the "
+        r"same for every learned method: set it once in the config's 'tuning' section",
+    ):
+        _load(tmp_path, _config(tmp_path, methods=[method]))
+
+
+def test_a_controller_is_not_tuned(tmp_path):
+    data = _config(tmp_path)
+    data["methods"][0]["tuned"] = "tuned/LQR.yaml"
+    with pytest.raises(ConfigError, match=r"methods\[0\].tuned: LQR is a model-based controller"):
+        _load(tmp_path, data)
+
+
+# plant families
+
+
+@pytest.mark.parametrize("env_id", env_ids(namespace=None))
+def test_every_task_is_of_its_plants_family(env_id):
+    family = plant_family(env_id)
+    assert any(f"{family}{suffix}-v" in env_id for suffix in VARIANTS.values())
+    assert plant_family(f"some.module:{env_id}") == family
+
+
+def test_plant_families():
+    for variant in ("", "-Sat", "-PO", "-Finite"):
+        assert plant_family(f"lqbench/CartPole{variant}-v1") == "lqbench/CartPole"
+    assert plant_family("lqbench/MassSpringDamper6-PO-v1") == "lqbench/MassSpringDamper6"
+    assert plant_family("lqbench/MassSpringDamper-PO-v1") == "lqbench/MassSpringDamper"
+    assert plant_family("toy/Scalar-v0") == "toy/Scalar"
+    with pytest.raises(ValueError, match=r"plant_family: env_id: expected .*found 'CartPole'"):
+        plant_family("CartPole")
+
+
+# the objective
+
+
+def test_the_objective_is_log10_of_the_relative_regret_and_always_finite():
+    assert tuning_value(0.01) == pytest.approx(-2.0, abs=1e-15)
+    assert tuning_value(1e3) == pytest.approx(3.0, abs=1e-15)
+    assert tuning_value(math.inf) == DIVERGED_VALUE
+    assert tuning_value(math.nan) == DIVERGED_VALUE
+    # a relative regret at or below the floor (a policy that matches or beats the reference)
+    assert tuning_value(0.0) == tuning_value(-0.5) == math.log10(REGRET_FLOOR)
+    # monotone up to the largest float, which stays below the value of a diverged seed
+    r = np.logspace(-9, 308, 500)
+    values = [tuning_value(x) for x in [*r, np.finfo(np.float64).max]]
+    assert all(a < b for a, b in itertools.pairwise(values))
+    assert values[-1] < DIVERGED_VALUE
+
+
+def test_a_diverged_episode_makes_the_seed_diverged_and_is_not_dropped():
+    episodes = pd.DataFrame({"regret": [0.5, 1.5, math.inf]})
+    assert relative_regret(episodes, 2.0) == math.inf
+    assert relative_regret(episodes.iloc[:2], 2.0) == 0.5
+
+
+# search spaces
+
+
+@pytest.mark.parametrize("algorithm", SB3_ALGORITHMS)
+def test_the_sb3_search_spaces_give_values_the_learner_accepts(tmp_path, algorithm):
+    cfg, _ = _load(tmp_path, _config(tmp_path, methods=[{"name": algorithm, "total_timesteps": 1}]))
+    method, env = cfg.methods[1], cfg.envs[0]
+    base = tuning_base(method, env, steps=2048)
+    space = search_space_for(method, "here")
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
+    for _ in range(3):
+        trial = study.ask()
+        values = space(trial, base)
+        trial_method(base, env, values, "here")  # the learner's own checks; builds the agent
+        hp = values["hyperparams"]
+        assert hp["gamma"] in (0.98, 0.99, 0.995, 0.998, 0.999)
+        if "n_steps" in hp:
+            assert hp["n_steps"] * values["n_envs"] <= 2048
+        assert hp.get("batch_size", 0) <= hp.get("n_steps", 1e9) * values.get("n_envs", 1)
+
+
+def test_the_ars_search_space_fits_ars():
+    import sb3_contrib
+
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=1))
+    for _ in range(20):
+        hp = SB3_SEARCH_SPACES["ARS"](study.ask(), MethodSpec(name="ARS"))["hyperparams"]
+        check_keywords(hp, keyword_annotations(sb3_contrib.ARS.__init__), "here", "ARS")
+        assert 1 <= hp["n_top"] <= hp["n_delta"]
+
+
+def test_a_learner_declares_its_own_search_space_or_has_none(tmp_path):
+    from tests.experiments.toy_learner import Tunable
+
+    assert search_space_for(MethodSpec(name=TOY), "here") == Tunable.search_space
+    plain = "tests.experiments.toy_learner:LeastSquaresLQR"
+    with pytest.raises(
+        ConfigError, match=rf"here.name: no search space for {plain}: its learner LeastSquaresLQR"
+    ):
+        search_space_for(MethodSpec(name=plain), "here")
+
+
+# studies
+
+
+def test_a_method_is_tuned_on_the_tuned_env_of_each_family_it_runs_on(tmp_path):
+    cart_pole = "lqbench/CartPole-v1"
+    sat_only, on_cart_pole = _toy(envs=[DI_SAT]), _toy(label="cp", envs=[cart_pole])
+    data = _config(tmp_path, methods=[sat_only, on_cart_pole])
+    data["envs"].append({"id": cart_pole})
+    cfg, file = _load(tmp_path, data, tuned=False)
+    ((method, envs),) = tuned_methods(cfg, file, learners=["Tunable"])
+    assert method.key == "Tunable" and [e.id for e in envs] == [DI]  # transferred to -Sat
+    with pytest.raises(
+        ConfigError,
+        match=r"methods\[2\].envs: cp runs on no plant family of tuning.envs "
+        r"\['lqbench/DoubleIntegrator-v1'\]",
+    ):
+        tuned_methods(cfg, file)
+
+
+def test_a_tiny_study_writes_the_tuned_file_and_resumes(tmp_path):
+    cfg, file = _load(tmp_path, _config(tmp_path), tuned=False)
+    (result,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    (outcome,) = result.outcomes
+    assert result.path == tmp_path / "tuned" / "Tunable.yaml"
+    assert outcome.new_trials == 3 and outcome.errors == []
+    tuned = read_tuned_file(result.path, "here")
+    assert (tuned.learner, tuned.method, tuned.config) == (TOY, "Tunable", "t")
+    assert (tuned.trials, tuned.steps, tuned.seeds) == (3, 400, [100, 101])
+    study = tuned.studies[DI]
+    assert (study.complete, study.pruned, study.failed) == (3, 0, 0)
+    assert study.study == "t/Tunable/lqbench/DoubleIntegrator-v1"
+    assert study.cpu_seconds > 0 and study.wall_seconds > 0
+    optuna_study = _study(tmp_path)
+    best = optuna_study.trials[study.best_trial]
+    assert study.best_value == best.value == min(t.value for t in optuna_study.trials)
+    # every env of the family, tuned on the nominal one, with the best trial's values
+    assert sorted(tuned.envs) == DI_FAMILY
+    for entry in tuned.envs.values():
+        assert entry == TunedEntry(
+            tuned_on=DI, hyperparams={"exploration": best.params["exploration"]}
+        )
+    # the same storage and trials: nothing new; more trials: only the extra ones
+    (again,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    assert again.outcomes[0].new_trials == 0 and len(_study(tmp_path).trials) == 3
+    (more,) = tune_config(cfg, file, trials=5, out=tmp_path / "tuned")
+    assert more.outcomes[0].new_trials == 2 and len(_study(tmp_path).trials) == 5
+    assert read_tuned_file(more.path, "here").trials == 5
+
+
+def test_trials_report_the_running_median_at_the_curve_points_of_each_seed(tmp_path):
+    cfg, file = _load(tmp_path, _config(tmp_path, tuning={"trials": 1}), tuned=False)
+    tune_config(cfg, file, out=tmp_path / "tuned")
+    (trial,) = _study(tmp_path).trials
+    points = curve_points(400, "log", 1, 5000)
+    assert points == [0, 100, 400]
+    assert sorted(trial.intermediate_values) == [j * 401 + p for j in (0, 1) for p in points]
+    # the last report is the objective: the median of both seeds' final relative regrets
+    assert trial.intermediate_values[2 * 401 - 1] == trial.value
+
+
+def test_an_interrupted_trial_does_not_count(tmp_path):
+    cfg, file = _load(tmp_path, _config(tmp_path, tuning={"trials": 1}), tuned=False)
+    tune_config(cfg, file, out=tmp_path / "tuned")
+    _study(tmp_path).ask()  # a trial left running, as by a killed process
+    (result,) = tune_config(cfg, file, trials=2, out=tmp_path / "tuned")
+    trials = _study(tmp_path).trials
+    assert [t.state.name for t in trials] == ["COMPLETE", "FAIL", "COMPLETE"]
+    assert trials[1].user_attrs["interrupted"] is True
+    assert result.outcomes[0].new_trials == 1 and result.outcomes[0].study.failed == 0
+
+
+def test_a_study_is_not_resumed_with_other_settings(tmp_path):
+    cfg, file = _load(tmp_path, _config(tmp_path, tuning={"trials": 1}), tuned=False)
+    tune_config(cfg, file, out=tmp_path / "tuned")
+    cfg, file = _load(tmp_path, _config(tmp_path, tuning={"trials": 1, "steps": 300}), tuned=False)
+    with pytest.raises(
+        ConfigError,
+        match=r"study 't/Tunable/lqbench/DoubleIntegrator-v1' was run "
+        r"with other settings \(changed: \['method', 'steps'\]\)",
+    ):
+        tune_config(cfg, file, out=tmp_path / "tuned")
+
+
+def test_a_trial_that_raises_is_recorded_and_the_study_finishes(tmp_path, capsys):
+    from tests.experiments.toy_learner import NAN_ERROR
+
+    failing = _toy("tests.experiments.toy_learner:TunableFailing")
+    path = write_config(tmp_path, _config(tmp_path, methods=[failing]))
+    out = tmp_path / "tuned"
+    assert main(["tune", str(path), "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert (
+        "TunableFailing on lqbench/DoubleIntegrator-v1: 3 trials (3 run now): 2 complete, "
+        "0 pruned, 1 failed (first: ValueError: Expected parameter loc"
+    ) in err
+    trials = _study(tmp_path, "TunableFailing").trials
+    assert [t.state.name for t in trials] == ["COMPLETE", "FAIL", "COMPLETE"]
+    assert trials[1].user_attrs["error"] == "ValueError: " + NAN_ERROR.partition("\n")[0]
+    assert trials[1].user_attrs["cpu_seconds"] >= 0
+    assert read_tuned_file(out / "TunableFailing.yaml", "here").studies[DI].failed == 1
+
+
+def test_a_method_whose_trials_all_fail_gets_no_tuned_file(tmp_path, capsys):
+    bad = _toy("tests.experiments.toy_learner:BadSpace")
+    path = write_config(tmp_path, _config(tmp_path, methods=[bad], tuning={"trials": 2}))
+    assert main(["tune", str(path), "--out", str(tmp_path / "tuned")]) == 1
+    err = capsys.readouterr().err
+    assert "2 failed (first: ConfigError: trial 0 of t/BadSpace/" in err
+    assert "exploration: expected a number > 0" in err
+    assert "BadSpace: no tuned file written" in err
+    assert not (tmp_path / "tuned").exists()
+
+
+# configs that use tuned files
+
+
+def _tuned_file(tmp_path, name="PPO.yaml", learner="PPO", trials=3, steps=400, **hyperparams):
+    study = TunedStudy("t/PPO/x", "s.db", trials, 0, 0, 0, -1.0, 1.0, 1.0)
+    entry = TunedEntry(
+        tuned_on=DI, n_envs=2, hyperparams={"gamma": 0.99, "n_steps": 64, **hyperparams}
+    )
+    tuned = TunedFile(
+        learner,
+        learner,
+        "t",
+        trials,
+        steps,
+        [100, 101],
+        "o",
+        {DI: study},
+        dict.fromkeys(DI_FAMILY, entry),
+    )
+    (tmp_path / "tuned").mkdir(exist_ok=True)
+    write_tuned_file(tmp_path / "tuned" / name, tuned)
+    return tuned
+
+
+def _ppo(**changes) -> dict:
+    method = {
+        "name": "PPO",
+        "total_timesteps": 256,
+        "tuned": "tuned/PPO.yaml",
+        "hyperparams": {"n_steps": 128, "batch_size": 64, "learning_rate": 1e-3},
+        "overrides": {DI_SAT: {"hyperparams": {"gamma": 0.98}}},
+    }
+    method.update(changes)
+    return method
+
+
+def test_a_tuned_method_resolves_to_the_tuned_values_under_its_overrides(tmp_path):
+    written = _tuned_file(tmp_path)
+    assert read_tuned_file(tmp_path / "tuned" / "PPO.yaml", "here") == written
+    cfg, _ = _load(tmp_path, _config(tmp_path, methods=[_ppo()]))
+    runs = {r.env.id: r for r in expand_runs(cfg) if r.method.learned and r.seed == 0}
+    nominal, sat = runs[DI].method, runs[DI_SAT].method
+    # tuned over the method's own values, explicit overrides over the tuned ones, key by key
+    assert nominal.hyperparams == {
+        "n_steps": 64,
+        "batch_size": 64,
+        "learning_rate": 1e-3,
+        "gamma": 0.99,
+    }
+    assert sat.hyperparams == {**nominal.hyperparams, "gamma": 0.98}
+    assert nominal.n_envs == sat.n_envs == 2
+    record = {"file": "tuned/PPO.yaml", "trials": 3, "steps": 400, "env": DI}
+    assert tuning_record(runs[DI].resolved()["method"]) == record
+    assert tuning_record(runs[DI_SAT].resolved()["method"]) == record
+    lqr = next(r for r in expand_runs(cfg) if not r.method.learned)
+    assert tuning_record(lqr.resolved()["method"]) is None
+    assert "tuning" not in lqr.resolved()["method"]
+
+    # the run hash follows the tuned values and the record, not what an override replaces
+    def hashes(**tuning) -> dict[str, str]:
+        cfg, _ = _load(tmp_path, _config(tmp_path, methods=[_ppo()], tuning=tuning))
+        runs = [r for r in expand_runs(cfg) if r.method.learned and r.seed == 0]
+        return {r.env.id: config_hash(r.resolved()) for r in runs}
+
+    before = hashes()
+    _tuned_file(tmp_path, gamma=0.995)
+    after = hashes()
+    assert after[DI] != before[DI] and after[DI_SAT] == before[DI_SAT]
+    _tuned_file(tmp_path, trials=4, gamma=0.995)
+    assert hashes(trials=4)[DI_SAT] != after[DI_SAT]
+
+
+BAD_TUNED = [
+    (
+        {"tuned": "tuned/SAC.yaml"},
+        r"methods\[1\].tuned: .*tuned/SAC.yaml: cannot read tuned file: No such file",
+    ),
+    (
+        {"name": "A2C", "hyperparams": {"n_steps": 8}},
+        r"methods\[1\].tuned: .*tuned/PPO.yaml: learner: tuned for 'PPO'; the method is 'A2C'",
+    ),
+]
+
+
+@pytest.mark.parametrize(("changes", "match"), BAD_TUNED)
+def test_a_missing_or_foreign_tuned_file_is_refused(tmp_path, changes, match):
+    _tuned_file(tmp_path)
+    with pytest.raises(ConfigError, match=match):
+        _load(tmp_path, _config(tmp_path, methods=[_ppo(**changes)]))
+
+
+@pytest.mark.parametrize(
+    ("edit", "match"),
+    [
+        (
+            lambda d: d["envs"][DI].update(hyperparam={}),
+            r"PPO.yaml: envs\['lqbench/DoubleIntegrator-v1'\]: unknown key 'hyperparam'; did "
+            r"you mean 'hyperparams'\?",
+        ),
+        (lambda d: d.pop("steps"), r"PPO.yaml: steps: required key is missing"),
+        (lambda d: d.update(trials="3"), r"PPO.yaml: trials: expected int; found '3'"),
+        (
+            lambda d: d["envs"][DI].update(tuned_on="lqbench/CartPole-v1"),
+            r"PPO.yaml: envs\['lqbench/DoubleIntegrator-v1'\].tuned_on: 'lqbench/CartPole-v1' "
+            r"has no study",
+        ),
+        (
+            lambda d: d["envs"].pop(DI_SAT),
+            r"PPO.yaml: envs: no entry for lqbench/DoubleIntegrator-Sat-v1 \(of plant family "
+            r"lqbench/DoubleIntegrator; tuned families: \['lqbench/DoubleIntegrator'\]\)",
+        ),
+        (
+            lambda d: d["envs"][DI]["hyperparams"].update(gamma=2.0),
+            r"cfg.yaml: methods\[1\].tuned \(tuned/PPO.yaml\): envs\['lqbench/DoubleIntegrator"
+            r"-v1'\].hyperparams.gamma: expected a discount in \(0, 1\]; found 2.0",
+        ),
+    ],
+)
+def test_a_malformed_tuned_file_names_the_file_and_the_key(tmp_path, edit, match):
+    _tuned_file(tmp_path)
+    path = tmp_path / "tuned" / "PPO.yaml"
+    data = yaml.safe_load(path.read_text())
+    edit(data)
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match=match):
+        _load(tmp_path, _config(tmp_path, methods=[_ppo()]))
+
+
+def test_equal_tuning_is_enforced_across_the_learned_methods(tmp_path):
+    _tuned_file(tmp_path)
+    _tuned_file(tmp_path, name="PPO-b.yaml", trials=2)
+    other = _ppo(label="PPO-b", tuned="tuned/PPO-b.yaml")
+    with pytest.raises(
+        ConfigError,
+        match=r"methods\[2\].tuned: tuned/PPO-b.yaml was tuned with 2 trials of 400 steps; the "
+        r"config's tuning section has 3 trials of 400 steps: every learned method needs the same",
+    ):
+        _load(tmp_path, _config(tmp_path, methods=[_ppo(), other]))
+    untuned = {k: v for k, v in other.items() if k != "tuned"}
+    with pytest.raises(ConfigError, match=r"methods: \['PPO-b'\] have no 'tuned' file while "):
+        _load(tmp_path, _config(tmp_path, methods=[_ppo(), untuned]))
+    # without a tuning section the tuned files must agree with each other
+    data = _config(tmp_path, methods=[_ppo(), other])
+    del data["tuning"]
+    with pytest.raises(ConfigError, match=r"methods\[1\] \(tuned/PPO.yaml\) has 3 trials of 400"):
+        _load(tmp_path, data)
+    _tuned_file(tmp_path, name="PPO-b.yaml", trials=3)
+    cfg, _ = _load(tmp_path, data)
+    assert [m.key for m in cfg.methods] == ["LQR", "PPO", "PPO-b"]
+
+
+# the command line
+
+
+@pytest.mark.parametrize(
+    ("extra", "data_change", "match"),
+    [
+        ([], {"tuning": None}, "tuning: the config has no tuning section"),
+        (["--learner", "PPOO"], {}, "--learner 'PPOO' is not a method of the config"),
+        (["--learner", "LQR"], {}, "--learner 'LQR' is a model-based controller"),
+        (["--trials", "0"], {}, "--trials: expected an integer >= 1; found 0"),
+        (["--storage", "postgresql://x/y"], {}, "--storage: expected a sqlite file path"),
+        ([], {"tuning": {"trials": 3}}, r"tuning.steps: required key is missing"),
+    ],
+)
+def test_tune_refuses_bad_configs_and_arguments_with_exit_2(
+    tmp_path, capsys, extra, data_change, match
+):
+    data = _config(tmp_path)
+    data.update(data_change)
+    if data["tuning"] is None:
+        del data["tuning"]
+    path = write_config(tmp_path, data)
+    assert main(["tune", str(path), *extra]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("lqbench: config error: ") and match.replace("\\", "") in err
+    assert not (tmp_path / "tuned").exists()
+
+
+def test_tune_refuses_a_learner_without_a_search_space(tmp_path, capsys):
+    plain = _toy("tests.experiments.toy_learner:LeastSquaresLQR")
+    path = write_config(tmp_path, _config(tmp_path, methods=[plain]))
+    assert main(["tune", str(path)]) == 2
+    assert "methods[1].name: no search space for tests.experiments.toy_learner:LeastSquares" in (
+        capsys.readouterr().err
+    )
+
+
+@pytest.mark.slow
+def test_a_tiny_ppo_study_tunes_n_envs_and_writes_the_tuned_file(tmp_path):
+    ppo = {
+        "name": "PPO",
+        "n_envs": 2,
+        "total_timesteps": 512,
+        "normalize": {"norm_obs": False, "norm_reward": True},
+    }
+    data = _config(tmp_path, methods=[ppo], tuning={"steps": 512})
+    path = write_config(tmp_path, data)
+    assert main(["tune", str(path)]) == 0
+    tuned = read_tuned_file(tmp_path / "tuned" / "PPO.yaml", "here")
+    assert tuned.studies[DI].complete + tuned.studies[DI].pruned == 3
+    for entry in tuned.envs.values():
+        assert entry.n_envs in (1, 2, 4, 8)
+        assert entry.hyperparams["n_steps"] * entry.n_envs <= 512
+    data["methods"][1]["tuned"] = "tuned/PPO.yaml"
+    cfg = load_config(write_config(tmp_path, data))
+    assert all(r.method.tuning["trials"] == 3 for r in expand_runs(cfg) if r.method.learned)
