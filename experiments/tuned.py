@@ -184,11 +184,10 @@ def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:
         file: Its path; ``tuned`` paths are relative to its folder.
 
     Raises:
-        ConfigError: A missing or malformed tuned file, one
-            tuned for another learner or without an entry for one of the method's envs, or
-            unequal tuning: learned methods without a tuned file beside ones with it, or
-            tuned files whose trials or steps differ from each other's or from the config's
-            ``tuning`` section.
+        ConfigError: A missing or malformed tuned file, one tuned for another learner or
+            without an entry for one of the method's envs, or unequal tuning: learned methods
+            without a tuned file beside ones with it, or tuned files whose trials or steps
+            differ from each other's or from the config's ``tuning`` section.
     """
     methods = [
         _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)

@@ -57,7 +57,7 @@ import math
 import re
 import tempfile
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -345,7 +345,7 @@ def _sampler_seed(name: str, n_trials: int) -> int:
     return int(hashlib.sha256(f"{name}#{n_trials}".encode()).hexdigest()[:8], 16)
 
 
-def _one_trial(study: optuna.Study, run: Any) -> TrialState:
+def _one_trial(study: optuna.Study, run: Callable[[optuna.Trial], float]) -> None:
     """Ask for a trial, run it, tell its end: complete, pruned or failed (the error's first
     line in the user attribute ``error``); an interrupt marks it interrupted and propagates.
     Its CPU and wall-clock seconds go into user attributes either way."""
@@ -371,7 +371,6 @@ def _one_trial(study: optuna.Study, run: Any) -> TrialState:
     timed()
     study.tell(trial, value, state=state)
     log.info("%s: trial %d %s", study.study_name, trial.number, _describe(study, trial.number))
-    return state
 
 
 def _describe(study: optuna.Study, number: int) -> str:
@@ -399,7 +398,9 @@ def tune_study(
     url, path = storage_location(storage)
     path.parent.mkdir(parents=True, exist_ok=True)
     name = study_name(cfg.name, method.key, env.id)
-    optimal = optimal_cost(make_env(env).unwrapped.problem)
+    probe = make_env(env)
+    optimal = optimal_cost(probe.unwrapped.problem)
+    probe.close()
     with RunLock(path.with_name(f"{path.name}.{_SAFE.sub('_', name)}")):
         rdb = optuna.storages.RDBStorage(url)
         pruner = optuna.pruners.MedianPruner(
