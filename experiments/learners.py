@@ -1,7 +1,8 @@
 """Learners: what turns experience into a policy, named in configs or by import path.
 
-A learned method of a config names its learner: a registered name (``PPO``, ``SAC``, ...: the
-SB3 learner, ``lqbench.experiments.agents.SB3Learner``) or any class by import path,
+A learned method of a config names its learner: a registered name (``PPO``, ``SAC``,
+...: the SB3 learner, ``lqbench.experiments.agents.SB3Learner``; ``IdentifiedLQR``: least
+squares and LQR, ``lqbench.experiments.identified``) or any class by import path,
 ``name: package.module:Class``, so users bring their own without touching the package. Every
 learner satisfies the ``Learner`` protocol::
 
@@ -50,9 +51,10 @@ from lqbench.experiments.specs import (
 SB3_ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO")
 #: Learner name in configs -> the learner class, or its import path ``module:Class`` (imported
 #: when first used: torch is slow to import). ``register_learner`` adds to it.
-LEARNERS: dict[str, str | type] = dict.fromkeys(
-    SB3_ALGORITHMS, "lqbench.experiments.agents:SB3Learner"
-)
+LEARNERS: dict[str, str | type] = {
+    **dict.fromkeys(SB3_ALGORITHMS, "lqbench.experiments.agents:SB3Learner"),
+    "IdentifiedLQR": "lqbench.experiments.identified:IdentifiedLQR",
+}
 #: The members every learner class has (the ``Learner`` protocol).
 PROTOCOL = ("validate", "resolve", "from_method", "learn", "policy", "save", "load")
 
