@@ -30,7 +30,7 @@ method = SB3Learner.resolve(MethodSpec("PPO", n_envs=n_envs, total_timesteps=n_e
                                        hyperparams=hyperparams))
 factory = EnvFactory(EnvSpec("lqbench/DoubleIntegrator-v1"))
 settings = {**algorithm_defaults("PPO"), **hyperparams}
-estimate = estimate_memory(True, settings, n_envs, method.total_timesteps, factory).total
+estimate = estimate_memory("rollout", settings, n_envs, method.total_timesteps, factory).total
 with open("/proc/self/statm") as f:
     before = int(f.read().split()[1]) * resource.getpagesize()
 SB3Learner(method).learn(factory, method.total_timesteps, 0)

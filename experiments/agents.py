@@ -1,5 +1,5 @@
 """The SB3 learner: stable-baselines3 and sb3-contrib algorithms (PPO, SAC, TD3, A2C, DDPG,
-RecurrentPPO) behind the ``Learner`` protocol.
+RecurrentPPO, ARS) behind the ``Learner`` protocol.
 
 Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise,
 the ranges the algorithms need), the algorithm's constructor keywords from it, the training
@@ -27,6 +27,7 @@ import stable_baselines3
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import NormalActionNoise, OrnsteinUhlenbeckActionNoise
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize, unwrap_vec_normalize
 
@@ -59,7 +60,7 @@ RESERVED = {
     "action_noise": "set 'action_noise' on the method",
 }
 #: Hyperparameters that accept ``lin_<x>`` (SB3 takes a schedule there).
-SCHEDULED = ("learning_rate", "clip_range", "clip_range_vf")
+SCHEDULED = ("learning_rate", "clip_range", "clip_range_vf", "delta_std")
 #: Action noise kinds of ``ActionNoiseSpec.kind``.
 NOISE_KINDS = ("normal", "ornstein-uhlenbeck")
 #: What the algorithms need of a hyperparameter, checked before any training (SB3 takes these
@@ -77,6 +78,11 @@ RANGES: dict[str, tuple[Callable[[float], bool], str]] = {
     "n_steps": (lambda v: v >= 1, "an integer >= 1"),
     "n_epochs": (lambda v: v >= 1, "an integer >= 1"),
     "learning_starts": (lambda v: v >= 0, "an integer >= 0"),
+    # ARS: perturbations per update, the best of them kept, their size, episodes per candidate
+    "n_delta": (lambda v: v >= 1, "an integer >= 1"),
+    "n_top": (lambda v: v >= 1, "an integer in [1, n_delta]"),
+    "delta_std": (lambda v: 0 < v < math.inf, "a finite number > 0"),
+    "n_eval_episodes": (lambda v: v >= 1, "an integer >= 1"),
 }
 
 
@@ -84,7 +90,20 @@ def algorithm_class(name: str) -> type[Any]:
     """The SB3 (or sb3-contrib) algorithm class of a config method name (``PPO``, ...)."""
     if name not in SB3_ALGORITHMS:
         raise ValueError(f"unknown SB3 algorithm {name!r}; valid: {list(SB3_ALGORITHMS)}")
-    return sb3_contrib.RecurrentPPO if name == "RecurrentPPO" else getattr(stable_baselines3, name)
+    if name in ("RecurrentPPO", "ARS"):
+        return getattr(sb3_contrib, name)
+    return getattr(stable_baselines3, name)
+
+
+def experience(name: str) -> str:
+    """What an algorithm stores of its experience, which decides the memory a run needs
+    (``lqbench.experiments.sb3_memory``): ``"rollout"`` (on-policy: PPO, A2C, RecurrentPPO),
+    ``"replay"`` (off-policy: SAC, TD3, DDPG) or ``"none"`` (ARS keeps only the returns of
+    its candidates)."""
+    cls = algorithm_class(name)
+    if issubclass(cls, OnPolicyAlgorithm):
+        return "rollout"
+    return "replay" if issubclass(cls, OffPolicyAlgorithm) else "none"
 
 
 def algorithm_parameters(name: str) -> dict[str, inspect.Parameter]:
@@ -114,7 +133,9 @@ class LinearSchedule:
 
 
 def check_ranges(hyperparams: dict[str, Any], where: str) -> None:
-    """Every hyperparameter of ``RANGES`` within its range (values already of the right type).
+    """Every hyperparameter of ``RANGES`` within its range (values already of the right type),
+    and ARS's ``n_top`` at most its ``n_delta`` where both are given (sb3-contrib would lower
+    ``n_top`` with a warning, so the run would not be the one its config says).
 
     Raises:
         ConfigError: Naming ``<where>.<key>``, the range and the value found.
@@ -127,6 +148,21 @@ def check_ranges(hyperparams: dict[str, Any], where: str) -> None:
         if not test(value if start is None else start):
             schedule = "" if start is None else f" (a schedule starting at {start:g})"
             raise ConfigError(f"{where}.{key}: expected {expected}; found {value!r}{schedule}")
+    check_top(hyperparams, where)
+
+
+def check_top(hyperparams: dict[str, Any], where: str) -> None:
+    """ARS's ``n_top`` at most its ``n_delta`` where both are in ``hyperparams``.
+
+    Raises:
+        ConfigError: Naming ``<where>.n_top``, the bound and the value found.
+    """
+    n_top, n_delta = hyperparams.get("n_top"), hyperparams.get("n_delta")
+    if n_top is not None and n_delta is not None and n_top > n_delta:
+        raise ConfigError(
+            f"{where}.n_top: expected at most n_delta = {n_delta} (ARS keeps the best n_top of "
+            f"its n_delta perturbations); found {n_top}"
+        )
 
 
 def parse_schedule(value: Any) -> LinearSchedule | None:
@@ -290,7 +326,9 @@ class NormalizedPolicy:
 class _Reporter(BaseCallback):
     """Reports SB3's progress to a ``LearnCallback``: at the start, after every vectorised
     step and at the end, with the current model behind the current normalisation statistics
-    (which evaluation does not update)."""
+    (which evaluation does not update). ARS steps its env inside SB3's ``evaluate_policy``,
+    which calls ``on_step`` after every step of a candidate's episodes; the model it reports is
+    the current mean of the candidates (``ARS.policy``), not the candidate being evaluated."""
 
     def __init__(self, callback: LearnCallback, frame_stack: int):
         super().__init__()
@@ -312,7 +350,7 @@ class _Reporter(BaseCallback):
 
 
 def _default_policy(name: str) -> str:
-    return "MlpLstmPolicy" if name == "RecurrentPPO" else "MlpPolicy"
+    return {"RecurrentPPO": "MlpLstmPolicy", "ARS": "LinearPolicy"}.get(name, "MlpPolicy")
 
 
 class SB3Learner:
@@ -389,8 +427,15 @@ class SB3Learner:
                 f"{where}: frame_stack: expected an integer >= 1; found {method.frame_stack}"
             )
         settings = {**algorithm_defaults(method.name), **method.hyperparams}
-        on_policy = issubclass(algorithm_class(method.name), OnPolicyAlgorithm)
-        if on_policy and "batch_size" in settings:  # PPO, RecurrentPPO (A2C takes it whole)
+        check_top(settings, f"{where}: hyperparams")  # an override's n_top, the default n_delta
+        kind = experience(method.name)
+        if kind == "none" and method.n_envs != 1:
+            raise ConfigError(
+                f"{where}: n_envs: expected 1 for {method.name} (its single-process evaluation "
+                f"of the candidates counts the steps of several envs n_envs times over); found "
+                f"{method.n_envs}"
+            )
+        if kind == "rollout" and "batch_size" in settings:  # PPO, RecurrentPPO (A2C: whole)
             n_steps, batch_size = settings["n_steps"], settings["batch_size"]
             if batch_size > n_steps * method.n_envs:
                 raise ConfigError(
@@ -398,7 +443,7 @@ class SB3Learner:
                     f"{n_steps} x {method.n_envs} = {n_steps * method.n_envs} (the rollout "
                     f"{method.name} splits into minibatches); found {batch_size}"
                 )
-        cls._check_memory(method, on_policy, settings, where, factory)
+        cls._check_memory(method, kind, settings, where, factory)
         venv = make_training_env(factory, method.n_envs, 0, method.normalize, method.frame_stack)
         try:
             build_agent(method, venv, seed=0)
@@ -413,14 +458,14 @@ class SB3Learner:
     def _check_memory(
         cls,
         method: MethodSpec,
-        on_policy: bool,
+        kind: str,
         settings: dict[str, Any],
         where: str,
         factory: EnvFactory,
     ) -> None:
         """Refuse a run whose estimated memory (``lqbench.experiments.sb3_memory``: rollout or
         replay buffer, and the envs) is above ``memory_limit()``, before its training env is
-        built."""
+        built. ``kind`` is the algorithm's ``experience``."""
         limit = memory_limit()
         if limit is None:
             return
@@ -432,7 +477,7 @@ class SB3Learner:
             kwargs = {**{k: p.default for k, p in defaults.items()}, **given}
             lstm = (int(kwargs["n_lstm_layers"]), int(kwargs["lstm_hidden_size"]))
         estimate = estimate_memory(
-            on_policy,
+            kind,
             settings,
             method.n_envs,
             method.total_timesteps,
@@ -441,9 +486,10 @@ class SB3Learner:
             lstm,
         )
         if estimate.total > limit[0]:
-            key, lower = ("n_envs", "n_envs or n_steps")
-            if not on_policy:
-                key, lower = ("buffer_size", "buffer_size or n_envs")
+            key, lower = {
+                "rollout": ("n_envs", "n_envs or n_steps"),
+                "replay": ("buffer_size", "buffer_size or n_envs"),
+            }.get(kind, ("n_envs", "n_envs"))
             raise ConfigError(
                 f"{where}: {key}: {method.name} would need at least "
                 f"{format_bytes(estimate.total)} of memory to train ({estimate.breakdown}), "
@@ -452,9 +498,10 @@ class SB3Learner:
 
     @classmethod
     def resolve(cls, method: MethodSpec) -> MethodSpec:
-        """Fills the algorithm's default policy (``MlpLstmPolicy`` for RecurrentPPO, else
-        ``MlpPolicy``) and the discount of ``VecNormalize``'s return (the algorithm's
-        ``gamma``); a normalisation with nothing to normalise becomes ``None``."""
+        """Fills the algorithm's default policy (``MlpLstmPolicy`` for RecurrentPPO,
+        ``LinearPolicy`` for ARS, else ``MlpPolicy``) and the discount of ``VecNormalize``'s
+        return (the algorithm's ``gamma``); a normalisation with nothing to normalise becomes
+        ``None``."""
         normalize = method.normalize
         if normalize is not None and not normalize.enabled:
             normalize = None

@@ -1,6 +1,6 @@
 """Learners: what turns experience into a policy, named in configs or by import path.
 
-A learned method of a config names its learner: a registered name (``PPO``, ``SAC``,
+A learned method of a config names its learner: a registered name (``PPO``, ``SAC``, ``ARS``,
 ...: the SB3 learner, ``lqbench.experiments.agents.SB3Learner``; ``IdentifiedLQR``: least
 squares and LQR, ``lqbench.experiments.identified``) or any class by import path,
 ``name: package.module:Class``, so users bring their own without touching the package. Every
@@ -48,7 +48,7 @@ from lqbench.experiments.specs import (
 )
 
 #: SB3 and sb3-contrib algorithms by config name; the SB3 learner trains each of them.
-SB3_ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO")
+SB3_ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO", "ARS")
 #: Learner name in configs -> the learner class, or its import path ``module:Class`` (imported
 #: when first used: torch is slow to import). ``register_learner`` adds to it.
 LEARNERS: dict[str, str | type] = {

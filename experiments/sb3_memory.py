@@ -9,8 +9,10 @@ observation size (times ``frame_stack``) and ``d_act`` the action size::
         rollout = T * (2 * 4 * (d_obs + d_act + 6 + 4 * L * H) + 8)
     off-policy (SAC, TD3, DDPG), rows = min(buffer_size, total_timesteps + n_envs):
         replay  = rows * 4 * (2 * d_obs + d_act + 3)
+    no stored experience (ARS: it keeps the returns of its 2 n_delta candidates only):
+        experience = 0
     envs = n_envs * e,  e the bytes one env of the training vector env holds (measured)
-    total = rollout or replay, + envs
+    total = rollout or replay (or nothing), + envs
 
 - ``rollout``: SB3's ``RolloutBuffer`` keeps float32 arrays of the observation, the action
   and six scalars per transition (reward, return, episode start, value, log-probability,
@@ -144,8 +146,12 @@ class MemoryEstimate:
         return "; ".join(f"{what}: {format_bytes(size)}" for what, size in self.parts.items())
 
 
+#: What an algorithm stores of its experience (``lqbench.experiments.agents.experience``).
+EXPERIENCE_KINDS = ("rollout", "replay", "none")
+
+
 def estimate_memory(
-    on_policy: bool,
+    experience: str,
     settings: dict[str, Any],
     n_envs: int,
     total_timesteps: int,
@@ -156,8 +162,8 @@ def estimate_memory(
     """The memory an SB3 run needs (see the module's formulas).
 
     Args:
-        on_policy: Whether the algorithm learns from rollouts (PPO, A2C, RecurrentPPO) or
-            from a replay buffer (SAC, TD3, DDPG).
+        experience: What the algorithm stores: ``"rollout"`` (PPO, A2C, RecurrentPPO),
+            ``"replay"`` (SAC, TD3, DDPG) or ``"none"`` (ARS).
         settings: The algorithm's keywords, its defaults filled in (``n_steps`` of an
             on-policy algorithm, ``buffer_size`` of an off-policy one).
         n_envs: Training envs.
@@ -168,19 +174,27 @@ def estimate_memory(
 
     Returns:
         The estimate, by part.
+
+    Raises:
+        ValueError: ``experience`` not one of ``EXPERIENCE_KINDS``.
     """
+    if experience not in EXPERIENCE_KINDS:
+        raise ValueError(
+            f"estimate_memory: experience: expected one of {list(EXPERIENCE_KINDS)}; found "
+            f"{experience!r}"
+        )
     probe = factory()
     d_obs = int(np.prod(probe.observation_space.shape)) * frame_stack
     d_act = int(np.prod(probe.action_space.shape))
     probe.close()
     parts: dict[str, float] = {}
-    if on_policy:
+    if experience == "rollout":
         T = int(settings["n_steps"]) * n_envs
         lstm_floats = 0 if lstm is None else 4 * lstm[0] * lstm[1]
         per = 2 * 4 * (d_obs + d_act + ROLLOUT_SCALARS + lstm_floats) + 8
         what = f"rollout buffer of n_steps x n_envs = {settings['n_steps']} x {n_envs}"
         parts[f"{what} transitions of {per} B"] = T * per
-    else:
+    elif experience == "replay":
         rows = min(int(settings["buffer_size"]), total_timesteps + n_envs)
         per = 4 * (2 * d_obs + d_act + REPLAY_SCALARS)
         parts[f"replay buffer of {rows} transitions of {per} B"] = rows * per

@@ -120,7 +120,7 @@ def registry():
 
 
 def test_registered_names_resolve_to_learner_classes(tmp_path, registry):
-    for name in ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO"):
+    for name in ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO", "ARS"):
         assert learner_class(name) is SB3Learner
     assert learner_class(TOY) is LeastSquaresLQR
     register_learner("LSQ", TOY)

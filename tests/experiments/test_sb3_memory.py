@@ -73,8 +73,8 @@ def test_recurrent_ppo_counts_its_lstm_states(tmp_path, monkeypatch):
     """RecurrentPPO stores four LSTM states of 256 units per transition: 2 x 4 x (2 + 1 + 6 +
     1024) + 8 = 8272 B, a hundred times PPO's 80 B."""
     factory = EnvFactory(EnvSpec(DI))
-    estimate = estimate_memory(True, {"n_steps": 128}, 2000, 100, factory, lstm=(1, 256))
-    ppo = estimate_memory(True, {"n_steps": 128}, 2000, 100, factory)
+    estimate = estimate_memory("rollout", {"n_steps": 128}, 2000, 100, factory, lstm=(1, 256))
+    ppo = estimate_memory("rollout", {"n_steps": 128}, 2000, 100, factory)
     rollout = [size for what, size in estimate.parts.items() if what.startswith("rollout")]
     assert rollout == [128 * 2000 * 8272]
     assert estimate.total - ppo.total == 128 * 2000 * (8272 - 80)
@@ -87,6 +87,18 @@ def test_recurrent_ppo_counts_its_lstm_states(tmp_path, monkeypatch):
     ):
         _load(tmp_path, method)
     _load(tmp_path, {**method, "name": "PPO", "hyperparams": {"n_steps": 128}})
+
+
+def test_ars_stores_no_experience_only_its_envs_count(tmp_path, machine):
+    """ARS keeps the returns of its candidates, no transitions: a budget of 10^9 steps needs no
+    more memory than one of 100."""
+    factory = EnvFactory(EnvSpec(DI))
+    estimate = estimate_memory("none", {"n_delta": 8}, 1, 10**9, factory)
+    assert list(estimate.parts) == [f"1 env of {format_bytes(sb3_memory.env_bytes(factory))}"]
+    assert estimate.total == estimate_memory("none", {}, 1, 100, factory).total
+    _load(tmp_path, {"name": "ARS", "total_timesteps": 10**9})
+    with pytest.raises(ValueError, match=r"experience: expected one of \['rollout', 'replay', "):
+        estimate_memory(True, {"n_steps": 128}, 1, 100, factory)
 
 
 def test_without_a_known_physical_memory_nothing_is_refused(tmp_path, monkeypatch):
