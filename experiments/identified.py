@@ -247,7 +247,9 @@ class IdentifiedLQR(BaseLearner):
 
     The fits and the design are those of ``fit``; the policy is ``IdentifiedPolicy``. The
     learning curve is given the policy of the data so far after every step, fitted only when
-    queried. A run directory holds ``identified.npz`` (the estimates and the gains).
+    queried. Every transition is kept (``2 n + m + 1`` floats a step), so the budget bounds
+    the memory; a yardstick needs 10^2 to 10^4 steps. A run directory holds
+    ``identified.npz`` (the estimates and the gains).
 
     Args:
         exploration: Standard deviation of the exploration action, in normalised units, > 0.
