@@ -266,9 +266,7 @@ def _settings(
 ) -> dict[str, Any]:
     """What a study's trials depend on, besides their values: the resolved training config of
     the base method (method, env, task, curve), the steps and the seeds."""
-    run = RunSpec(
-        cfg.name, env, resolve_method(base, env), seeds[0], cfg.evaluation, cfg.training
-    )
+    run = RunSpec(cfg.name, env, resolve_method(base, env), seeds[0], cfg.evaluation, cfg.training)
     settings = {k: v for k, v in run.resolved_training().items() if k != "seed"}
     extra = {"steps": base.total_timesteps, "seeds": seeds, "objective": OBJECTIVE}
     return json.loads(json.dumps({**settings, **extra}))

@@ -224,7 +224,8 @@ def test_the_sb3_search_spaces_give_values_the_learner_accepts(tmp_path, algorit
         values = space(trial, base)
         trial_method(base, env, values, "here")  # the learner's own checks; builds the agent
         hp = values["hyperparams"]
-        assert hp["gamma"] in (0.98, 0.99, 0.995, 0.998, 0.999)
+        if algorithm != "ARS":  # ARS does not discount
+            assert hp["gamma"] in (0.98, 0.99, 0.995, 0.998, 0.999)
         if "n_steps" in hp:
             assert hp["n_steps"] * values["n_envs"] <= 2048
         assert hp.get("batch_size", 0) <= hp.get("n_steps", 1e9) * values.get("n_envs", 1)
