@@ -65,7 +65,8 @@ def _sweep(args: argparse.Namespace, stage: str) -> int:
         from lqbench.experiments.report import write_report
 
         out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
-        report = write_report(Path(args.runs_dir) / cfg.name, out, Path(args.config))
+        readme = Path(args.readme) if args.readme else None
+        report = write_report(Path(args.runs_dir) / cfg.name, out, Path(args.config), readme)
         print(f"report: {report}")
     failed = [r for r in results if r.action in FAILED_ACTIONS]
     if failed:
@@ -81,7 +82,32 @@ def _sweep(args: argparse.Namespace, stage: str) -> int:
     return 1 if counts.get("untrained") else 0
 
 
+README_HELP = (
+    "also write the report's summary table into this file, between its lines "
+    "'<!-- summary:start -->' and '<!-- summary:end -->' (e.g. README.md)"
+)
+
+
+def _readme_problem(readme: str | None) -> str | None:
+    """Why ``--readme`` cannot take the summary (no such file, no markers), or None."""
+    if readme is None:
+        return None
+    from lqbench.experiments.summary import ReadmeMarkersError, replace_summary
+
+    try:
+        replace_summary(Path(readme).read_text(), "", readme)
+    except OSError as exc:
+        return f"--readme {readme}: {exc.strerror}"
+    except ReadmeMarkersError as exc:
+        return str(exc)
+    return None
+
+
 def _run(args: argparse.Namespace) -> int:
+    problem = None if args.no_report else _readme_problem(args.readme)
+    if problem is not None:  # before hours of training, not after
+        print(f"lqbench: run: {problem}", file=sys.stderr)
+        return 2
     return _sweep(args, "all")
 
 
@@ -107,12 +133,19 @@ def _report(args: argparse.Namespace) -> int:
         return 2
     out = Path(args.out) if args.out else Path("reports") / runs.name
     config = Path(args.config) if args.config else None
+    problem = _readme_problem(args.readme)
+    if problem is not None:
+        print(f"lqbench: report: {problem}", file=sys.stderr)
+        return 2
+    readme = Path(args.readme) if args.readme else None
     try:
-        report = write_report(runs, out, config)
+        report = write_report(runs, out, config, readme)
     except NoFinishedRunsError as exc:
         print(f"lqbench: report: {exc}", file=sys.stderr)
         return 2
     print(f"report: {report}")
+    if readme is not None:
+        print(f"summary: {readme}")
     return 0
 
 
@@ -213,6 +246,7 @@ def build_parser() -> argparse.ArgumentParser:
     _selection(run)
     run.add_argument("--report-dir", help="report folder (default: reports/<config name>)")
     run.add_argument("--no-report", action="store_true", help="do not write the report")
+    run.add_argument("--readme", help=README_HELP)
     run.set_defaults(func=_run)
 
     train = sub.add_parser(
@@ -245,6 +279,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="the config of these runs: adds how many of its runs are still to do (and warns "
         "when the store does not hold its runs)",
     )
+    report.add_argument("--readme", help=README_HELP)
     report.set_defaults(func=_report)
 
     list_envs = sub.add_parser(

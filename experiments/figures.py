@@ -1,14 +1,16 @@
-"""Report figures (PNG, matplotlib's Agg backend): learning curves and final relative regret.
+"""Report figures of the final relative regret (PNG, matplotlib's Agg backend); the learning
+curves are in ``lqbench.experiments.curve_figures``.
 
 Relative regret spans zero (the optimal controller), a few percent (good policies) and many
-orders of magnitude (policies that barely stabilise), and a finite-sample mean may be slightly
-negative; the axes are therefore symmetric-log (linear within +-0.1 %, logarithmic beyond).
-Diverged points (infinite cost) are drawn as triangles at the edge of the axes, never dropped.
+orders of magnitude (policies that lost the plant), and a finite-sample mean may be slightly
+negative; the axes are therefore symmetric-log (linear within +-0.1 %, logarithmic beyond) up
+to ``LOST_RELATIVE`` (10^4 %). Lost values (beyond it) and diverged ones (infinite cost) are
+drawn as triangles at the edge of the axes, never dropped. Every method has one colour, marker
+and position in every figure (``lqbench.experiments.palette``).
 """
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any
 
@@ -20,16 +22,18 @@ import numpy as np
 import pandas as pd
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 
-from lqbench.experiments.tables import share_text
+from lqbench.experiments.formatting import LOST_RELATIVE, percent_text, share_text
+from lqbench.experiments.palette import MethodStyle, method_styles
 
 #: Linear range of the symmetric-log axes (relative regret).
 LINTHRESH = 1e-3
-#: log10 of the highest relative regret the overview grid's colour scale resolves (10^6 %).
-OVERVIEW_TOP = 4.0
-_DPI = 130
+#: log10 of the highest relative regret the overview grid's colour scale resolves (10^4 %, lost).
+OVERVIEW_TOP = float(np.log10(LOST_RELATIVE))
+DPI = 130
 
 
-def _percent(x: float, _pos: Any = None) -> str:
+def percent_label(x: float, _pos: Any = None) -> str:
+    """An axis tick of a relative regret: ``0``, ``12%``, ``$10^{4}$%``."""
     p = 100 * x
     if p == 0:
         return "0"
@@ -48,7 +52,7 @@ def _symlog(axis: str, ax: Any, top: float) -> None:
     ticks = [0.0, *(10.0**k for k in range(last, first - 1, -step))][::-1]
     getattr(ax, f"{axis}axis").set_major_locator(FixedLocator(sorted(ticks)))
     getattr(ax, f"{axis}axis").set_minor_locator(NullLocator())
-    getattr(ax, f"{axis}axis").set_major_formatter(FuncFormatter(_percent))
+    getattr(ax, f"{axis}axis").set_major_formatter(FuncFormatter(percent_label))
 
 
 def _thresholds(ax: Any, horizontal: bool) -> None:
@@ -70,103 +74,54 @@ def _thresholds(ax: Any, horizontal: bool) -> None:
         )
 
 
-def _slug(env: str) -> str:
-    return re.sub(r"[^A-Za-z0-9]+", "-", env.split("/")[-1]).strip("-")
-
-
-def curve_figure(
-    curves: pd.DataFrame, store: Any, regret: pd.DataFrame, env: str, out_dir: Path
-) -> Path:
-    """Relative regret against environment steps for every learned method on one env.
-
-    Args:
-        curves: ``curve_table`` rows (pooled over seeds).
-        store: The ``RunStore`` (for single-seed curves).
-        regret: ``regret_table`` rows (model-based methods are drawn as horizontal lines).
-        env: The env label.
-        out_dir: Where the PNG goes.
-
-    Returns:
-        The path of ``curves-<env>.png``.
-    """
-    fig, ax = plt.subplots(figsize=(7.5, 4.2))
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    data = curves[curves["env"] == env]
-    single = store.curves[store.curves["env"] == env]
-    optimal = float(store.runs.loc[store.runs["env"] == env, "optimal_cost"].iloc[0])
-    top = 1.0
-    for i, (method, g) in enumerate(data.groupby("method", sort=False)):
-        color = colors[i % len(colors)]
-        steps = g["steps"].to_numpy()
-        mean = g["relative regret"].to_numpy()
-        finite = np.isfinite(mean)
-        seeds = int(g["seeds"].max())
-        ax.plot(
-            steps,
-            np.where(finite, mean, np.nan),
-            color=color,
-            lw=2,
-            label=f"{method} (mean of {seeds} seeds)",
-        )
-        ax.fill_between(steps, g["low"], g["high"], color=color, alpha=0.2, lw=0)
-        for _, s in single[single["method"] == method].groupby("seed"):
-            per = s.groupby("steps")["regret"].mean() / optimal
-            per = per.where(np.isfinite(per))
-            ax.plot(per.index, per.to_numpy(), color=color, lw=0.7, alpha=0.45)
-        if (~finite).any():
-            ax.plot(
-                steps[~finite],
-                np.ones((~finite).sum()),
-                "^",
-                color=color,
-                transform=ax.get_xaxis_transform(),
-                clip_on=False,
-                label=f"{method}: diverged episodes (mean = inf)",
-            )
-        top = max(
-            top, float(np.nanmax(np.where(np.isfinite(g["high"]), g["high"], np.nan), initial=0.0))
-        )
-    offset = len(data["method"].unique())
-    rows = regret[(regret["env"] == env) & (regret["budget"] == 0) & (regret["status"] == "ok")]
-    for j, row in enumerate(rows.to_dict("records")):
-        ax.axhline(
-            row["relative regret"],
-            color=colors[(offset + j) % len(colors)],
-            lw=1.5,
-            ls="--",
-            label=f"{row['method']} (model-based)",
-        )
-    _symlog("y", ax, top * 3)
-    _thresholds(ax, horizontal=True)
-    ax.set_xlabel("environment steps")
-    ax.set_ylabel("relative regret  (J - J*) / E[J*]")
-    ax.set_title(f"Learning curves: {env}", fontsize=11)
-    ax.grid(alpha=0.3, which="major")
-    ax.legend(fontsize=8, loc="best", framealpha=0.9)
-    fig.tight_layout()
-    path = out_dir / f"curves-{_slug(env)}.png"
-    fig.savefig(path, dpi=_DPI)
+def _save(fig: Any, path: Path) -> Path:
+    fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
 
 
-def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_regret") -> Path:
-    """Final relative regret per env x method: dot, 95% interval over episodes (thick) and
-    over seeds (thin).
+def regret_figure(
+    regret: pd.DataFrame,
+    out_dir: Path,
+    name: str = "relative_regret",
+    styles: dict[str, MethodStyle] | None = None,
+) -> Path:
+    """Final relative regret per env x method (``draw_regret``), saved as ``<name>.png``.
 
     Args:
         regret: Rows of ``regret_table`` (all, or one plant's).
+        out_dir: Where the PNG goes.
         name: File stem; the title names what follows ``relative_regret-`` in it.
+        styles: ``method_styles`` of the whole report (default: of these rows).
 
     Returns:
         The path of ``<name>.png``.
     """
+    return _save(draw_regret(regret, name, styles), out_dir / f"{name}.png")
+
+
+def draw_regret(
+    regret: pd.DataFrame,
+    name: str = "relative_regret",
+    styles: dict[str, MethodStyle] | None = None,
+) -> Any:
+    """The final-regret figure: per env x method (rows in report order) the mean relative
+    regret (filled marker), the median (hollow), the 95% intervals over episodes (thick) and
+    seeds (thin), in the method's colour and marker (baselines grey). Values beyond
+    ``LOST_RELATIVE`` (10^4 %, lost) sit at the right edge with a ``>`` and their
+    ``percent_text``; diverged rows say so. Returns the matplotlib figure."""
+    styles = styles or method_styles(zip(regret["method"], regret["learned"], strict=True))
     n = len(regret)
     fig, ax = plt.subplots(figsize=(7.5, 1.3 + 0.5 * n))
     y = np.arange(n)[::-1]
     labels = []
-    right = 1.0
+    values = regret.loc[regret["status"] == "ok", ["relative regret", "median relative regret"]]
+    finite = values.to_numpy(dtype=float)
+    finite = finite[np.isfinite(finite)]
+    clipped = bool((values.to_numpy(dtype=float) > LOST_RELATIVE).any())
+    right = LOST_RELATIVE if clipped else max(1.0, float(finite.max(initial=0.0)))
     for yi, row in zip(y, regret.to_dict("records"), strict=True):
+        style = styles[row["method"]]
         labels.append(
             f"{row['env'].split('/')[-1]}  {row['method']}"
             + (f"  ({share_text(row['lost'])} lost)" if row["lost"] > 0 else "")  # NaN: failed
@@ -177,7 +132,8 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
         optimal = row["E[J*]"]
         mean = row["relative regret"]
         if not np.isfinite(mean):
-            ax.plot([1.0], [yi], ">", color="C3", transform=ax.get_yaxis_transform(), clip_on=False)
+            ax.plot([1.0], [yi], ">", color=style.color, transform=ax.get_yaxis_transform(),
+                    clip_on=False)  # fmt: skip
             ax.annotate(
                 f"diverged ({share_text(row['diverged'])} of episodes)",
                 (0.98, yi),
@@ -185,7 +141,7 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
                 ha="right",
                 va="center",
                 fontsize=8,
-                color="C3",
+                color=style.color,
             )
             continue
         for lo, hi, lw, alpha in (
@@ -194,54 +150,68 @@ def regret_figure(regret: pd.DataFrame, out_dir: Path, name: str = "relative_reg
         ):
             if np.isfinite(lo) and np.isfinite(hi):
                 ax.plot(
-                    [lo / optimal, hi / optimal],
+                    [min(lo / optimal, right), min(hi / optimal, right)],
                     [yi, yi],
-                    color="C0",
+                    color=style.color,
                     lw=lw,
                     alpha=alpha,
                     solid_capstyle="butt",
                 )
-                right = max(right, hi / optimal)
-        ax.plot([mean], [yi], "o", color="C0", ms=5, zorder=3)
+        median = row["median relative regret"]
+        for value, filled in ((median, False), (mean, True)):
+            lost = value > LOST_RELATIVE
+            ax.plot(
+                [min(value, right)],
+                [yi],
+                ">" if lost else style.marker,
+                color=style.color,
+                mfc=style.color if filled else "white",
+                ms=5,
+                zorder=3 + filled,
+                clip_on=False,
+            )
         ax.annotate(
-            f"{100 * mean:.3g}%",
-            (mean, yi),
+            percent_text(mean),
+            (min(mean, right), yi),
             xytext=(0, 5),
             textcoords="offset points",
-            ha="center",
+            ha="right" if mean > LOST_RELATIVE else "center",
             va="bottom",
             fontsize=7,
-            color="C0",
+            color=style.color,
         )
-        right = max(right, mean)
     _symlog("x", ax, right * 3)
     _thresholds(ax, horizontal=False)
+    if clipped:
+        ax.axvline(LOST_RELATIVE, color="0.6", lw=0.8, ls="--", zorder=0)
     ax.set_yticks(y, labels, fontsize=8)
     ax.set_ylim(-0.7, n - 0.3)
     ax.set_xlabel(
-        "relative regret  (J - J*) / E[J*]   (dot: mean; bars: 95% CI, thick episodes, thin seeds)",
-        fontsize=8,
+        "relative regret  (J - J*) / E[J*]\nfilled: mean, hollow: median; bars: 95% CI, thick "
+        "over episodes, thin over seeds" + ("\n>: lost, beyond $10^4$%" if clipped else ""),
+        fontsize=7.5,
     )
     subject = name.partition("-")[2]
     title = "Final relative regret at the stated budgets" + (f": {subject}" if subject else "")
     ax.set_title(title, fontsize=11, pad=14)
     ax.grid(alpha=0.3, axis="x")
     fig.tight_layout()
-    path = out_dir / f"{name}.png"
-    fig.savefig(path, dpi=_DPI)
-    plt.close(fig)
-    return path
+    return fig
 
 
-def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
+def overview_figure(
+    regret: pd.DataFrame, out_dir: Path, styles: dict[str, MethodStyle] | None = None
+) -> Path:
     """Every task x method at a glance: a grid coloured by the decade of the mean relative
-    regret (the number in each cell; ``inf``: some episodes diverged; blank: not run).
+    regret (the number in each cell, ``percent_text``; ``lost``: beyond 10^4 %, drawn in the
+    top colour; blank: not run), methods in report order (``method_styles``).
 
     Returns:
         The path of ``relative_regret-overview.png``.
     """
+    styles = styles or method_styles(zip(regret["method"], regret["learned"], strict=True))
     envs = list(dict.fromkeys(regret["env"]))
-    methods = list(dict.fromkeys(regret["method"]))
+    methods = [m for m in styles if m in set(regret["method"])]
     grid = np.full((len(envs), len(methods)), np.nan)
     text = [["" for _ in methods] for _ in envs]
     for row in regret.to_dict("records"):
@@ -250,18 +220,17 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
         if row["status"] != "ok":
             text[i][j] = "failed"
             continue
-        p = 100 * value
-        text[i][j] = "inf" if np.isinf(value) else f"{p:.3g}%" if abs(p) < 1000 else _percent(value)
+        text[i][j] = percent_text(value).replace(" (", "\n(")  # lost (x1e7): two lines
         # colour: log10 of the relative regret, with |r| < 0.1% (rounding, optimal) at the floor
         grid[i, j] = np.log10(max(abs(value), LINTHRESH)) if np.isfinite(value) else np.inf
+    # colour scale from 0.1% to 10^4% at most (beyond, the plant is lost and the decades no
+    # longer tell methods apart; the cell's text gives the order of magnitude); at least to
+    # 100%; diverged cells take the top colour
     finite = grid[np.isfinite(grid)]
-    # colour scale from 0.1% to 10^6% at most (beyond, every policy has lost the plant and the
-    # decades no longer tell methods apart; the cell's number still gives the value); at least
-    # to 100%; diverged cells take the top colour
     top = min(max(2.0, float(finite.max())), OVERVIEW_TOP) if finite.size else 2.0
     fig, ax = plt.subplots(figsize=(1.6 + 0.95 * len(methods), 1.4 + 0.32 * len(envs)))
     image = ax.imshow(
-        np.where(np.isinf(grid), top, grid),
+        np.where(np.isinf(grid), top, np.minimum(grid, top)),
         cmap="viridis",
         vmin=np.log10(LINTHRESH),
         vmax=top,
@@ -280,18 +249,17 @@ def overview_figure(regret: pd.DataFrame, out_dir: Path) -> Path:
                     text[i][j],
                     ha="center",
                     va="center",
-                    fontsize=6.5,
+                    fontsize=6,
                     color="white" if light else "black",
                 )
     ax.set_xticks(range(len(methods)), methods, rotation=40, ha="right", fontsize=8)
+    for label in ax.get_xticklabels():
+        label.set_color("0.35" if not styles[label.get_text()].learned else "black")
     ax.set_yticks(range(len(envs)), [e.split("/")[-1] for e in envs], fontsize=8)
     bar = fig.colorbar(image, ax=ax, fraction=0.04, pad=0.02, extend="max")
     bar.set_label("mean relative regret", fontsize=8)
-    bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _p: _percent(10.0**v)))
+    bar.ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _p: percent_label(10.0**v)))
     bar.ax.tick_params(labelsize=7)
     ax.set_title("Final relative regret at the stated budgets: overview", fontsize=11)
     fig.tight_layout()
-    path = out_dir / "relative_regret-overview.png"
-    fig.savefig(path, dpi=_DPI)
-    plt.close(fig)
-    return path
+    return _save(fig, out_dir / "relative_regret-overview.png")

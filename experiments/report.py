@@ -1,11 +1,13 @@
-"""Reports: ``write_report(runs_dir, out_dir)`` writes ``report.md`` with the regret table, the
-sample-efficiency table and the training budgets, each also as CSV and LaTeX, and PNG figures,
-every number read from the run store.
+"""Reports: ``write_report(runs_dir, out_dir)`` writes ``report.md`` with the one-screen summary
+(``lqbench.experiments.summary``), the regret table, the sample-efficiency table and the
+training budgets, each also as CSV and LaTeX, and PNG figures, every number read from the run
+store and shown through ``lqbench.experiments.formatting``.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
@@ -13,6 +15,18 @@ import numpy as np
 import pandas as pd
 
 from lqbench.envs.plants import SAT_LOST_FACTOR
+from lqbench.experiments.formatting import (
+    EXACT_ZERO,
+    LOST_RELATIVE,
+    MISSING,
+    exact_text,
+    floor_text,
+    interval_text,
+    number_text,
+    percent_text,
+    share_text,
+    steps_text,
+)
 from lqbench.experiments.runner import first_line
 from lqbench.experiments.store import atomic_write
 from lqbench.experiments.tables import (
@@ -22,43 +36,28 @@ from lqbench.experiments.tables import (
     curve_table,
     regret_table,
     sample_table,
-    share_text,
 )
 
 log = logging.getLogger("lqbench")
 
+#: Columns of the shown regret table (Markdown, LaTeX); every regret column is relative.
 REGRET_COLUMNS = [
     "env",
     "method",
     "budget (steps)",
     "seeds",
     "E[J*]",
-    "mean J",
-    "mean regret",
+    "relative regret",
     "95% CI (episodes)",
     "95% CI (seeds)",
-    "relative regret",
-    "exact regret",
-    "median regret",
+    "median",
+    "mean (not lost)",
     "lost",
     "diverged",
+    "exact",
+    "floor",
+    "tuned",
 ]
-
-
-def _g(x: float) -> str:
-    return "nan" if x is None or np.isnan(x) else f"{x:.4g}"
-
-
-def _ci(lo: pd.Series, hi: pd.Series) -> list[str]:
-    return [f"[{_g(a)}, {_g(b)}]" for a, b in zip(lo, hi, strict=True)]
-
-
-def _pct(x: float) -> str:
-    return "inf" if np.isinf(x) else f"{100 * x:.3g}%"
-
-
-def _steps(x: float) -> str:
-    return "not reached" if not np.isfinite(x) else f"{x:,.0f}"
 
 
 def bound_envs(labels: list[str]) -> set[str]:
@@ -81,13 +80,23 @@ def bound_envs(labels: list[str]) -> set[str]:
 
 
 def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -> pd.DataFrame:
-    """The regret table with formatted numbers (the Markdown and LaTeX version); ``E[J*]`` of
-    the ``saturated`` envs is marked as a lower bound."""
+    """The regret table as a reader reads it (the Markdown and LaTeX version), every number
+    through ``lqbench.experiments.formatting``: regrets relative to ``E[J*]`` (``E[J*]`` of the
+    ``saturated`` envs marked as a lower bound), intervals ``—`` where none can be computed,
+    exact regrets ``0`` below rounding; ``floor`` and ``tuned`` on learned rows only."""
     t = table
-    ok = t["status"] == "ok"
+    ok = (t["status"] == "ok").to_numpy()
+    learned = t["learned"].astype(bool).to_numpy()
+    optimal = t["E[J*]"].to_numpy(dtype=float)
 
     def col(name: str, fmt) -> list[str]:
         return [fmt(v) if good else "" for v, good in zip(t[name], ok, strict=True)]
+
+    def ci(low: str, high: str) -> list[str]:
+        return [
+            interval_text(lo, hi, e) if good else ""
+            for lo, hi, e, good in zip(t[low], t[high], optimal, ok, strict=True)
+        ]
 
     return pd.DataFrame(
         {
@@ -96,21 +105,31 @@ def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -
             "budget (steps)": t["budget (steps)"],
             "seeds": t["seeds"],
             "E[J*]": [
-                _g(v) + (" (bound)" if env in saturated else "")
+                number_text(v) + (" (bound)" if env in saturated else "")
                 for v, env in zip(t["E[J*]"], t["env"], strict=True)
             ],
-            "mean J": col("mean J", _g),
-            "mean regret": [
-                _g(v) if good else s
-                for v, good, s in zip(t["mean regret"], ok, t["status"], strict=True)
+            "relative regret": [
+                percent_text(v) if good else s
+                for v, good, s in zip(t["relative regret"], ok, t["status"], strict=True)
             ],
-            "95% CI (episodes)": np.where(ok, _ci(t["regret low"], t["regret high"]), ""),
-            "95% CI (seeds)": np.where(ok, _ci(t["seed low"], t["seed high"]), ""),
-            "relative regret": col("relative regret", _pct),
-            "exact regret": col("exact regret", lambda x: "—" if np.isnan(x) else _g(x)),
-            "median regret": col("median regret", _g),
+            "95% CI (episodes)": ci("regret low", "regret high"),
+            "95% CI (seeds)": ci("seed low", "seed high"),
+            "median": col("median relative regret", percent_text),
+            "mean (not lost)": [
+                (percent_text(v) if not np.isnan(v) else f"{MISSING} (all lost)") if good else ""
+                for v, good in zip(t["relative regret (not lost)"], ok, strict=True)
+            ],
             "lost": col("lost", share_text),
             "diverged": col("diverged", share_text),
+            "exact": [
+                exact_text(v, e) if good else ""
+                for v, e, good in zip(t["exact regret"], optimal, ok, strict=True)
+            ],
+            "floor": [
+                floor_text(f, g) if is_learned else ""
+                for f, g, is_learned in zip(t["floor"], t["gamma"], learned, strict=True)
+            ],
+            "tuned": np.where(learned, t["tuned"], ""),
         },
         columns=REGRET_COLUMNS,
     )
@@ -123,12 +142,12 @@ def shown_sample_table(table: pd.DataFrame) -> pd.DataFrame:
             "env": table["env"],
             "method": table["method"],
             "budget (steps)": table["budget"].map(lambda b: f"{b:,}"),
-            "final curve relative regret": table["final curve relative regret"].map(_pct),
+            "final curve relative regret": table["final curve relative regret"].map(percent_text),
         }
     )
     for threshold in THRESHOLDS:
         name = f"{threshold:.0%}"
-        out[f"steps to {name} (median)"] = table[f"steps to {name}"].map(_steps)
+        out[f"steps to {name} (median)"] = table[f"steps to {name}"].map(steps_text)
         out[f"seeds reaching {name}"] = table[f"seeds reaching {name}"]
     return out
 
@@ -317,24 +336,98 @@ class NoFinishedRunsError(FileNotFoundError):
     """The run store holds no finished run to report."""
 
 
-def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> Path:
-    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
-    ``config``, also a progress section counting the config's runs still to do.
+def regret_caption(n_eval: int, saturated: bool) -> str:
+    """What the regret table's columns mean, for the report (``n_eval`` episodes per seed;
+    ``saturated``: some tasks have a bound for ``E[J*]``): two paragraphs, the columns, and
+    why the rows of a task err together."""
+    columns = (
+        "Regret of each method against the Riccati-optimal controller, paired on the same "
+        f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
+        "and noise). `E[J*]` is the exact expected optimal episode cost; every regret column is "
+        "relative, `(J − J*) / E[J*]`. `relative regret` is the Monte Carlo mean over the "
+        "evaluation episodes of every seed; the episode interval is a 95% t-interval over the "
+        "evaluation episodes of their regret averaged over the seeds (every seed runs the same "
+        "episodes, so the episode is the independent unit); the seed interval is over the "
+        "per-seed mean regrets (the spread of training outcomes; — with one seed, or when an "
+        "episode diverged). A mean is decided by its worst episodes (two episodes of 200 that "
+        "cost 2.4e9 × `E[J*]` each turn a 24% median into a 2.4e9 % mean), so beside it stand "
+        "the `median` over all (seed, episode) pairs, the share of `lost` episodes (cost above "
+        f"{SAT_LOST_FACTOR:g} × `E[J*]`, or diverged: the policy did not bring the plant back) "
+        "and the `mean (not lost)` over the others; `diverged` episodes have infinite cost and "
+        f"are counted, never dropped. Relative regrets beyond {100 * LOST_RELATIVE:,.0f}% "
+        "print as `lost (×1eK)`, K the decade of the cost ratio `J / E[J*]`. `exact` is "
+        "`E[J] − E[J*]` in closed form for the controllers that have one (linear state "
+        "feedback, certainty-equivalence output feedback): `0` below the floating-point "
+        f"rounding of the two costs ({EXACT_ZERO:g} of `E[J*]`), `∞ (not stabilising)` for an "
+        "unstable closed loop. `floor`, on learned rows, is the discount floor of the method's "
+        "γ: the exact relative regret of `DiscountedLQR(γ)`, which no agent maximising a "
+        "γ-discounted return can beat (— for a learner that does not discount; n/a where the "
+        "run's task is an older version than today's); `tuned` says whether its "
+        "hyperparameters were tuned. Learned methods are measured at the stated training "
+        "budget. The reference is the optimal controller: LQR when the state is observed, the "
+        "LQG policy (time-varying Kalman filter, the exact optimum) on partially observed tasks."
+    )
+    if saturated:
+        columns += (
+            " On saturated tasks (`E[J*]` marked `(bound)`) the input box makes the Riccati cost "
+            "only a lower bound: regret is measured against the clipped LQR policy, and "
+            "relative regret still divides by that bound. The box is the tightest from which "
+            "the clipped LQR does not lose the plant (`lqbench list-envs` prints it)."
+        )
+    shared = (
+        "The rows of a task share one evaluation draw: every method runs on the same episode "
+        "seeds, so their Monte Carlo errors move together. When the draw is kinder or harsher "
+        "than average, it is so for every row of the task at once; that is why some exact "
+        "regrets fall outside their episode intervals (each interval covers its exact value "
+        "with 95% probability, but the misses come together, task by task, not one in twenty "
+        "rows at random), while differences between the rows of a task are measured more "
+        "precisely than the intervals suggest."
+    )
+    return f"{columns}\n\n{shared}"
 
+
+def write_report(
+    runs_dir: Path, out_dir: Path, config: Path | None = None, readme: Path | None = None
+) -> Path:
+    """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
+    ``config``, also a progress section counting the config's runs still to do; with
+    ``readme``, also the summary between the summary markers of that file
+    (``lqbench.experiments.summary.write_readme_summary``).
+
+    ``report.md`` opens with the one-screen summary (also ``summary.md``, ``.csv``, ``.tex``).
     Runs that raised are listed in a ``## Failed runs`` section and their table cells read
     ``failed``.
 
     Raises:
         NoFinishedRunsError: If ``runs_dir`` holds no finished run (a ``FileNotFoundError``).
+        ReadmeMarkersError: If ``readme`` lacks the summary markers (checked before anything
+            is written).
     """
-    from lqbench.experiments.figures import curve_figure, overview_figure, regret_figure
+    from lqbench.experiments.curve_figures import curve_figure
+    from lqbench.experiments.figures import overview_figure, regret_figure
+    from lqbench.experiments.palette import method_styles
+    from lqbench.experiments.summary import (
+        SUMMARY_CAPTION,
+        replace_summary,
+        shown_summary,
+        summary_table,
+        write_readme_summary,
+    )
+    from lqbench.experiments.tables import task_floors
 
+    if readme is not None:
+        replace_summary(readme.read_text(), "", str(readme))  # refuse before any work
     store = collect(runs_dir)
     if store.runs.empty:
         raise NoFinishedRunsError(f"no finished run under {runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
+    styles = method_styles(zip(regret["method"], regret["learned"].astype(bool), strict=True))
     saturated = bound_envs(list(regret["env"].unique()))
+    summary = summary_table(regret)
+    shown = shown_summary(summary, regret, saturated)
+    block = f"{SUMMARY_CAPTION}\n\n{_write_table(out_dir, 'summary', summary, shown)}\n"
+    atomic_write(out_dir / "summary.md", f"# lqbench summary: {runs_dir.name}\n\n{block}")
     n_eval = (
         int(store.episodes.groupby(["env", "method", "seed"]).size().max())
         if not store.episodes.empty
@@ -343,33 +436,15 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
     lines = [
         f"# lqbench report: {runs_dir.name}",
         "",
-        *(progress_lines(runs_dir, config) if config is not None else []),
-        "Regret of each method against the Riccati-optimal controller, paired on the same "
-        f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
-        "and noise). `E[J*]` is the exact expected optimal episode cost; `mean J` and "
-        "`mean regret` are Monte Carlo over the evaluation episodes of every seed. The episode "
-        "interval is a 95% t-interval over the evaluation episodes of their regret averaged over "
-        "the seeds (every seed runs the same episodes, so the episode is the independent unit); "
-        "the seed interval is over the per-seed mean regrets (the spread of training outcomes). "
-        "`exact regret` is `E[J] - E[J*]` in closed form for the controllers that have one "
-        "(linear state feedback, certainty-equivalence output feedback). Diverged "
-        "episodes have infinite cost and are counted, never dropped; `lost` episodes cost more "
-        f"than {SAT_LOST_FACTOR:g} × `E[J*]` or diverged (the policy did not bring the plant "
-        "back), so a finite mean far above `E[J*]` shows whether a few episodes or most of them "
-        "went astray. Learned methods are "
-        "measured at the stated training budget. The reference is the optimal controller: LQR "
-        "when the state is observed, the LQG policy (time-varying Kalman filter, the exact "
-        "optimum) on partially observed tasks."
-        + (
-            " On saturated tasks (`E[J*]` marked `(bound)`) the input box makes the Riccati cost "
-            "only a lower bound: regret is measured against the clipped LQR policy, and "
-            "relative regret still divides by that bound. The box is the tightest from which "
-            "the clipped LQR does not lose the plant (`lqbench list-envs` prints it)."
-            if saturated
-            else ""
-        ),
+        "## Summary",
         "",
+        block,
+        "Data: [summary.md](summary.md), [summary.csv](summary.csv), [summary.tex](summary.tex).",
+        "",
+        *(progress_lines(runs_dir, config) if config is not None else []),
         "## Regret",
+        "",
+        regret_caption(n_eval, bool(saturated)),
         "",
         _write_table(out_dir, "regret", regret, shown_regret_table(regret, saturated)),
         "",
@@ -379,14 +454,14 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
     written: list[Path] = []
     plants = regret["env"].map(plant_of)
     if len(regret) <= MAX_FIGURE_ROWS:
-        written.append(regret_figure(regret, out_dir))
+        written.append(regret_figure(regret, out_dir, styles=styles))
         lines.append(f"![final relative regret]({written[-1].name})")
     else:  # an overview grid, then one figure per plant and its task variants
-        written.append(overview_figure(regret, out_dir))
+        written.append(overview_figure(regret, out_dir, styles))
         lines += [f"![final relative regret, overview]({written[-1].name})", ""]
         for plant in plants.unique():
             written.append(
-                regret_figure(regret[plants == plant], out_dir, f"relative_regret-{plant}")
+                regret_figure(regret[plants == plant], out_dir, f"relative_regret-{plant}", styles)
             )
             lines += [f"![final relative regret, {plant}]({written[-1].name})", ""]
     samples = sample_table(store)
@@ -398,20 +473,31 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
             "## Learning curves",
             "",
             "Relative regret on the learning-curve episodes (seeds disjoint from training and "
-            "from the final evaluation) against environment steps: mean over seeds, band the "
-            "95% t-interval over the curve episodes (their regret averaged over the seeds), "
-            "thin lines single seeds. Steps to reach a "
-            "relative regret: the first evaluation point from which a seed's curve stays at or "
-            "below it, median over seeds (not reached: at least half the seeds never do).",
+            "from the final evaluation) against environment steps, one figure per plant, one "
+            "panel per task, both axes logarithmic: the line is the mean over seeds, the band "
+            "the range (min–max) of the seeds' own curves (each seed's mean over its curve "
+            "episodes). Step 0, the untrained policy, cannot sit on a log axis and is left out "
+            "(its value is in curves.csv). Points beyond 10^4 % (lost) or diverged are drawn "
+            "at that level with ▲, points at or below 0 at the bottom edge with ▼: none is "
+            "dropped. Horizontal lines: the discount floor of each learner's γ (dotted, in its "
+            "colour; grey when shared, or the task's default γ when no learner discounts) and "
+            "ZeroInput (dashed grey). Steps to reach a relative regret: the first evaluation "
+            "point from which a seed's curve stays at or below it, median over seeds (not "
+            "reached: at least half the seeds never do).",
             "",
             _write_table(out_dir, "samples", samples, shown_sample_table(samples)),
             "",
             "Data: [samples.csv](samples.csv), [curves.csv](curves.csv).",
             "",
         ]
-        for env in curves["env"].unique():
-            written.append(curve_figure(curves, store, regret, env, out_dir))
-            lines += [f"![learning curves, {env}]({written[-1].name})", ""]
+        floors = task_floors(store, regret)
+        curve_plants = curves["env"].map(plant_of)
+        for plant in dict.fromkeys(curve_plants):
+            envs = [
+                e for e in regret["env"].unique() if e in set(curves["env"][curve_plants == plant])
+            ]
+            written.append(curve_figure(curves, regret, floors, plant, envs, styles, out_dir))
+            lines += [f"![learning curves, {plant}]({written[-1].name})", ""]
     budgets = budget_table(store)
     lines += [
         "",
@@ -439,4 +525,8 @@ def write_report(runs_dir: Path, out_dir: Path, config: Path | None = None) -> P
     for stale in {*out_dir.glob("relative_regret*.png"), *out_dir.glob("curves-*.png")}:
         if stale not in written:  # a figure of an earlier report that this one replaced
             stale.unlink()
+    if readme is not None:
+        report = Path(os.path.relpath(path.resolve(), readme.resolve().parent)).as_posix()
+        source = f"From the run store `{runs_dir}`; the whole report: [{report}]({report})."
+        write_readme_summary(readme, f"{block}\n{source}")
     return path

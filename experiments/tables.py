@@ -17,6 +17,9 @@ from lqbench.controllers import CONTROLLERS
 from lqbench.envs.plants import lost_episodes
 from lqbench.envs.registration import plant_record, reference_kind
 from lqbench.experiments.evaluation import exact_cost, exact_regret, mean_interval, steps_to_reach
+from lqbench.experiments.formatting import share_text  # noqa: F401  (re-exported)
+from lqbench.experiments.palette import method_sort_key
+from lqbench.experiments.protocol import task_default_gamma, task_discount_floor
 from lqbench.experiments.specs import method_key
 from lqbench.experiments.store import (
     COMPLETE_FILE,
@@ -46,16 +49,18 @@ TABLE_COLUMNS = [
     "relative regret",
     "exact regret",
     "median regret",
+    "median relative regret",
+    "mean regret (not lost)",
+    "relative regret (not lost)",
     "lost",
     "diverged",
+    "learned",
+    "gamma",
+    "floor",
+    "tuned",
 ]
 #: Relative regret thresholds of the sample-efficiency table.
 THRESHOLDS = (0.1, 0.01)
-
-
-def share_text(x: float) -> str:
-    """A fraction of episodes as text: ``0%`` only when there are none, ``<1%`` when some."""
-    return "0%" if x == 0 else "<1%" if x < 0.01 else f"{x:.0%}"
 
 
 @dataclass
@@ -64,10 +69,11 @@ class RunStore:
 
     Attributes:
         runs: One row per finished or failed run: env, method, seed, status, error, budget,
-            optimal_cost, exact_regret, train_seconds, learned, settings (JSON), and for a run
-            that raised (status ``failed``, ``failed.json``) the stage it failed in
-            (``failed_stage``: ``train`` or ``evaluate``; empty for finished runs) and its
-            failure marker (``failure_file``).
+            optimal_cost, exact_regret, train_seconds, learned, settings (JSON), from its
+            resolved config env_id, env_kwargs (JSON), gamma (``method_gamma``; None without)
+            and tuned (``tuning_of``), and for a run that raised (status ``failed``,
+            ``failed.json``) the stage it failed in (``failed_stage``: ``train`` or
+            ``evaluate``; empty for finished runs) and its failure marker (``failure_file``).
         episodes: One row per final evaluation episode: env, method, seed, episode_seed, J,
             J_optimal, regret.
         curves: One row per learning-curve episode: env, method, seed, steps, episode_seed, J,
@@ -111,6 +117,45 @@ def _settings(method: dict, learned: bool) -> str:
         parts.append(f"{noise['kind']} action noise sigma={noise['sigma']:g}")
     parts += [f"{k}={_compact(v)}" for k, v in sorted(method["hyperparams"].items())]
     return ", ".join(parts)
+
+
+def tuning_of(method: dict) -> str:
+    """Whether a resolved method was tuned, from its tuning record: ``yes (N trials)`` when the
+    method dict holds ``tuning: {"trials": N, ...}``, ``yes`` for a record without a trial
+    count, ``no`` without a record (every run stored before tuning existed)."""
+    record = method.get("tuning")
+    if not record:
+        return "no"
+    trials = record.get("trials") if isinstance(record, dict) else None
+    if isinstance(trials, int) and not isinstance(trials, bool):
+        return f"yes ({trials} trial{'s' * (trials != 1)})"
+    return "yes"
+
+
+def method_gamma(method: dict, learned: bool) -> float | None:
+    """The discount a learned run trained with: its resolved ``hyperparams.gamma`` (the
+    protocol fills in the task's default for a learner that discounts); None for a learner
+    that does not discount (ARS, IdentifiedLQR) and for a model-based method."""
+    gamma = (method.get("hyperparams") or {}).get("gamma") if learned else None
+    return float(gamma) if isinstance(gamma, int | float) and not isinstance(gamma, bool) else None
+
+
+def run_floor(env_id: str, kwargs: dict | None, gamma: float | None) -> float:
+    """The discount floor of a run: ``task_discount_floor`` of its task at its ``gamma``
+    (``DiscountedLQR(gamma)``'s exact relative regret: what discounting alone costs).
+
+    NaN without a ``gamma``, and for a task that is not today's (an older version of the id,
+    whose plant may differ from today's; an id that no longer builds): the floor depends on the
+    task's model, which only today's version gives.
+    """
+    if gamma is None or (isinstance(gamma, float) and np.isnan(gamma)):
+        return np.nan
+    try:
+        if plant_record(env_id).id != env_id.rpartition(":")[2]:
+            return np.nan
+        return task_discount_floor(env_id, kwargs, gamma)
+    except (gym.error.Error, ValueError, TypeError, ImportError):
+        return np.nan
 
 
 def stated_exact_regret(resolved: dict, optimal: float) -> float | None:
@@ -183,7 +228,14 @@ def collect(runs_dir: Path) -> RunStore:
             "seed": resolved["seed"],
         }
         learned = "curve" in resolved
-        settings = {"learned": learned, "settings": _settings(method, learned)}
+        settings = {
+            "learned": learned,
+            "settings": _settings(method, learned),
+            "env_id": resolved["env"]["id"],
+            "env_kwargs": json.dumps(resolved["env"].get("kwargs") or {}, sort_keys=True),
+            "gamma": method_gamma(method, learned),
+            "tuned": tuning_of(method),
+        }
         if complete is None:
             runs.append({**key, **_failed_row(directory, failure, resolved), **settings})
             continue
@@ -268,15 +320,30 @@ def regret_table(store: RunStore) -> pd.DataFrame:
     NaN otherwise); ``diverged`` is the fraction of episodes with infinite cost (they make the
     mean infinite: counted, never dropped or capped); ``lost`` is the fraction whose cost is
     above ``SAT_LOST_FACTOR`` times ``E[J*]`` or infinite (the policy did not bring the plant
-    back, ``lost_episodes``): a finite mean can be all lost episodes. A (env, method)
+    back, ``lost_episodes``): a finite mean can be all lost episodes.
+
+    A mean is dominated by its lost episodes (two of 200 that cost 2.4e9 x ``E[J*]`` turn a
+    24 % median into a 2.4e9 % mean), so beside it: the ``median regret`` (and ``median relative
+    regret``) and the ``mean regret (not lost)`` (and relative) over the episodes that are not
+    lost, NaN when all are. Like ``lost`` and ``diverged``, they are over every (seed, episode)
+    pair: a typical episode of a typical trained policy.
+
+    ``gamma`` is the discount of a learned method's runs (``method_gamma``; NaN without one
+    or when its seeds differ), ``floor`` its discount floor (``run_floor``) and ``tuned``
+    whether it was tuned (``tuning_of``; empty for model-based methods). A (env, method)
     with a failed run (a baseline that cannot be built, or a run that raised) has status
     ``failed (k/n seeds)`` and NaN numbers: the seeds that finished are not averaged alone.
+    Rows are in store order of the envs and ``method_sort_key`` order within each.
     """
     rows = []
     optimal_of = store.runs.groupby("env")["optimal_cost"].first()  # first known, over methods
     for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
         optimal = float(optimal_of[env])
         budget = int(runs["budget"].iloc[0])
+        learned = bool(runs["learned"].iloc[0])
+        gammas = set(runs["gamma"].dropna())
+        gamma = float(gammas.pop()) if len(gammas) == 1 else np.nan
+        first = runs.iloc[0]
         row = {
             "env": env,
             "method": method,
@@ -284,6 +351,10 @@ def regret_table(store: RunStore) -> pd.DataFrame:
             "budget (steps)": f"{budget:,}" if budget else "—",
             "seeds": len(runs),
             "E[J*]": optimal,
+            "learned": learned,
+            "gamma": gamma,
+            "floor": run_floor(first["env_id"], json.loads(first["env_kwargs"]), gamma),
+            "tuned": ", ".join(sorted(set(runs["tuned"]))) if learned else "",
         }
         failed = runs[runs["status"] != "ok"]
         if len(failed):
@@ -293,7 +364,10 @@ def regret_table(store: RunStore) -> pd.DataFrame:
         regret, lo, hi = mean_interval(per_episode_mean(g))
         _, slo, shi = mean_interval(g.groupby("seed")["regret"].mean().to_numpy())
         exact = runs["exact_regret"].astype(float)
-        J = g["J"].to_numpy()
+        J, episode_regret = g["J"].to_numpy(), g["regret"].to_numpy()
+        lost = lost_episodes(J, optimal)
+        median = float(np.median(episode_regret))
+        kept = float(np.mean(episode_regret[~lost])) if (~lost).any() else np.nan
         rows.append(
             {
                 **row,
@@ -306,12 +380,73 @@ def regret_table(store: RunStore) -> pd.DataFrame:
                 "seed high": shi,
                 "relative regret": regret / optimal,
                 "exact regret": float(exact.iloc[0]) if exact.notna().all() else np.nan,
-                "median regret": float(np.median(g["regret"].to_numpy())),
-                "lost": float(np.mean(lost_episodes(J, optimal))),
+                "median regret": median,
+                "median relative regret": median / optimal,
+                "mean regret (not lost)": kept,
+                "relative regret (not lost)": kept / optimal,
+                "lost": float(np.mean(lost)),
                 "diverged": float(np.mean(~np.isfinite(J))),
             }
         )
-    return pd.DataFrame(rows, columns=TABLE_COLUMNS)
+    table = pd.DataFrame(rows, columns=TABLE_COLUMNS)
+    return sort_methods(table)
+
+
+def sort_methods(table: pd.DataFrame) -> pd.DataFrame:
+    """A table's rows with the envs in the order they come and the methods of each env in
+    ``method_sort_key`` order (baselines, then learners); needs ``env``, ``method`` and
+    ``learned`` columns."""
+    if table.empty:
+        return table
+    env_rank = {env: i for i, env in enumerate(dict.fromkeys(table["env"]))}
+    keys = [
+        (env_rank[e], *method_sort_key(m, bool(learned)))
+        for e, m, learned in zip(table["env"], table["method"], table["learned"], strict=True)
+    ]
+    order = sorted(range(len(table)), key=keys.__getitem__)
+    return table.iloc[order].reset_index(drop=True)
+
+
+@dataclass(frozen=True)
+class FloorLine:
+    """A discount floor drawn on a task's learning curves.
+
+    Attributes:
+        gamma: The discount.
+        floor: ``DiscountedLQR(gamma)``'s exact relative regret (``run_floor``; NaN where the
+            task is not today's).
+        methods: The learners that trained with this ``gamma``; empty for the task's default
+            (drawn when no learner of the task discounts).
+    """
+
+    gamma: float
+    floor: float
+    methods: tuple[str, ...]
+
+
+def task_floors(store: RunStore, regret: pd.DataFrame) -> dict[str, list[FloorLine]]:
+    """The discount floors of each env's learners, one per distinct ``gamma`` (smallest
+    first); for an env whose learners have no ``gamma`` (ARS, IdentifiedLQR), the floor of the
+    task's default discount (``task_default_gamma``), where today's task builds."""
+    out: dict[str, list[FloorLine]] = {}
+    learned = regret[regret["learned"].astype(bool)]
+    for env, rows in learned.groupby("env", sort=False):
+        lines = [
+            FloorLine(float(gamma), float(g["floor"].iloc[0]), tuple(g["method"]))
+            for gamma, g in rows.dropna(subset=["gamma"]).groupby("gamma")
+        ]
+        if not lines:
+            run = store.runs[store.runs["env"] == env].iloc[0]
+            kwargs = json.loads(run["env_kwargs"])
+            try:
+                gamma = task_default_gamma(run["env_id"], kwargs)
+            except (gym.error.Error, ValueError, TypeError, ImportError):
+                gamma = None
+            if gamma is not None:
+                floor = run_floor(run["env_id"], kwargs, gamma)
+                lines = [FloorLine(gamma, floor, ())]
+        out[env] = lines
+    return out
 
 
 def curve_table(store: RunStore) -> pd.DataFrame:
@@ -320,7 +455,8 @@ def curve_table(store: RunStore) -> pd.DataFrame:
     ``relative regret`` is the mean over all seeds' curve episodes divided by ``E[J*]`` (equal
     to the mean of the per-seed means: every seed has the same episodes); the interval is
     the 95% t-interval over the curve episodes of their regret averaged over the seeds (the
-    episode is the independent unit, as in ``regret_table``).
+    episode is the independent unit, as in ``regret_table``); ``seed min`` and ``seed max``
+    bound the seeds' own curves (each seed's mean relative regret over its curve episodes).
     """
     if store.curves.empty:
         return pd.DataFrame()
@@ -328,6 +464,7 @@ def curve_table(store: RunStore) -> pd.DataFrame:
     rows = []
     for (env, method, steps), g in store.curves.groupby(["env", "method", "steps"], sort=False):
         mean, lo, hi = mean_interval(per_episode_mean(g))
+        per_seed = g.groupby("seed")["regret"].mean().to_numpy() / optimal[env]
         rows.append(
             {
                 "env": env,
@@ -337,6 +474,8 @@ def curve_table(store: RunStore) -> pd.DataFrame:
                 "relative regret": mean / optimal[env],
                 "low": lo / optimal[env],
                 "high": hi / optimal[env],
+                "seed min": float(per_seed.min()),
+                "seed max": float(per_seed.max()),
                 "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
             }
         )
@@ -350,7 +489,8 @@ def sample_table(store: RunStore) -> pd.DataFrame:
     curve episodes at each point); the table gives the median over seeds, a seed that never
     reaches the threshold counting as infinite (so the median is "not reached" when at
     least half the seeds do not reach it), and how many seeds reached it. A seed whose run
-    failed has no curve and counts as not reaching the threshold.
+    failed has no curve and counts as not reaching the threshold. Rows in ``sort_methods``
+    order.
     """
     if store.curves.empty:
         return pd.DataFrame()
@@ -376,11 +516,13 @@ def sample_table(store: RunStore) -> pd.DataFrame:
             row[f"steps to {threshold:.0%}"] = float(np.median(values))
             row[f"seeds reaching {threshold:.0%}"] = f"{np.isfinite(values).sum()}/{len(values)}"
         rows.append(row)
-    return pd.DataFrame(rows)
+    table = pd.DataFrame(rows).assign(learned=True)
+    return sort_methods(table).drop(columns="learned")
 
 
 def budget_table(store: RunStore) -> pd.DataFrame:
-    """What each method was given: steps, settings, and mean training wall time per run."""
+    """What each method was given: steps, settings, and mean training wall time per run (rows
+    in ``sort_methods`` order)."""
     rows = []
     for (env, method), runs in store.runs.groupby(["env", "method"], sort=False):
         budget = int(runs["budget"].iloc[0])
@@ -395,6 +537,7 @@ def budget_table(store: RunStore) -> pd.DataFrame:
                 "train seconds / run": f"{seconds:.1f}" if budget else "—",
                 "steps / s": f"{trained / seconds:,.0f}" if budget and seconds > 0 else "—",
                 "settings": runs["settings"].iloc[0],
+                "learned": bool(runs["learned"].iloc[0]),
             }
         )
-    return pd.DataFrame(rows)
+    return sort_methods(pd.DataFrame(rows)).drop(columns="learned")

@@ -15,6 +15,7 @@ import pytest
 from lqbench.envs import make_task
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import load_config
+from lqbench.experiments.protocol import task_discount_floor
 from lqbench.experiments.runner import run_sweep
 from tests.experiments.test_config import GOOD, write_config
 
@@ -68,13 +69,14 @@ def sweep(tmp_path_factory):
 def test_report_files_exist_and_parse(sweep):
     rep = sweep / "rep"
     text = (rep / "report.md").read_text()
-    assert "\n| env " in text and "mean regret" in text and "95% CI (episodes)" in text
+    assert "\n| env " in text and "relative regret" in text and "95% CI (episodes)" in text
+    assert text.index("## Summary") < text.index("## Regret")
     assert "## Learning curves" in text and "## Training budgets" in text
-    for name in ("regret", "samples", "budgets"):
+    for name in ("summary", "regret", "samples", "budgets"):
         assert not pd.read_csv(rep / f"{name}.csv").empty
         assert "\\begin{tabular}" in (rep / f"{name}.tex").read_text()
         assert f"({name}.csv)" in text or name == "budgets"
-    for png in ("relative_regret.png", "curves-DoubleIntegrator-v1.png"):
+    for png in ("relative_regret.png", "curves-DoubleIntegrator.png"):
         assert f"]({png})" in text
         image = matplotlib.image.imread(rep / png)
         assert image.ndim == 3 and image.shape[0] > 200 and image.shape[1] > 400
@@ -106,6 +108,14 @@ def test_regret_table_against_theory(sweep):
         assert row["diverged"] == 0.0
         assert row["regret low"] <= row["mean regret"] <= row["regret high"]
         assert row["relative regret"] == pytest.approx(row["mean regret"] / row["E[J*]"])
+        # the floor beside it is DiscountedLQR's exact relative regret at the run's gamma
+        resolved = json.loads(
+            (sweep / "runs" / RUN[0] / RUN[1] / method / "seed0" / "config.json").read_text()
+        )
+        gamma = resolved["method"]["hyperparams"]["gamma"]
+        assert row["gamma"] == gamma
+        floor = task_discount_floor("lqbench/DoubleIntegrator-v1", {}, gamma)
+        assert row["floor"] == pytest.approx(floor, rel=1e-9)  # the CSV keeps 10 digits
 
 
 @pytest.mark.slow
@@ -332,7 +342,7 @@ def test_large_reports_get_one_regret_figure_per_plant(sweep, tmp_path, monkeypa
         assert f"]({name})" in text
         assert matplotlib.image.imread(out / name).ndim == 3
     assert not (out / "relative_regret.png").exists()  # the figure it replaces is removed
-    assert (out / "curves-DoubleIntegrator-v1.png").exists()
+    assert (out / "curves-DoubleIntegrator.png").exists()
 
 
 def test_subcommands_have_help(capsys):

@@ -15,27 +15,39 @@ ENV = "lqbench/DoubleIntegrator-v1"
 OPTIMAL = 10.0
 
 
-def _store(regrets: dict[str, np.ndarray], steps: int | None = None) -> RunStore:
+def _store(
+    regrets: dict[str, np.ndarray],
+    steps: int | None = None,
+    learned: dict[str, float | None] | None = None,
+    env: str = ENV,
+) -> RunStore:
     """One env; ``regrets[method]`` has shape (seeds, episodes); every seed runs the same
-    episode seeds, as the evaluation protocol does."""
+    episode seeds, as the evaluation protocol does. ``learned`` maps the learned methods to
+    their ``gamma`` (None: a learner that does not discount); the others are baselines."""
+    learned = learned or {}
     runs, episodes = [], []
     for method, r in regrets.items():
         for seed, row in enumerate(r):
             runs.append(
                 {
-                    "env": ENV,
+                    "env": env,
                     "method": method,
                     "seed": seed,
                     "status": "ok",
-                    "budget": 0,
+                    "budget": 1000 if method in learned else 0,
                     "optimal_cost": OPTIMAL,
                     "exact_regret": np.nan,
+                    "learned": method in learned,
+                    "env_id": env,
+                    "env_kwargs": "{}",
+                    "gamma": learned.get(method),
+                    "tuned": "no",
                 }
             )
             for i, value in enumerate(row):
                 episodes.append(
                     {
-                        "env": ENV,
+                        "env": env,
                         "method": method,
                         "seed": seed,
                         "episode_seed": 1_000_000 + i,
@@ -200,3 +212,126 @@ def test_the_table_reader_equals_reading_each_file(tmp_path):
     expected = pd.concat([expected, frames[2]], ignore_index=True)
     pd.testing.assert_frame_equal(reader.frame(), expected)
     assert _TableReader().frame().empty
+
+
+def test_two_lost_episodes_of_200_decide_the_mean_not_the_median():
+    """198 episodes at 24 % relative regret and two lost ones at 2.4e10 x E[J*]: the mean is
+    2.4e8 x E[J*] (2.4e10 %), the median stays 24 % and so does the mean over the episodes
+    that are not lost; the shown row says lost (x1e8) for the mean and 24 % for the others."""
+    from lqbench.experiments.report import shown_regret_table
+
+    r = np.full((1, 200), 0.24 * OPTIMAL)
+    r[0, [17, 130]] = 2.4e10 * OPTIMAL
+    row = regret_table(_store({"PPO": r}, learned={"PPO": 0.99})).iloc[0]
+    assert row["relative regret"] == pytest.approx((198 * 0.24 + 2 * 2.4e10) / 200)
+    assert row["median relative regret"] == pytest.approx(0.24)
+    assert row["median regret"] == pytest.approx(0.24 * OPTIMAL)
+    assert row["lost"] == pytest.approx(0.01)
+    assert row["mean regret (not lost)"] == pytest.approx(0.24 * OPTIMAL)
+    assert row["relative regret (not lost)"] == pytest.approx(0.24)
+    shown = shown_regret_table(regret_table(_store({"PPO": r}, learned={"PPO": 0.99}))).iloc[0]
+    assert shown["relative regret"] == "lost (×1e8)"
+    assert (shown["median"], shown["mean (not lost)"], shown["lost"]) == ("24%", "24%", "1%")
+
+
+def test_the_statistics_pool_every_seed_and_episode():
+    """Median, lost share and the mean over non-lost episodes are over the (seed, episode)
+    pairs: a seed that lost an episode another seed kept loses only its own."""
+    from lqbench.envs.plants import SAT_LOST_FACTOR
+
+    lost = 10 * SAT_LOST_FACTOR * OPTIMAL
+    r = np.array([[1.0, 2.0, 3.0, lost], [5.0, 6.0, 7.0, 8.0]])
+    row = regret_table(_store({"SAC": r}, learned={"SAC": 0.98})).iloc[0]
+    assert row["median regret"] == pytest.approx(np.median(r.ravel()))
+    assert row["lost"] == pytest.approx(1 / 8)
+    assert row["mean regret (not lost)"] == pytest.approx(np.mean([1, 2, 3, 5, 6, 7, 8]))
+    all_lost = regret_table(_store({"SAC": np.full((2, 3), lost)}, learned={"SAC": 0.98}))
+    assert all_lost["lost"].iloc[0] == 1.0 and np.isnan(all_lost["mean regret (not lost)"].iloc[0])
+
+
+def test_a_single_seed_interval_is_shown_as_a_dash():
+    from lqbench.experiments.report import shown_regret_table
+
+    r = np.random.default_rng(3).exponential(1.0, size=(1, 20))
+    table = regret_table(_store({"PPO": r}, learned={"PPO": 0.99}))
+    assert np.isnan(table["seed low"].iloc[0])
+    shown = shown_regret_table(table)
+    assert shown["95% CI (seeds)"].iloc[0] == "—"
+    assert shown["95% CI (episodes)"].iloc[0].startswith("[")
+    assert "nan" not in shown.to_markdown(index=False)
+
+
+def test_rows_are_baselines_first_then_learners_in_the_fixed_order():
+    r = np.zeros((1, 3))
+    methods = ["TD3", "ZeroInput", "PPO-stack4", "LQR", "PPO", "MyLearner"]
+    learned = {"TD3": 0.99, "PPO-stack4": 0.99, "PPO": 0.99, "MyLearner": None}
+    table = regret_table(_store(dict.fromkeys(methods, r), learned=learned))
+    assert list(table["method"]) == ["LQR", "ZeroInput", "PPO", "PPO-stack4", "TD3", "MyLearner"]
+
+
+def test_tuning_of_reads_the_tuning_record():
+    from lqbench.experiments.tables import tuning_of
+
+    assert tuning_of({"name": "PPO", "hyperparams": {}}) == "no"
+    assert tuning_of({"name": "PPO", "tuning": None}) == "no"
+    assert tuning_of({"name": "PPO", "tuning": {"trials": 20, "budget": 1000}}) == (
+        "yes (20 trials)"
+    )
+    assert tuning_of({"name": "PPO", "tuning": {"trials": 1}}) == "yes (1 trial)"
+    assert tuning_of({"name": "PPO", "tuning": {"study": "x"}}) == "yes"
+
+
+def _learned_run(root, env_id: str, label: str, hyperparams: dict, tuning=None) -> None:
+    """A finished learned run whose resolved method has ``hyperparams`` (and ``tuning``)."""
+    from lqbench.experiments.store import write_json
+
+    directory = root / env_id.split("/")[1] / label / "seed0"
+    directory.mkdir(parents=True)
+    method = {
+        "name": "PPO",
+        "label": label,
+        "options": {},
+        "total_timesteps": 1000,
+        "policy": "MlpPolicy",
+        "n_envs": 1,
+        "hyperparams": hyperparams,
+        **({"tuning": tuning} if tuning is not None else {}),
+    }
+    write_json(
+        directory / "config.json",
+        {"env": {"id": env_id, "kwargs": {}}, "method": method, "seed": 0, "curve": {}},
+    )
+    write_json(directory / "complete.json", {"status": "ok", "optimal_cost": OPTIMAL})
+    pd.DataFrame(
+        {"episode_seed": [1], "J": [2 * OPTIMAL], "J_optimal": [OPTIMAL], "regret": [OPTIMAL]}
+    ).to_csv(directory / "episodes.csv", index=False)
+
+
+def test_the_floor_column_is_the_discount_floor_at_the_runs_gamma(tmp_path):
+    """The floor of a learned row is ``task_discount_floor`` at the gamma of its resolved
+    config; a learner without gamma has none (—); a run of an older version of the task has
+    its gamma but no floor (n/a: today's plant is not its plant)."""
+    from lqbench.experiments.protocol import task_discount_floor
+    from lqbench.experiments.report import shown_regret_table
+    from lqbench.experiments.tables import collect
+
+    _learned_run(tmp_path, ENV, "PPO", {"gamma": 0.95}, tuning={"trials": 12})
+    _learned_run(tmp_path, ENV, "PPO-g999", {"gamma": 0.999})
+    _learned_run(tmp_path, ENV, "NoDiscount", {})
+    old = "lqbench/DoubleIntegrator-v0"
+    _learned_run(tmp_path, old, "PPO", {"gamma": 0.95})
+    table = regret_table(collect(tmp_path))
+    rows = table.set_index(["env", "method"])
+    for label, gamma in (("PPO", 0.95), ("PPO-g999", 0.999)):
+        assert rows.loc[(ENV, label), "gamma"] == gamma
+        assert rows.loc[(ENV, label), "floor"] == task_discount_floor(ENV, {}, gamma)
+    assert rows.loc[(ENV, "PPO"), "floor"] > rows.loc[(ENV, "PPO-g999"), "floor"] > 0
+    assert np.isnan(rows.loc[(ENV, "NoDiscount"), "gamma"])
+    assert np.isnan(rows.loc[(old, "PPO"), "floor"])
+    shown = shown_regret_table(table).set_index(["env", "method"])
+    floor = task_discount_floor(ENV, {}, 0.95)
+    assert shown.loc[(ENV, "PPO"), "floor"] == f"{100 * floor:.3g}% (γ=0.95)"
+    assert shown.loc[(ENV, "NoDiscount"), "floor"] == "—"
+    assert shown.loc[(old, "PPO"), "floor"] == "n/a (γ=0.95)"
+    assert shown.loc[(ENV, "PPO"), "tuned"] == "yes (12 trials)"
+    assert shown.loc[(ENV, "NoDiscount"), "tuned"] == "no"
