@@ -34,9 +34,10 @@ lint: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/lqbench bench
 
-# The whole benchmark (hours; resumes where it stopped) -> reports/full/
+# The whole benchmark (hours; resumes where it stopped) -> reports/full/, and its summary
+# into README.md
 full: $(STAMP)
-	$(BIN)/lqbench run configs/full.yaml --report-dir reports/full --jobs 2
+	$(BIN)/lqbench run configs/full.yaml --report-dir reports/full --readme README.md --jobs 2
 
 clean:
 	rm -rf $(VENV) runs
