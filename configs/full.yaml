@@ -1,11 +1,17 @@
-# The whole benchmark: every registered task x every applicable method, 5 seeds.
-# Sized for about 6 hours on 2 cores (lqbench run configs/full.yaml --jobs 2). Measured with
-# --jobs 2 on a shared 2-core machine, the 1475 runs' own wall-clock times of training and
-# evaluation sum to 14.3 hours (about 7 hours elapsed, two runs at a time); that store predates
-# the recording of CPU time, so its CPU-hours are not known (a wall-clock sum on a loaded
-# machine exceeds them). The sweep resumes, so it may be produced over several sittings. Regret is measured at the stated budgets:
-# PPO and A2C 100k steps, RecurrentPPO 30k (LSTM of 32), SAC, TD3 and DDPG 10k (about 2.7k,
-# 5k, 370, 170, 300 and 370 steps/s on one core).
+# The whole benchmark: every registered task x every applicable method, 5 seeds, under the
+# training protocol (state-bound termination at 10 sigma, reward normalisation, each task's
+# default discount: lqbench list-envs). Every RL learner gets the same budget, 100k environment
+# steps, on- and off-policy alike; IdentifiedLQR 10k (its curve covers 10^2 ... 10^4 steps).
+#
+# CPU cost, estimated from single-run throughput on one core of this machine (PPO and A2C about
+# 2.7k steps/s, ARS faster, RecurrentPPO (LSTM 32) about 1k, SAC, TD3 and DDPG about 370 with
+# 64x64 networks): the 450 off-policy runs dominate at about 5 minutes each, about 38
+# CPU-hours; everything else (1160 runs) adds about 8. The sweep resumes where it stopped
+# (lqbench run configs/full.yaml --jobs 2), so it may be produced over several sittings.
+#
+# Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
+# steps on the nominal task of each plant family, about 11 CPU-hours (the off-policy methods
+# about 80% of it).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -46,36 +52,6 @@ envs:
   - id: lqbench/Random-PO-v0
 methods:
   - name: LQR
-    envs:
-      - lqbench/DoubleIntegrator-v1
-      - lqbench/DoubleIntegrator-Finite-v1
-      - lqbench/DoubleIntegrator-Sat-v1
-      - lqbench/GraphLaplacian-v0
-      - lqbench/GraphLaplacian-Finite-v0
-      - lqbench/GraphLaplacian-Sat-v0
-      - lqbench/CartPole-v1
-      - lqbench/CartPole-Finite-v1
-      - lqbench/CartPole-Sat-v1
-      - lqbench/MassSpringDamper-v1
-      - lqbench/MassSpringDamper-Finite-v1
-      - lqbench/MassSpringDamper-Sat-v1
-      - lqbench/MassSpringDamper6-v1
-      - lqbench/MassSpringDamper6-Finite-v1
-      - lqbench/MassSpringDamper6-Sat-v1
-      - lqbench/Quadrotor-v1
-      - lqbench/Quadrotor-Finite-v1
-      - lqbench/Quadrotor-Sat-v1
-      - lqbench/Spacecraft-v1
-      - lqbench/Spacecraft-Finite-v1
-      - lqbench/Spacecraft-Sat-v1
-      - lqbench/ShearBuilding-v1
-      - lqbench/ShearBuilding-Finite-v1
-      - lqbench/ShearBuilding-Sat-v1
-      - lqbench/Random-v0
-      - lqbench/Random-Finite-v0
-      - lqbench/Random-Sat-v0
-  - name: DiscountedLQR
-    options: {gamma: 0.98}
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1
@@ -149,14 +125,42 @@ methods:
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
   - name: ZeroInput  # u = 0 on every task: what leaving the plant alone costs
+  - name: IdentifiedLQR  # least squares from observations, actions and rewards, then LQR
+    total_timesteps: 10000
+    envs:
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
-    normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       n_steps: 512
       batch_size: 128
-      gamma: 0.98
       learning_rate: lin_3e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
   - name: PPO
@@ -164,11 +168,9 @@ methods:
     n_envs: 4
     total_timesteps: 100000
     frame_stack: 4
-    normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       n_steps: 512
       batch_size: 128
-      gamma: 0.98
       learning_rate: lin_3e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
     envs:
@@ -183,12 +185,10 @@ methods:
       - lqbench/Random-PO-v0
   - name: RecurrentPPO
     n_envs: 4
-    total_timesteps: 30000
-    normalize: {norm_obs: false, norm_reward: true}
+    total_timesteps: 100000
     hyperparams:
       n_steps: 256
       batch_size: 128
-      gamma: 0.98
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64], lstm_hidden_size: 32}
     envs:
       - lqbench/DoubleIntegrator-PO-v1
@@ -203,10 +203,8 @@ methods:
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
-    normalize: {norm_obs: false, norm_reward: true}
     hyperparams:
       n_steps: 8
-      gamma: 0.98
       learning_rate: lin_7e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
     envs:
@@ -237,22 +235,48 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+  - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
+    total_timesteps: 100000
+    envs:
+      - lqbench/DoubleIntegrator-v1
+      - lqbench/DoubleIntegrator-Finite-v1
+      - lqbench/DoubleIntegrator-Sat-v1
+      - lqbench/GraphLaplacian-v0
+      - lqbench/GraphLaplacian-Finite-v0
+      - lqbench/GraphLaplacian-Sat-v0
+      - lqbench/CartPole-v1
+      - lqbench/CartPole-Finite-v1
+      - lqbench/CartPole-Sat-v1
+      - lqbench/MassSpringDamper-v1
+      - lqbench/MassSpringDamper-Finite-v1
+      - lqbench/MassSpringDamper-Sat-v1
+      - lqbench/MassSpringDamper6-v1
+      - lqbench/MassSpringDamper6-Finite-v1
+      - lqbench/MassSpringDamper6-Sat-v1
+      - lqbench/Quadrotor-v1
+      - lqbench/Quadrotor-Finite-v1
+      - lqbench/Quadrotor-Sat-v1
+      - lqbench/Spacecraft-v1
+      - lqbench/Spacecraft-Finite-v1
+      - lqbench/Spacecraft-Sat-v1
+      - lqbench/ShearBuilding-v1
+      - lqbench/ShearBuilding-Finite-v1
+      - lqbench/ShearBuilding-Sat-v1
+      - lqbench/Random-v0
+      - lqbench/Random-Finite-v0
+      - lqbench/Random-Sat-v0
   - name: SAC
-    total_timesteps: 10000
-    normalize: {norm_obs: false, norm_reward: true}
+    total_timesteps: 100000
     hyperparams:
       learning_starts: 1000
-      gamma: 0.98
       learning_rate: 0.001
       ent_coef: auto_0.1
       policy_kwargs: {net_arch: [64, 64]}
   - name: TD3
-    total_timesteps: 10000
-    normalize: {norm_obs: false, norm_reward: true}
+    total_timesteps: 100000
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000
-      gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -283,12 +307,10 @@ methods:
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
   - name: DDPG
-    total_timesteps: 10000
-    normalize: {norm_obs: false, norm_reward: true}
+    total_timesteps: 100000
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000
-      gamma: 0.98
       policy_kwargs: {net_arch: [64, 64]}
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -324,4 +346,17 @@ evaluation:
   seed: 1000000
   curve_episodes: 20
   curve_seed: 1500000
-  frequency: 5000
+tuning:
+  trials: 10
+  steps: 20000
+  seeds: [100, 101]
+  envs:
+    - lqbench/DoubleIntegrator-v1
+    - lqbench/GraphLaplacian-v0
+    - lqbench/CartPole-v1
+    - lqbench/MassSpringDamper-v1
+    - lqbench/MassSpringDamper6-v1
+    - lqbench/Quadrotor-v1
+    - lqbench/Spacecraft-v1
+    - lqbench/ShearBuilding-v1
+    - lqbench/Random-v0

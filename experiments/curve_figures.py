@@ -1,8 +1,9 @@
 """The headline figure of a plant: relative regret against environment steps, log–log.
 
 One panel per task of the plant (nominal, finite-horizon, partially observed, saturated, ...);
-in each, every learner's mean relative regret over its seeds (line) and the range of its
-seeds' own curves (band: min–max over seeds of each seed's mean over its curve episodes), the
+in each, every learner's median relative regret over its seeds' curve episodes (line: a mean
+is decided by its worst episodes and stays lost while most episodes are learned) and the range
+of its seeds' own median curves (band: min–max over seeds), the
 discount floor of each learner's ``gamma`` (dotted; the task's default ``gamma`` when no
 learner discounts) and ZeroInput (what leaving the plant alone costs) as horizontal lines.
 
@@ -30,6 +31,8 @@ from lqbench.experiments.palette import MethodStyle
 from lqbench.experiments.summary import ZERO_INPUT
 from lqbench.experiments.tables import FloorLine
 
+#: The ``curve_table`` columns drawn: the line, the band's bottom and top.
+CURVE_COLUMNS = ("median relative regret", "seed median min", "seed median max")
 #: Where lost and diverged points are drawn (relative regret; 10^4 %).
 CURVE_TOP = LOST_RELATIVE
 #: The lowest the axis goes, whatever the data (relative regret; 10^-6 %).
@@ -59,8 +62,7 @@ def _panel_range(data: pd.DataFrame, lines: list[float]) -> tuple[float, float, 
     then shows with room above it for each learner's row of lost markers, ``LOST_STEP``
     apart)."""
     values = np.concatenate(
-        [data[c].to_numpy(dtype=float) for c in ("relative regret", "seed min", "seed max")]
-        + [np.asarray(lines, dtype=float)]
+        [data[c].to_numpy(dtype=float) for c in CURVE_COLUMNS] + [np.asarray(lines, dtype=float)]
     )
     values = values[~np.isnan(values)]
     clipped = bool((values > CURVE_TOP).any())
@@ -144,9 +146,10 @@ def _panel(
         g = data[data["method"] == method].sort_values("steps")
         steps = g["steps"].to_numpy(dtype=float)
         level = CURVE_TOP * LOST_STEP ** (i + 1)
-        mean, above, below = _placed(g["relative regret"].to_numpy(), bottom, level)
-        low, _, _ = _placed(g["seed min"].to_numpy(), bottom)
-        high, _, _ = _placed(g["seed max"].to_numpy(), bottom)
+        line, low, high = (g[c].to_numpy() for c in CURVE_COLUMNS)
+        mean, above, below = _placed(line, bottom, level)
+        low, _, _ = _placed(low, bottom)
+        high, _, _ = _placed(high, bottom)
         seeds = int(g["seeds"].max())
         ax.fill_between(steps, low, high, color=style.color, alpha=0.18, lw=0)
         ax.plot(steps, mean, color=style.color, lw=1.8, label=f"{method} ({seeds} seeds)")

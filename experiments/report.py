@@ -474,16 +474,17 @@ def write_report(
             "",
             "Relative regret on the learning-curve episodes (seeds disjoint from training and "
             "from the final evaluation) against environment steps, one figure per plant, one "
-            "panel per task, both axes logarithmic: the line is the mean over seeds, the band "
-            "the range (min–max) of the seeds' own curves (each seed's mean over its curve "
-            "episodes). Step 0, the untrained policy, cannot sit on a log axis and is left out "
-            "(its value is in curves.csv). Points beyond 10^4 % (lost) or diverged are drawn "
-            "at that level with ▲, points at or below 0 at the bottom edge with ▼: none is "
-            "dropped. Horizontal lines: the discount floor of each learner's γ (dotted, in its "
-            "colour; grey when shared, or the task's default γ when no learner discounts) and "
-            "ZeroInput (dashed grey). Steps to reach a relative regret: the first evaluation "
-            "point from which a seed's curve stays at or below it, median over seeds (not "
-            "reached: at least half the seeds never do).",
+            "panel per task, both axes logarithmic: the line is the median relative regret over "
+            "all seeds' curve episodes (a mean is decided by its worst episodes and stays lost "
+            "while most episodes are learned; the means are in curves.csv), the band the range "
+            "(min–max) of the seeds' own median curves. Step 0, the untrained policy, cannot sit "
+            "on a log axis and is left out (its value is in curves.csv). Points beyond 10^4 % "
+            "(lost) or diverged are drawn at that level with ▲, points at or below 0 at the "
+            "bottom edge with ▼: none is dropped. Horizontal lines: the discount floor of each "
+            "learner's γ (dotted, in its colour; grey when shared, or the task's default γ when "
+            "no learner discounts) and ZeroInput (dashed grey). Steps to reach a relative regret:"
+            " the first evaluation point from which a seed's mean curve stays at or below it, "
+            "median over seeds (not reached: at least half the seeds never do).",
             "",
             _write_table(out_dir, "samples", samples, shown_sample_table(samples)),
             "",

@@ -459,6 +459,9 @@ def curve_table(store: RunStore) -> pd.DataFrame:
     the 95% t-interval over the curve episodes of their regret averaged over the seeds (the
     episode is the independent unit, as in ``regret_table``); ``seed min`` and ``seed max``
     bound the seeds' own curves (each seed's mean relative regret over its curve episodes).
+    ``median relative regret`` is the median over all (seed, episode) pairs, and ``seed
+    median min`` / ``seed median max`` bound the seeds' median curves: a mean is decided by
+    its worst episodes, so a curve whose mean stays lost can still show learning in its median.
     """
     if store.curves.empty:
         return pd.DataFrame()
@@ -467,6 +470,7 @@ def curve_table(store: RunStore) -> pd.DataFrame:
     for (env, method, steps), g in store.curves.groupby(["env", "method", "steps"], sort=False):
         mean, lo, hi = mean_interval(per_episode_mean(g))
         per_seed = g.groupby("seed")["regret"].mean().to_numpy() / optimal[env]
+        seed_median = g.groupby("seed")["regret"].median().to_numpy() / optimal[env]
         rows.append(
             {
                 "env": env,
@@ -478,6 +482,9 @@ def curve_table(store: RunStore) -> pd.DataFrame:
                 "high": hi / optimal[env],
                 "seed min": float(per_seed.min()),
                 "seed max": float(per_seed.max()),
+                "median relative regret": float(np.median(g["regret"])) / optimal[env],
+                "seed median min": float(seed_median.min()),
+                "seed median max": float(seed_median.max()),
                 "diverged": float(np.mean(~np.isfinite(g["J"].to_numpy()))),
             }
         )

@@ -45,12 +45,19 @@ GOOD = {
         {
             "name": "TD3",
             "total_timesteps": 160,
+            "normalize": False,
             "action_noise": {"kind": "normal", "sigma": 0.1},
             "hyperparams": {"learning_starts": 64, "policy_kwargs": {"net_arch": [16, 16]}},
         },
     ],
     "seeds": [0, 1],
-    "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2, "frequency": 128},
+    "evaluation": {
+        "episodes": 4,
+        "seed": 1_000_000,
+        "curve_episodes": 2,
+        "curve_spacing": "linear",
+        "frequency": 128,
+    },
 }
 
 
@@ -443,14 +450,15 @@ def test_run_hash_covers_only_what_determines_the_run(tmp_path):
     assert config_hash(more.resolved()) != config_hash(ppo.resolved())
     assert config_hash(more.resolved_training()) == config_hash(ppo.resolved_training())
     # the learning curve belongs to training; controllers have none
-    denser = changed(ppo, points_per_decade=8)
-    assert config_hash(denser.resolved_training()) != config_hash(ppo.resolved_training())
+    log = changed(ppo, curve_spacing="log")
+    assert config_hash(log.resolved_training()) != config_hash(ppo.resolved_training())
+    denser = changed(log, points_per_decade=8)
+    assert config_hash(denser.resolved_training()) != config_hash(log.resolved_training())
     assert config_hash(changed(lqr, points_per_decade=8).resolved()) == config_hash(lqr.resolved())
     # the spacing's own parameter counts, the other spacing's does not
-    assert config_hash(changed(ppo, frequency=64).resolved()) == config_hash(ppo.resolved())
-    linear = changed(ppo, curve_spacing="linear")
-    assert config_hash(linear.resolved()) != config_hash(ppo.resolved())
-    assert config_hash(changed(linear, frequency=64).resolved()) != config_hash(linear.resolved())
+    assert config_hash(changed(log, frequency=64).resolved()) == config_hash(log.resolved())
+    assert config_hash(changed(ppo, frequency=64).resolved()) != config_hash(ppo.resolved())
+    assert config_hash(changed(ppo, points_per_decade=8).resolved()) == config_hash(ppo.resolved())
 
 
 def test_curve_points_are_log_spaced_from_100_or_linear_and_include_start_and_budget():

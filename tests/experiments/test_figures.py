@@ -26,7 +26,8 @@ LEARNED = {"PPO": 0.99, "SAC": 0.98, "PPO-stack4": 0.99}
 
 def _curve_store() -> RunStore:
     """LQR and ZeroInput, and three learners with learning curves at ``STEPS`` (2 seeds x 4
-    episodes): PPO improves, SAC has a diverged point, a lost one and one below zero."""
+    episodes): PPO improves, SAC has a diverged point, a lost one and one below zero (in its
+    median, which the figure draws, as in its mean)."""
     rng = np.random.default_rng(0)
     final = {
         "LQR": np.zeros((2, 4)),
@@ -37,8 +38,8 @@ def _curve_store() -> RunStore:
     frames = []
     for k, steps in enumerate(STEPS):
         r = {m: rng.exponential(OPTIMAL / (k + 1), (2, 4)) for m in LEARNED}
-        if steps == 100:
-            r["SAC"][0, 1] = np.inf
+        if steps == 100:  # most episodes diverged: the median too
+            r["SAC"][:, :3] = np.inf
         if steps == 178:
             r["SAC"][:, :] = 1e3 * SAT_LOST_FACTOR * OPTIMAL
         if steps == 316:
@@ -134,6 +135,8 @@ def test_curve_points_off_the_log_axis_are_drawn_at_its_edges():
     curves = curve_table(store)
     sac = curves[curves["method"] == "SAC"].set_index("steps")["relative regret"]
     assert np.isinf(sac[100]) and sac[178] > CURVE_TOP and sac[316] < 0
+    median = curves[curves["method"] == "SAC"].set_index("steps")["median relative regret"]
+    assert np.isinf(median[100]) and median[178] > CURVE_TOP and median[316] < 0
     fig = draw_curves(curves, regret, {}, [ENV], styles, "t")
     ax = fig.axes[0]
     bottom, _ = ax.get_ylim()
@@ -153,3 +156,14 @@ def test_curve_points_off_the_log_axis_are_drawn_at_its_edges():
             assert 0 not in list(line.get_xdata())
     ppo = next(line for line in ax.get_lines() if line.get_label().startswith("PPO ("))
     assert list(ppo.get_xdata()) == [100, 178, 316]
+
+
+def test_curve_table_medians_are_over_all_episodes_and_per_seed():
+    store = _curve_store()
+    curves = curve_table(store).set_index(["method", "steps"])
+    for (method, steps), g in store.curves.groupby(["method", "steps"]):
+        row = curves.loc[(method, steps)]
+        assert row["median relative regret"] == np.median(g["regret"]) / OPTIMAL
+        per_seed = g.groupby("seed")["regret"].median() / OPTIMAL
+        assert row["seed median min"] == per_seed.min()
+        assert row["seed median max"] == per_seed.max()

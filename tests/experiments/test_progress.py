@@ -132,7 +132,7 @@ def test_an_old_store_states_its_wall_clock_time_as_such(copy, capsys):
 
 def test_the_full_benchmark_cost_is_stated_as_the_wall_clock_time_it_measured():
     """The committed full benchmark's store has the runs' wall-clock times only: the README
-    and full.yaml state their sum as wall-clock hours (with --jobs 2), not as CPU-hours."""
+    states their sum as wall-clock hours (with --jobs 2), not as CPU-hours."""
     times = [run_seconds(json.loads(p.read_text())) for p in _markers(ROOT / "runs" / "full")]
     assert len(times) == 1475 and all(cpu is None for _, cpu in times)
     wall = [w for w, _ in times]
@@ -141,7 +141,7 @@ def test_the_full_benchmark_cost_is_stated_as_the_wall_clock_time_it_measured():
     assert (
         text == f"{figure} wall-clock hours summed over the runs (their CPU time was not recorded)"
     )
-    for doc in (ROOT / "README.md", ROOT / "configs" / "full.yaml"):
+    for doc in (ROOT / "README.md",):
         words = " ".join(doc.read_text().replace("#", " ").split())
         assert f"{figure} CPU-hours" not in words, doc
         assert f"wall-clock times of training and evaluation sum to {figure} hours" in words, doc
