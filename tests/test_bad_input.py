@@ -308,18 +308,27 @@ def test_configs_are_accepted_or_rejected_with_a_config_error(tmp_path_factory, 
     )
 )
 def test_cli_arguments_end_in_an_exit_code_not_a_traceback(argv, capsys):
-    """Random arguments of the read-only commands: a usage error (argparse's exit 2), a clear
-    error (exit 2) or success, never a traceback."""
+    """Random arguments of the commands that train nothing: a usage error (argparse's exit 2),
+    a clear error (exit 2) or success, never a traceback. They run in an empty folder, so a
+    relative store (``runs``) is missing and no report is written over the committed ones."""
+    import os
+    import tempfile
+
     from lqbench.experiments.cli import main
 
     if argv[0] not in ("report", "list-envs", "bench"):
         argv = ["report", *argv]
     if argv[0] == "bench" and "--list" not in argv:
         argv = [*argv, "--list"]  # list only: never run the benchmark scripts
-    try:
-        code = main(argv)
-    except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
-        code = exc.code
+    here = os.getcwd()
+    with tempfile.TemporaryDirectory() as empty:
+        os.chdir(empty)
+        try:
+            code = main(argv)
+        except SystemExit as exc:  # argparse: --help (0) or a usage error (2)
+            code = exc.code
+        finally:
+            os.chdir(here)
     assert code in (0, 2), (argv, code)
     capsys.readouterr()
 
@@ -340,3 +349,22 @@ def test_plant_factories(plant, variant, name, value):
 
     pb = _answers_or_documented(lambda: make_task(plant, variant, **{name: value}))
     assert pb is None or _finite((pb.A, pb.B, pb.Q, pb.R, pb.W))
+
+
+@pytest.mark.parametrize("plant", sorted(__import__("lqbench.envs", fromlist=["PLANTS"]).PLANTS))
+def test_every_physical_argument_of_every_plant_refuses_zero_by_name(plant):
+    """Each plant argument of ``POSITIVE_ARGUMENTS`` that the plant takes (directly or, like
+    MassSpringDamper6, through the function it wraps) is refused at 0 with its name."""
+    import inspect
+
+    from lqbench.envs import PLANTS, ProblemError, make_task
+    from lqbench.envs.plants._common import POSITIVE_ARGUMENTS
+
+    params = inspect.signature(PLANTS[plant]).parameters
+    if plant != "GraphLaplacian":  # a discrete-time plant with no physical parameter
+        assert set(params) & POSITIVE_ARGUMENTS, plant
+    for name in sorted(set(params) & POSITIVE_ARGUMENTS):
+        default = params[name].default
+        zero = tuple(0.0 for _ in default) if isinstance(default, tuple) else 0
+        with pytest.raises(ProblemError, match=rf"{name} of {plant} must be a finite number > 0"):
+            make_task(plant, **{name: zero})

@@ -90,3 +90,8 @@ def mass_spring_damper(
 def mass_spring_damper_6(**kwargs: object) -> LQProblem:
     """``mass_spring_damper(6, 2, **kwargs)``: dm_control's ``lqr_6_2``, six bodies, two motors."""
     return mass_spring_damper(6, 2, **kwargs)  # type: ignore[arg-type]
+
+
+# its keywords are mass_spring_damper's: inspect.signature follows this, so the argument checks
+# (check_plant_arguments) and the help see them
+mass_spring_damper_6.__wrapped__ = mass_spring_damper  # type: ignore[attr-defined]
