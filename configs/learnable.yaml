@@ -1,8 +1,9 @@
 # The training protocol's check on the three fully observed nominal tasks that must be
 # learnable (DoubleIntegrator, CartPole, Quadrotor): every learner untuned with full.yaml's
 # settings at an equal 50k-step budget, IdentifiedLQR at 10k, 200 evaluation episodes per seed.
-# About 1.5 CPU-hours with both seeds (the 18 off-policy runs about 3 to 5 minutes each on one
-# core of this 2-core machine): lqbench run configs/learnable.yaml --jobs 2.
+# About 1.2 CPU-hours with both seeds (measured: 0.69 for its 45 runs without the off-policy
+# learners' seed 1, each off-policy run 3 to 5 minutes on one core of this 2-core machine):
+# lqbench run configs/learnable.yaml --jobs 2.
 name: learnable
 envs:
   - id: lqbench/DoubleIntegrator-v1
