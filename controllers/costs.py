@@ -201,11 +201,8 @@ def optimal_state_moments(problem: LQProblem) -> tuple[NDArray[np.float64], NDAr
     """
     pb = problem
     n, T = pb.n, pb.horizon
-    if pb.infinite_horizon:
-        K, _ = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
-        gains = np.broadcast_to(K, (T, pb.m, n))
-    else:
-        gains = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, T)[0]
+    # the optimal gains, as optimal_cost takes them (stationary on an infinite task: Qf = P_inf)
+    gains = riccati_recursion(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, T)[0]
     mean, variance = np.empty((T + 1, n)), np.empty((T + 1, n))
     mu = pb.x0_mean.copy()
     if pb.fully_observed:

@@ -93,6 +93,7 @@ class EnvFactory:
         self.spec = env
         self.state_bound = state_bound
         self._prototype: gym.Env | None = None
+        self._bound: Any = None  # the protocol's StateBound, from the prototype's problem
 
     def __call__(self) -> gym.Env:
         """A fresh single env."""
@@ -102,10 +103,11 @@ class EnvFactory:
         return env if self.state_bound is None else self._bounded(env)
 
     def _bounded(self, env: gym.Env) -> gym.Env:
-        from lqbench.experiments.protocol import StateBoundWrapper, task_state_bound
+        from lqbench.experiments.protocol import StateBoundWrapper, state_bound
 
-        bound = task_state_bound(self.spec.id, self.spec.kwargs, self.state_bound)
-        return StateBoundWrapper(env, bound)
+        if self._bound is None:
+            self._bound = state_bound(env.unwrapped.problem, self.state_bound)
+        return StateBoundWrapper(env, self._bound)
 
     def vector_env(self, n_envs: int, seed: int) -> Any:
         """An SB3 ``VecEnv`` of ``n_envs`` envs, env ``i`` seeded ``seed + i``: the native

@@ -237,13 +237,3 @@ def task_discount_floor(env_id: str, kwargs: dict[str, Any] | None, gamma: float
 def task_default_gamma(env_id: str, kwargs: dict[str, Any] | None = None) -> float:
     """``default_gamma`` of a registered task (cached)."""
     return _first_gamma(lambda gamma: task_discount_floor(env_id, kwargs, gamma))
-
-
-@functools.lru_cache(maxsize=512)
-def _bound(env_id: str, kwargs_json: str, multiple: float) -> StateBound:
-    return state_bound(_problem(env_id, kwargs_json), multiple)
-
-
-def task_state_bound(env_id: str, kwargs: dict[str, Any] | None, multiple: float) -> StateBound:
-    """``state_bound`` of a registered task (cached)."""
-    return _bound(env_id, json.dumps(kwargs or {}, sort_keys=True), float(multiple))
