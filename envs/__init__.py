@@ -1,13 +1,24 @@
 """Linear-quadratic problems, the plant catalogue and Gymnasium environments.
 
 Importing this package registers the catalogue's ids ``lqbench/<Plant>[-Finite|-PO|-Sat]-v<k>``
-with Gymnasium, each through a ``PlantRecord`` with a single-env ``entry_point`` and a natively
+and the MuJoCo tasks with their linear twins (``mujoco_registration``) with Gymnasium, each
+through a ``PlantRecord`` with a single-env ``entry_point`` and (linear tasks) a natively
 batched ``vector_entry_point``; other modules register their plants with ``register_plant``.
 """
 
 from __future__ import annotations
 
 from lqbench.envs.linear_env import LinearQuadraticEnv, episode_streams
+from lqbench.envs.mujoco_env import MuJoCoPlant, MuJoCoQuadraticEnv
+from lqbench.envs.mujoco_model import Equilibrium, EquilibriumError, solve_equilibrium
+from lqbench.envs.mujoco_registration import (
+    MUJOCO_VARIANTS,
+    WIDE_SPREAD,
+    make_mujoco_env,
+    mujoco_id,
+    register_mujoco_envs,
+    twin_problem,
+)
 from lqbench.envs.plants import (
     PLANTS,
     cart_pole,
@@ -19,8 +30,10 @@ from lqbench.envs.plants import (
     shear_building,
     spacecraft,
 )
+from lqbench.envs.plants.mujoco_plants import MUJOCO_PLANTS
 from lqbench.envs.problem import ContinuousModel, LQProblem, ProblemError
 from lqbench.envs.registration import (
+    FAMILY_SUFFIXES,
     PLANT_VERSIONS,
     RECORDS,
     REFERENCE_KINDS,
@@ -44,19 +57,28 @@ from lqbench.lq.structure import is_detectable, is_stabilisable
 from lqbench.lq.validation import MatrixError
 
 register_envs()
+register_mujoco_envs()
 
 __all__ = [
+    "FAMILY_SUFFIXES",
+    "MUJOCO_PLANTS",
+    "MUJOCO_VARIANTS",
     "PLANTS",
     "PLANT_VERSIONS",
     "RECORDS",
     "REFERENCE_KINDS",
     "VARIANTS",
+    "WIDE_SPREAD",
     "AutoresetMode",
     "ContinuousModel",
+    "Equilibrium",
+    "EquilibriumError",
     "LQProblem",
     "LinearQuadraticEnv",
     "LinearQuadraticVectorEnv",
     "MatrixError",
+    "MuJoCoPlant",
+    "MuJoCoQuadraticEnv",
     "PlantRecord",
     "ProblemError",
     "RiccatiError",
@@ -68,19 +90,24 @@ __all__ = [
     "graph_laplacian",
     "is_detectable",
     "is_stabilisable",
+    "make_mujoco_env",
     "make_plant_env",
     "make_plant_vector_env",
     "make_task",
     "mass_spring_damper",
+    "mujoco_id",
     "plant_family",
     "plant_record",
     "quadrotor",
     "random_system",
     "reference_kind",
     "register_envs",
+    "register_mujoco_envs",
     "register_plant",
     "shear_building",
+    "solve_equilibrium",
     "spacecraft",
     "spawn_seeds",
     "task_fingerprint",
+    "twin_problem",
 ]

@@ -43,6 +43,9 @@ from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 
 #: Variant name -> id suffix.
 VARIANTS = {"nominal": "", "finite": "-Finite", "po": "-PO", "sat": "-Sat"}
+#: Id suffixes that name a task built around a plant (``plant_family`` strips them): the
+#: catalogue's ``VARIANTS`` and the initial-spread variant ``-Wide`` of the MuJoCo tasks.
+FAMILY_SUFFIXES: tuple[str, ...] = (*VARIANTS.values(), "-Wide")
 #: Terminal weight of the finite-horizon variant, relative to the infinite-horizon value P_inf.
 FINITE_QF_FACTOR = 0.5
 #: Input box of the saturated variant, in episode-RMS sizes of each optimal input
@@ -402,7 +405,7 @@ def env_id(plant: str, variant: str = "nominal") -> str:
 
 def plant_family(env_id: str) -> str:
     """The plant family of a task id: the id without its ``module:`` prefix, its variant suffix
-    (``VARIANTS``) and its version, e.g. ``lqbench/CartPole`` for ``lqbench/CartPole-v1``,
+    (``FAMILY_SUFFIXES``) and its version, e.g. ``lqbench/CartPole`` for ``lqbench/CartPole-v1``,
     ``-Sat-v1``, ``-PO-v1`` and ``-Finite-v1``.
 
     Tasks of one family share the plant and differ in the task built around it, so
@@ -419,7 +422,7 @@ def plant_family(env_id: str) -> str:
             f"found {env_id!r}"
         )
     name = match["name"]
-    for suffix in VARIANTS.values():
+    for suffix in FAMILY_SUFFIXES:
         plant = name.removesuffix(suffix)
         if suffix and plant != name and not plant.endswith("/"):
             return plant

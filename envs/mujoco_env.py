@@ -1,0 +1,400 @@
+"""Gymnasium environment for a nonlinear MuJoCo plant with a quadratic cost about an equilibrium,
+and its linear twin (``linearize()``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import NDArray
+
+from lqbench.envs.linear_env import (
+    LARGE_ACTION,
+    NOISE_BLOCK,
+    check_large_action,
+    episode_entropy,
+    episode_streams,
+    noise_block,
+    noise_factor,
+)
+from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilibrium
+from lqbench.envs.problem import LQProblem, ProblemError
+from lqbench.lq.validation import real_array
+
+#: Integrator names -> MuJoCo's enum (``mjd_transitionFD`` supports all but RK4).
+INTEGRATORS = {
+    "euler": mujoco.mjtIntegrator.mjINT_EULER,
+    "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+}
+
+
+@dataclass(frozen=True, eq=False)
+class MuJoCoPlant:
+    """A MuJoCo model with the quadratic cost, noise, initial spread and region of its task.
+
+    All vectors over the state error ``dx = (dq, qvel)`` have ``2 nv`` entries (tangent
+    coordinates, ``mujoco_model``), those over the inputs ``nu`` entries (actuator units).
+
+    Attributes:
+        name: Plant name (``MuJoCoCartPole``).
+        model_path: The MJCF file. Every actuator must be ``ctrllimited``: its ``ctrlrange``
+            half-width is the input for action 1.
+        frame_skip: ``mj_step`` calls per env step.
+        state_weights: Diagonal of ``Q`` (per env step).
+        input_weights: Diagonal of ``R`` (per env step, per actuator unit squared).
+        force_noise: (nv,) standard deviation of the generalised force ``qfrc_applied`` drawn
+            for each env step and held over its sub-steps [N or N m].
+        x0_std: (2nv,) standard deviation of ``dx[0]`` at spread 1.
+        region: (2nv,) the episode is lost when some ``|dx_i| > region_i``.
+        measured: The position coordinates (indices into ``dq``) the ``-PO`` sensors measure.
+        sensor_noise: Standard deviation of each of those sensors.
+        free_qpos: ``qpos`` coordinates solved for in the equilibrium (besides the controls).
+        horizon: Episode length in env steps.
+        timestep: ``mj_step`` time step [s]; None: the model's.
+    """
+
+    name: str
+    model_path: Path
+    frame_skip: int
+    state_weights: tuple[float, ...]
+    input_weights: tuple[float, ...]
+    force_noise: tuple[float, ...]
+    x0_std: tuple[float, ...]
+    region: tuple[float, ...]
+    measured: tuple[int, ...]
+    sensor_noise: tuple[float, ...]
+    free_qpos: tuple[int, ...] = ()
+    horizon: int = 250
+    timestep: float | None = None
+
+    def load(self, timestep: float | None = None, integrator: str | None = None) -> mujoco.MjModel:
+        """The compiled model, with ``timestep`` (or the plant's) as its time step and
+        ``integrator`` (a key of ``INTEGRATORS``; None: the model's)."""
+        model = mujoco.MjModel.from_xml_path(str(self.model_path))
+        step = timestep if timestep is not None else self.timestep
+        if step is not None:
+            model.opt.timestep = step
+        if integrator is not None:
+            if integrator not in INTEGRATORS:
+                raise ValueError(
+                    f"integrator of {self.name} must be one of {sorted(INTEGRATORS)}; "
+                    f"found {integrator!r}"
+                )
+            model.opt.integrator = INTEGRATORS[integrator]
+        # a diverging state ends the episode as lost instead of being reset by MuJoCo
+        model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+        return model
+
+
+def _positive_number(name: str, value: Any, owner: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 < value < np.inf:
+        raise ValueError(f"{name} of {owner} must be a finite number > 0; found {value!r}")
+    return float(value)
+
+
+class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
+    r"""## Description
+
+    A MuJoCo model stepped ``frame_skip`` times per env step with the control and a random
+    generalised force held, scored by a quadratic cost about an equilibrium
+    ``(q*, qvel = 0, u*)``:
+
+    .. math::
+        c_k = dx_k' Q\, dx_k + du_k' R\, du_k,\qquad
+        dx = (\mathrm{mj\_differentiatePos}(q^*, q),\ \dot q),\quad du = u - u^*.
+
+    The equilibrium comes from ``mj_inverse`` with ``qacc = 0``: ``u*`` and the plant's
+    ``free_qpos`` coordinates are solved so that the residual generalised force vanishes
+    (``solve_equilibrium``). ``linearize()`` returns the linear twin, an ``LQProblem`` whose
+    optimum is the small-signal reference (``env.unwrapped.problem`` is that twin).
+
+    ## Action Space
+
+    ``Box(-1, 1, (nu,), float32)``: ``u = u* + h a`` with ``h`` the half-width of each
+    actuator's ``ctrlrange`` (the twin's ``u_scale``), applied as given (MuJoCo's clamping
+    disabled) unless ``saturate``, which clips ``a`` to ``[-1, 1]`` (the ``ctrlrange`` when
+    ``u*`` is its centre). Non-finite or wrongly shaped actions raise ``ValueError``; a step
+    whose largest ``|a|`` exceeds ``large_action`` reports it as ``info["large_action"]``.
+
+    ## Observation Space
+
+    ``Box(-inf, inf, (d,), float32)``: ``observe="state"``: ``dx`` (``2 nv``); ``"output"``:
+    ``y = dq[measured] + v``, joint-position sensors with white noise. With ``time_aware``
+    the normalised time ``k / T`` is appended.
+
+    ## Rewards
+
+    ``r = -c`` in the plant's units, ``info["cost"] = c`` (on the state before the step). The
+    last step reports ``info["terminal_cost"] = dx_T' Qf dx_T`` (``Qf = P_inf`` of the twin on
+    an infinite-horizon task, kept out of the reward there; added on a finite one).
+
+    ## Starting State
+
+    ``dx[0] ~ N(0, diag((spread * x0_std)^2))``. ``dx[0]``, the generalised forces
+    ``f ~ N(0, diag(force_noise^2))`` and the sensor noise come from three generators derived
+    from the episode seed (``episode_streams``): no draw depends on the actions.
+
+    ## Episode End
+
+    Truncated (infinite horizon) or terminated (finite) after ``T`` steps. When the state
+    leaves the plant's region (some ``|dx_i| > region_i``, or not finite) before step ``T``,
+    the episode is *lost*: it terminates with ``info["lost"] = True`` and
+    ``info["terminal_cost"]`` is the held-at-the-bound penalty
+    ``(T - k) sum_i Q_ii region_i^2 + sum_i Qf_ii region_i^2`` (``k`` steps done), charged in
+    the reward too, so that leaving is never cheaper than staying at the bound.
+
+    ## Arguments
+
+    * ``plant``: the ``MuJoCoPlant``.
+    * ``observe``: ``"state"`` or ``"output"``.
+    * ``spread``: multiple of ``x0_std`` (> 0).
+    * ``finite_qf_factor``: None: infinite-horizon task; a number: finite task with
+      ``Qf = finite_qf_factor * P_inf``.
+    * ``saturate``, ``time_aware``, ``large_action``: as above.
+    * ``frame_skip``, ``timestep``, ``integrator``: override the plant's (``INTEGRATORS``).
+
+    ## Version History
+
+    * v0: initial version.
+    """
+
+    metadata = {"render_modes": []}  # noqa: RUF012
+
+    def __init__(
+        self,
+        plant: MuJoCoPlant,
+        *,
+        observe: Literal["state", "output"] = "state",
+        spread: float = 1.0,
+        finite_qf_factor: float | None = None,
+        saturate: bool = False,
+        time_aware: bool = False,
+        large_action: float | None = LARGE_ACTION,
+        frame_skip: int | None = None,
+        timestep: float | None = None,
+        integrator: str | None = None,
+        task_name: str | None = None,
+        render_mode: None = None,
+    ) -> None:
+        owner = task_name or plant.name
+        if not isinstance(plant, MuJoCoPlant):
+            raise TypeError(f"plant must be a MuJoCoPlant; found {type(plant).__name__}")
+        if observe not in ("state", "output"):
+            raise ValueError(f"observe of {owner} must be 'state' or 'output'; found {observe!r}")
+        if render_mode is not None:
+            raise ValueError(f"render_mode must be None (no rendering); found {render_mode!r}")
+        self.plant = plant
+        self.observe = observe
+        self.spread = _positive_number("spread", spread, owner)
+        self.saturate = bool(saturate)
+        self.time_aware = bool(time_aware)
+        self.large_action = check_large_action(large_action, owner)
+        self.frame_skip = plant.frame_skip if frame_skip is None else frame_skip
+        if isinstance(self.frame_skip, bool) or not isinstance(self.frame_skip, int):
+            raise ValueError(f"frame_skip of {owner} must be an integer >= 1; found {frame_skip!r}")
+        if self.frame_skip < 1:
+            raise ValueError(f"frame_skip of {owner} must be an integer >= 1; found {frame_skip!r}")
+        self._owner = owner
+        model = plant.load(timestep, integrator)
+        self.model = model
+        nv, nu = model.nv, model.nu
+        for name, value, size in (
+            ("state_weights", plant.state_weights, 2 * nv),
+            ("x0_std", plant.x0_std, 2 * nv),
+            ("region", plant.region, 2 * nv),
+            ("input_weights", plant.input_weights, nu),
+            ("force_noise", plant.force_noise, nv),
+            ("sensor_noise", plant.sensor_noise, len(plant.measured)),
+        ):
+            if len(value) != size:
+                raise ValueError(f"{name} of {owner} must have {size} entries; found {len(value)}")
+        if not np.all(model.actuator_ctrllimited):
+            raise ValueError(
+                f"{owner}: every actuator needs a ctrlrange (it sets the input for action 1); "
+                f"found ctrllimited={model.actuator_ctrllimited.tolist()}"
+            )
+        self.equilibrium: Equilibrium = solve_equilibrium(
+            model, model.qpos0.copy(), free_qpos=plant.free_qpos, name=owner
+        )
+        if not self.saturate:
+            model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
+        self.u_scale = 0.5 * (model.actuator_ctrlrange[:, 1] - model.actuator_ctrlrange[:, 0])
+        self.Q = np.diag(np.asarray(plant.state_weights, dtype=np.float64))
+        self.R = np.diag(np.asarray(plant.input_weights, dtype=np.float64))
+        self.region = np.asarray(plant.region, dtype=np.float64)
+        self._stepper = TangentStepper(model, self.equilibrium, self.frame_skip)
+        self._x0_std = self.spread * np.asarray(plant.x0_std, dtype=np.float64)
+        self._w_factor = noise_factor(np.diag(np.square(plant.force_noise)))
+        self._measured = np.asarray(plant.measured, dtype=np.int64)
+        V = np.diag(np.square(plant.sensor_noise))
+        self._v_factor = noise_factor(V) if observe == "output" else None
+        self.problem = self.linearize(finite_qf_factor=finite_qf_factor)
+        pb = self.problem
+        self._terminal = pb.terminal_weight
+        self._bound_rate = float(np.sum(np.diag(self.Q) * self.region**2))
+        self._bound_terminal = float(np.sum(np.diag(self._terminal) * self.region**2))
+        obs_dim = (2 * nv if observe == "state" else len(plant.measured)) + int(self.time_aware)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (nu,), np.float32)
+        self._finite_qf_factor = finite_qf_factor
+        self._k = -1
+        self._dx = np.zeros(2 * nv)
+
+    # -- the linear twin -------------------------------------------------------------------
+
+    def linearize(self, *, finite_qf_factor: float | None = None) -> LQProblem:
+        """The linear twin of the task: ``dx+ = A dx + B du + w`` about the equilibrium.
+
+        ``A``, ``B`` and the force map ``G`` are centred finite differences of the whole env
+        step (``TangentStepper.linearize``); ``B`` acts on physical inputs with
+        ``u_scale = h`` (so the twin's normalised actions are the env's); ``Q``, ``R`` are the
+        cost's; ``W = G diag(force_noise^2) G'``; ``x0 ~ N(0, diag((spread x0_std)^2))``; on
+        ``-PO`` ``C`` selects the measured positions and ``V = diag(sensor_noise^2)``.
+
+        Args:
+            finite_qf_factor: None: the env's own task (the default); else the finite task
+                with ``Qf = finite_qf_factor * P_inf``.
+
+        Raises:
+            ProblemError: The twin is not a valid LQ problem (e.g. not stabilisable).
+        """
+        if finite_qf_factor is None:
+            finite_qf_factor = getattr(self, "_finite_qf_factor", None)
+        A, B, G = TangentStepper(self.model, self.equilibrium, self.frame_skip).linearize()
+        nv = self.model.nv
+        force_var = np.diag(np.square(self.plant.force_noise))
+        W = G @ force_var @ G.T
+        options: dict[str, Any] = {}
+        if self.observe == "output":
+            options["C"] = np.eye(2 * nv)[self._measured]
+            options["V"] = np.diag(np.square(self.plant.sensor_noise))
+        pb = LQProblem(
+            A,
+            B,
+            self.Q,
+            self.R,
+            W=0.5 * (W + W.T),
+            x0_mean=np.zeros(2 * nv),
+            x0_cov=np.diag(self._x0_std**2),
+            horizon=self.plant.horizon,
+            u_scale=self.u_scale,
+            saturate=self.saturate,
+            dt=float(self.model.opt.timestep * self.frame_skip),
+            name=self._owner,
+            **options,
+        )
+        if finite_qf_factor is not None:
+            factor = _positive_number("finite_qf_factor", finite_qf_factor, self._owner)
+            pb = pb.replace(Qf=factor * pb.terminal_weight)
+        return pb
+
+    def transition_fd(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``(A, B)`` of the env step from ``mjd_transitionFD`` composed over the sub-steps.
+
+        Raises:
+            ValueError: The model integrates with RK4, which ``mjd_transitionFD`` does not
+                support (build the env with another ``integrator`` to compare).
+        """
+        if self.model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4:
+            raise ValueError(
+                f"{self.name}: mjd_transitionFD does not support the RK4 integrator; found "
+                "integrator RK4 (build the env with integrator='euler', 'implicit' or "
+                "'implicitfast')"
+            )
+        return TangentStepper(self.model, self.equilibrium, self.frame_skip).transition_fd()
+
+    # -- the env ---------------------------------------------------------------------------
+
+    @property
+    def name(self) -> str:
+        """The env's name in messages: the spec id when registered, else the task name."""
+        return self.spec.id if self.spec is not None else self._owner
+
+    @property
+    def state(self) -> NDArray[np.float64]:
+        """The current state error ``dx`` (float64, a copy)."""
+        return self._dx.copy()
+
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[NDArray[np.float32], dict[str, Any]]:
+        super().reset(seed=seed)
+        if options:
+            raise ValueError(f"{self.name}: reset takes no options; found {sorted(options)}")
+        x0_rng, self._w_rng, self._v_rng = episode_streams(episode_entropy(self.np_random))
+        dx0 = self._x0_std * x0_rng.standard_normal(self._x0_std.shape[0])
+        self._stepper.set_state(dx0)
+        self._dx = self._stepper.state()
+        self._k = 0
+        return self._observation(), {}
+
+    def step(
+        self, action: NDArray[np.float32]
+    ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
+        T, nu = self.problem.horizon, self.model.nu
+        if self._k < 0 or self._k >= T:
+            raise RuntimeError(f"{self.name}: call reset() before step() (episode is over)")
+        a = real_array(action, f"{self.name}: action")
+        if a.shape != (nu,) and not (a.shape == () and nu == 1):
+            raise ValueError(f"{self.name}: action must have shape ({nu},); found shape {a.shape}")
+        a = a.reshape(nu)
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{self.name}: action must be finite; found {a}")
+        largest = float(np.abs(a).max()) if nu else 0.0
+        if self.saturate:
+            a = np.clip(a, -1.0, 1.0)
+        du = self.u_scale * a
+        dx = self._dx
+        cost = float(dx @ self.Q @ dx + du @ self.R @ du)
+        k = self._k
+        if k % NOISE_BLOCK == 0:
+            self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)
+        force = None if self._w is None else self._w[k % NOISE_BLOCK]
+        self._stepper.advance(self.equilibrium.ctrl + du, force)
+        self._dx = self._stepper.state()
+        self._k += 1
+        info: dict[str, Any] = {"cost": cost}
+        if self.large_action is not None and largest > self.large_action:
+            info["large_action"] = largest
+        reward = -cost
+        lost = not np.all(np.abs(self._dx) <= self.region)  # NaN counts as outside
+        done = self._k == T
+        terminated = done and not self.problem.infinite_horizon
+        truncated = done and self.problem.infinite_horizon
+        if lost:
+            info["lost"] = True
+        if lost and not done:
+            penalty = (T - self._k) * self._bound_rate + self._bound_terminal
+            info["terminal_cost"] = penalty
+            reward -= penalty
+            terminated = True
+        elif done:
+            terminal = float(self._dx @ self._terminal @ self._dx)
+            info["terminal_cost"] = terminal
+            if terminated:
+                reward -= terminal
+        return self._observation(), reward, terminated, truncated, info
+
+    def _observation(self) -> NDArray[np.float32]:
+        k, T = self._k, self.problem.horizon
+        if self.observe == "state":
+            obs = self._dx
+        else:
+            if k % NOISE_BLOCK == 0:
+                self._v = noise_block(self._v_rng, min(NOISE_BLOCK, T + 1 - k), self._v_factor)
+            obs = self._dx[self._measured]
+            if self._v is not None:
+                obs = obs + self._v[k % NOISE_BLOCK]
+        if self.time_aware:
+            obs = np.append(obs, k / T)
+        return obs.astype(np.float32)
+
+
+__all__ = ["MuJoCoPlant", "MuJoCoQuadraticEnv", "ProblemError"]

@@ -1,0 +1,229 @@
+"""A MuJoCo model about an equilibrium: tangent-space state errors, one env step, its
+linearisation by finite differences and by ``mjd_transitionFD``.
+
+The state error of a MuJoCo state ``(qpos, qvel)`` about an equilibrium ``(q*, 0)`` lies in the
+tangent space: ``dx = (dq, qvel)`` with ``dq = mj_differentiatePos(q*, qpos)`` (``nv`` entries,
+so ball and free joints work), ``2 nv`` entries in all. One env step holds the control and the
+generalised force ``qfrc_applied`` over ``frame_skip`` calls of ``mj_step``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+#: Relative step of the centred finite differences of the linearisations.
+FD_EPS = 1e-6
+#: Largest equilibrium residual accepted, relative to the model's gravity forces at the pose.
+EQUILIBRIUM_RTOL = 1e-10
+
+
+class EquilibriumError(ValueError):
+    """No equilibrium was found; the message names the model and the residual."""
+
+
+@dataclass(frozen=True, eq=False)
+class Equilibrium:
+    """An equilibrium of a MuJoCo model: ``qacc = 0`` at ``(qpos, qvel = 0, ctrl)``.
+
+    Attributes:
+        qpos: (nq,) pose. ctrl: (nu,) control.
+        residual: (nv,) generalised force left, ``qfrc_inverse - qfrc_actuator`` from
+            ``mj_inverse`` with ``qacc = 0`` (N or N m per coordinate).
+    """
+
+    qpos: NDArray[np.float64]
+    ctrl: NDArray[np.float64]
+    residual: NDArray[np.float64]
+
+
+def residual_force(
+    model: mujoco.MjModel, data: mujoco.MjData, qpos: NDArray, ctrl: NDArray
+) -> NDArray[np.float64]:
+    """``qfrc_inverse - qfrc_actuator`` at ``(qpos, qvel = 0, ctrl)`` with ``qacc = 0``: the
+    generalised force that would still be needed to hold the pose (0 at an equilibrium)."""
+    mujoco.mj_resetData(model, data)
+    data.qpos[:] = qpos
+    data.ctrl[:] = ctrl
+    mujoco.mj_forward(model, data)
+    actuator = data.qfrc_actuator.copy()
+    data.qacc[:] = 0.0
+    mujoco.mj_inverse(model, data)
+    return data.qfrc_inverse - actuator
+
+
+def solve_equilibrium(
+    model: mujoco.MjModel,
+    qpos: NDArray,
+    *,
+    free_qpos: tuple[int, ...] = (),
+    name: str = "model",
+) -> Equilibrium:
+    """Solve ``residual_force(q, u) = 0`` for every control ``u`` and the pose coordinates
+    ``q[free_qpos]`` (the other coordinates of ``qpos`` stay as given), by Newton's method with
+    centred finite-difference Jacobians (least squares when the system is not square).
+
+    Raises:
+        EquilibriumError: The residual does not fall below ``EQUILIBRIUM_RTOL`` times the size
+            of the gravity and bias forces at the pose (or 1e-10, whichever is larger).
+    """
+    data = mujoco.MjData(model)
+    free = list(free_qpos)
+    z = np.concatenate([np.zeros(model.nu), np.asarray(qpos, dtype=np.float64)[free]])
+    base = np.array(qpos, dtype=np.float64)
+
+    def unpack(z: NDArray) -> tuple[NDArray, NDArray]:
+        q = base.copy()
+        q[free] = z[model.nu :]
+        return q, z[: model.nu]
+
+    def f(z: NDArray) -> NDArray:
+        return residual_force(model, data, *unpack(z))
+
+    mujoco.mj_resetData(model, data)
+    data.qpos[:] = base
+    mujoco.mj_forward(model, data)
+    scale = max(float(np.abs(data.qfrc_bias).max()), 1.0)
+    tol = max(EQUILIBRIUM_RTOL * scale, 1e-10)
+    r = f(z)
+    for _ in range(50):
+        if np.abs(r).max() <= tol:
+            break
+        J = np.empty((model.nv, z.size))
+        for j in range(z.size):
+            h = FD_EPS * max(1.0, abs(z[j]))
+            e = np.zeros(z.size)
+            e[j] = h
+            J[:, j] = (f(z + e) - f(z - e)) / (2 * h)
+        z = z - np.linalg.lstsq(J, r, rcond=None)[0]
+        r = f(z)
+    if not np.abs(r).max() <= tol:
+        raise EquilibriumError(
+            f"{name}: no equilibrium with qacc = 0 found by solving for the controls and qpos"
+            f"{free}: residual generalised force {r} (largest accepted {tol:.3g})"
+        )
+    q, u = unpack(z)
+    return Equilibrium(qpos=q, ctrl=u.copy(), residual=r)
+
+
+class TangentStepper:
+    """One env step of a model about an equilibrium, in tangent coordinates.
+
+    Args:
+        model: The MuJoCo model (no activation states: ``na = 0``).
+        equilibrium: Its ``Equilibrium``.
+        frame_skip: ``mj_step`` calls per env step (control and applied force held).
+    """
+
+    def __init__(self, model: mujoco.MjModel, equilibrium: Equilibrium, frame_skip: int) -> None:
+        if model.na:
+            raise ValueError(
+                f"models with activation states are not supported; found na={model.na}"
+            )
+        self.model, self.eq, self.frame_skip = model, equilibrium, frame_skip
+        self.data = mujoco.MjData(model)
+        self.nv, self.nu = model.nv, model.nu
+
+    def set_state(self, dx: NDArray) -> None:
+        """Put the data at the state error ``dx`` (2 nv,), time 0, no applied force."""
+        m, d = self.model, self.data
+        mujoco.mj_resetData(m, d)
+        d.qpos[:] = self.eq.qpos
+        mujoco.mj_integratePos(m, d.qpos, np.ascontiguousarray(dx[: self.nv]), 1.0)
+        d.qvel[:] = dx[self.nv :]
+
+    def state(self) -> NDArray[np.float64]:
+        """The state error ``dx`` (2 nv,) of the data."""
+        dq = np.empty(self.nv)
+        mujoco.mj_differentiatePos(self.model, dq, 1.0, self.eq.qpos, self.data.qpos)
+        return np.concatenate([dq, self.data.qvel])
+
+    def advance(self, ctrl: NDArray, force: NDArray | None) -> None:
+        """``frame_skip`` steps of the data with ``ctrl`` (nu,) and ``qfrc_applied = force``."""
+        m, d = self.model, self.data
+        d.ctrl[:] = ctrl
+        d.qfrc_applied[:] = 0.0 if force is None else force
+        for _ in range(self.frame_skip):
+            mujoco.mj_step(m, d)
+
+    def step(self, dx: NDArray, du: NDArray, force: NDArray | None = None) -> NDArray[np.float64]:
+        """The next state error from ``dx`` under ``u = u* + du`` and the applied force."""
+        self.set_state(dx)
+        self.advance(self.eq.ctrl + du, force)
+        return self.state()
+
+    def linearize(self) -> tuple[NDArray, NDArray, NDArray]:
+        """``(A, B, G)`` of the whole step by centred finite differences of ``step``:
+        ``dx+ = A dx + B du + G f`` to first order, with ``f`` the applied generalised force.
+
+        Returns:
+            A (2nv, 2nv), B (2nv, nu), G (2nv, nv).
+        """
+        n = 2 * self.nv
+        zero_x, zero_u, zero_f = np.zeros(n), np.zeros(self.nu), np.zeros(self.nv)
+
+        def jac(size: int, call) -> NDArray:
+            out = np.empty((n, size))
+            for j in range(size):
+                e = np.zeros(size)
+                e[j] = FD_EPS
+                out[:, j] = (call(e) - call(-e)) / (2 * FD_EPS)
+            return out
+
+        A = jac(n, lambda e: self.step(zero_x + e, zero_u))
+        B = jac(self.nu, lambda e: self.step(zero_x, zero_u + e))
+        G = jac(self.nv, lambda e: self.step(zero_x, zero_u, zero_f + e))
+        return A, B, G
+
+    def transition_fd(self) -> tuple[NDArray, NDArray]:
+        """``(A, B)`` of the whole step from MuJoCo's ``mjd_transitionFD`` (centred) of one
+        ``mj_step`` at the equilibrium, composed over the sub-steps: ``A = A1^k``,
+        ``B = sum_{i<k} A1^i B1`` (the state stays at the equilibrium, so every sub-step has
+        the same Jacobians)."""
+        m, d = self.model, self.data
+        self.set_state(np.zeros(2 * self.nv))
+        d.ctrl[:] = self.eq.ctrl
+        n = 2 * self.nv
+        A1, B1 = np.zeros((n, n)), np.zeros((n, self.nu))
+        mujoco.mjd_transitionFD(m, d, FD_EPS, True, A1, B1, None, None)
+        A, B = np.eye(n), np.zeros((n, self.nu))
+        for _ in range(self.frame_skip):
+            B = B + A @ B1
+            A = A1 @ A
+        return A, B
+
+
+def continuous_jacobians(
+    model: mujoco.MjModel, equilibrium: Equilibrium
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The continuous-time linearisation ``d/dt dx = Ac dx + Bc du`` at the equilibrium:
+    ``Ac = [[0, I], [d qacc/d q, d qacc/d qvel]]``, ``Bc = [0; d qacc/d ctrl]``, the
+    accelerations of ``mj_forward`` differenced centrally (positions in tangent coordinates).
+    """
+    data = mujoco.MjData(model)
+    nv, nu = model.nv, model.nu
+
+    def qacc(dx: NDArray, du: NDArray) -> NDArray:
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = equilibrium.qpos
+        mujoco.mj_integratePos(model, data.qpos, np.ascontiguousarray(dx[:nv]), 1.0)
+        data.qvel[:] = dx[nv:]
+        data.ctrl[:] = equilibrium.ctrl + du
+        mujoco.mj_forward(model, data)
+        return data.qacc.copy()
+
+    Ac = np.zeros((2 * nv, 2 * nv))
+    Ac[:nv, nv:] = np.eye(nv)
+    Bc = np.zeros((2 * nv, nu))
+    for j in range(2 * nv):
+        e = np.zeros(2 * nv)
+        e[j] = FD_EPS
+        Ac[nv:, j] = (qacc(e, np.zeros(nu)) - qacc(-e, np.zeros(nu))) / (2 * FD_EPS)
+    for j in range(nu):
+        e = np.zeros(nu)
+        e[j] = FD_EPS
+        Bc[nv:, j] = (qacc(np.zeros(2 * nv), e) - qacc(np.zeros(2 * nv), -e)) / (2 * FD_EPS)
+    return Ac, Bc

@@ -1,0 +1,92 @@
+"""MuJoCo plants with a quadratic cost about an upright equilibrium (``MuJoCoQuadraticEnv``)."""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+
+from lqbench.envs.mujoco_env import MuJoCoPlant
+
+#: lqbench's own MJCF files.
+ASSETS = Path(__file__).resolve().parent.parent / "assets"
+
+
+def gymnasium_asset(name: str) -> Path:
+    """The path of one of Gymnasium's MuJoCo MJCF files (``gymnasium/envs/mujoco/assets``)."""
+    # through the gymnasium package: importing gymnasium.envs.mujoco needs its rendering extras
+    return Path(str(resources.files("gymnasium") / "envs" / "mujoco" / "assets" / name))
+
+
+def mujoco_cart_pole() -> MuJoCoPlant:
+    r"""The cart-pole of the linear ``CartPole`` plant as a nonlinear MuJoCo model.
+
+    Model: ``assets/cart_pole.xml``, a cart of mass M = 1.0 kg on a frictionless rail and a
+    uniform pole of mass m = 0.1 kg and half-length l = 0.5 m (inertia m (2l)^2 / 12 about
+    its centre), g = 9.8 m/s^2: the parameters of ``cart_pole()`` (Barto, Sutton & Anderson
+    1983; Florian 2007), whose analytic model is this one's linearisation about the upright
+    pose. RK4 with a 5 ms step, 4 sub-steps per env step (dt = 0.02 s, as ``cart_pole``).
+
+    State error ``dx = (x [m], theta [rad], x_dot [m/s], theta_dot [rad/s])`` about the
+    upright equilibrium ``qpos = 0``, ``u* = 0``; input: the force on the cart [N],
+    ``ctrlrange`` +-13 N (the linear plant's ``u_scale``). Stage cost per step: the linear
+    plant's cost rate times dt, ``Q = 0.02 diag(1, 10, 0.1, 0.1)``, ``R = 0.02 * 0.01``.
+    Noise: a force on the cart held over each step with standard deviation
+    ``sqrt(0.01 / dt)`` N (the linear plant's white-noise intensity 0.01 N^2 s over one
+    step). ``dx[0]`` standard deviation 0.05 at spread 1. Lost when ``|x| > 2.4`` m,
+    ``|theta| > 0.8`` rad or a speed exceeds 10 m/s or rad/s. ``-PO`` sensors: cart position
+    and pole angle, 0.005 m and 0.005 rad noise. Horizon 250 steps (5 s).
+    """
+    dt = 0.02
+    return MuJoCoPlant(
+        name="MuJoCoCartPole",
+        model_path=ASSETS / "cart_pole.xml",
+        frame_skip=4,
+        state_weights=(dt * 1.0, dt * 10.0, dt * 0.1, dt * 0.1),
+        input_weights=(dt * 0.01,),
+        force_noise=((0.01 / dt) ** 0.5, 0.0),
+        x0_std=(0.05, 0.05, 0.05, 0.05),
+        region=(2.4, 0.8, 10.0, 10.0),
+        measured=(0, 1),
+        sensor_noise=(0.005, 0.005),
+        horizon=250,
+    )
+
+
+def inverted_pendulum() -> MuJoCoPlant:
+    r"""Gymnasium's InvertedPendulum-v5 model with a quadratic cost.
+
+    Model: Gymnasium's ``inverted_pendulum.xml`` (from OpenAI Gym's ``InvertedPendulum``): a
+    cart (capsule, 10.47 kg) on a rail, a pole (capsule, 5.02 kg, 0.6 m) on a hinge, damping
+    1 on both joints, RK4 with a 20 ms step, 2 sub-steps per env step (dt = 0.04 s, as
+    InvertedPendulum-v5). Its pole geom leans 0.001 m over 0.6 m, so ``qpos = 0`` is no
+    equilibrium (hinge force -0.0246 N m there): the pole angle is solved for
+    (``free_qpos=(1,)``), giving ``theta* = -0.001667`` rad with ``u* = 0``.
+
+    State error ``dx = (x [m], theta [rad], x_dot [m/s], theta_dot [rad/s])``; input: the
+    motor's control (gear 100: 100 N per unit), ``ctrlrange`` +-3. Stage cost per step
+    ``Q = 0.04 diag(1, 10, 0.1, 0.1)``, ``R = 0.04 * 1``. Noise: a force on the cart held
+    over each step, standard deviation 2 N. ``dx[0]`` standard deviation 0.01 at spread 1
+    (Gymnasium starts uniformly in +-0.01). Lost when ``|x| > 0.9`` m (the rail's limit is
+    at 1 m), ``|theta| > 0.2`` rad (Gymnasium's termination) or a speed exceeds 10.
+    ``-PO`` sensors: cart position and pole angle, 0.005 m and 0.005 rad noise. Horizon 250
+    steps (10 s).
+    """
+    dt = 0.04
+    return MuJoCoPlant(
+        name="InvertedPendulum",
+        model_path=gymnasium_asset("inverted_pendulum.xml"),
+        frame_skip=2,
+        state_weights=(dt * 1.0, dt * 10.0, dt * 0.1, dt * 0.1),
+        input_weights=(dt * 1.0,),
+        force_noise=(2.0, 0.0),
+        x0_std=(0.01, 0.01, 0.01, 0.01),
+        region=(0.9, 0.2, 10.0, 10.0),
+        measured=(0, 1),
+        sensor_noise=(0.005, 0.005),
+        free_qpos=(1,),
+        horizon=250,
+    )
+
+
+#: Plant name -> factory of its ``MuJoCoPlant``.
+MUJOCO_PLANTS = {"MuJoCoCartPole": mujoco_cart_pole, "InvertedPendulum": inverted_pendulum}
