@@ -267,7 +267,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         """
         if finite_qf_factor is None:
             finite_qf_factor = getattr(self, "_finite_qf_factor", None)
-        A, B, G = TangentStepper(self.model, self.equilibrium, self.frame_skip).linearize()
+        A, B, G = self.step_jacobians()
         nv = self.model.nv
         force_var = np.diag(np.square(self.plant.force_noise))
         W = G @ force_var @ G.T
@@ -294,6 +294,12 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             factor = _positive_number("finite_qf_factor", finite_qf_factor, self._owner)
             pb = pb.replace(Qf=factor * pb.terminal_weight)
         return pb
+
+    def step_jacobians(self) -> tuple[NDArray, NDArray, NDArray]:
+        """``(A, B, G)`` of the env step, ``dx+ = A dx + B du + G f`` to first order in the
+        state error, the input and the applied generalised force ``f`` (centred differences,
+        ``TangentStepper.linearize``); ``linearize()`` builds the twin from them."""
+        return TangentStepper(self.model, self.equilibrium, self.frame_skip).linearize()
 
     def transition_fd(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(A, B)`` of the env step from ``mjd_transitionFD`` composed over the sub-steps.

@@ -9,7 +9,8 @@ import pytest
 import scipy.stats
 
 from lqbench.controllers import LQG, LQR, optimal_cost
-from lqbench.envs import PLANTS, VARIANTS, env_id, env_ids
+from lqbench.envs import MUJOCO_VARIANTS, PLANTS, VARIANTS, env_id, env_ids, mujoco_id
+from tests.envs.task_kinds import skip_mujoco
 
 FULLY_OBSERVED = [i for i in env_ids() if "-PO-v" not in i]
 OPTIMUM_IDS = [env_id(p, v) for p in sorted(PLANTS) for v in ("nominal", "finite")]
@@ -17,8 +18,26 @@ OPTIMUM_IDS = [env_id(p, v) for p in sorted(PLANTS) for v in ("nominal", "finite
 
 def test_every_plant_is_registered_in_every_variant():
     expected = {env_id(p, v) for p in PLANTS for v in VARIANTS}
-    assert expected == set(env_ids())
+    mujoco = {
+        mujoco_id(p, v, twin=twin)
+        for p, variants in MUJOCO_VARIANTS.items()
+        for v in variants
+        for twin in (False, True)
+    }
+    assert expected | mujoco == set(env_ids())
     assert "lqbench/CartPole-Finite-v1" in expected and "lqbench/Quadrotor-Sat-v1" in expected
+
+
+#: Why the tests of the linear noise and of the native vector env skip the MuJoCo tasks.
+NO_LINEAR_NOISE = (
+    "its noise is a generalised force inside MuJoCo's step, not an additive w[k] to recover "
+    "from x[k+1] - A x[k] - B u[k], and it has no native vector env (test_mujoco_env.py tests "
+    "its common random numbers from the applied forces)"
+)
+NO_VECTOR_ENV = (
+    "it has no native vector env to compare single envs with (batched MuJoCo stepping is not "
+    "implemented); its reference's paired regret runs through single envs only"
+)
 
 
 def _episode_costs(env_id_, seeds, policy=None):
@@ -116,6 +135,7 @@ def test_the_noise_realisation_does_not_depend_on_the_actions(env_id_):
     the same x0 (bit for bit) and receive the same process noise w[k] and sensor noise v[k]
     (recovered from each trajectory, to the rounding of that recovery: float64 for w, the
     float32 observation for v), while different seeds give different noise."""
+    skip_mujoco(env_id_, NO_LINEAR_NOISE)
     seeds = list(range(1_000_000, 1_000_008))
     X_a, U_a, Y_a, _ = _trajectories(env_id_, seeds, _optimal_policy)
     X_b, U_b, Y_b, _ = _trajectories(env_id_, seeds, lambda v: _Exploring(_optimal_policy(v), 1))
@@ -138,6 +158,7 @@ def test_paired_regret_of_the_optimal_controller_is_exactly_zero(env_id_):
     ``make_vec`` task and stepped in one batched vector env, and built ``from_env`` and
     stepped in separate single envs (``gym.make``, all wrappers) reset with the same seeds.
     Both see the same episodes, so their paired regret is exactly zero, episode by episode."""
+    skip_mujoco(env_id_, NO_VECTOR_ENV)
     seeds = list(range(1_000_000, 1_000_008))
     J_vector = _trajectories(env_id_, seeds, _optimal_policy)[-1]
     envs = [gym.make(env_id_) for _ in seeds]
@@ -173,6 +194,11 @@ PARTIALLY_OBSERVED = [i for i in env_ids() if "-PO-v" in i]
 def test_lqg_is_the_exact_optimum_of_every_partially_observed_task(env_id_):
     """E[J*] (closed form, LQG) lies in the t-interval of 400 LQG episodes at familywise level
     99% (Bonferroni over the ids)."""
+    skip_mujoco(
+        env_id_,
+        "the LQG of its linear twin is a reference, not its optimum (test_mujoco_env.py tests "
+        "that the nonlinear cost tends to the twin's E[J*] as the initial spread shrinks)",
+    )
     problem = gym.make(env_id_).unwrapped.problem
     J = _episode_costs(
         env_id_, list(range(3000, 3400)), LQG.from_problem(problem, observe="output")

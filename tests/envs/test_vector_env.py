@@ -16,6 +16,7 @@ from lqbench.envs import (
     spawn_seeds,
 )
 from lqbench.envs.linear_env import NOISE_BLOCK
+from tests.envs.task_kinds import is_mujoco
 
 VARIANT_ENVS = [
     ("DoubleIntegrator", "nominal"),
@@ -92,7 +93,15 @@ def test_spawn_seeds_are_the_documented_function_of_the_seed():
 
 
 def test_make_vec_uses_the_native_vector_env_for_every_id():
-    for env_id in env_ids():
+    """Every linear task has a native vector env; the MuJoCo tasks have none yet (batched
+    MuJoCo stepping is not implemented): ``make_vec`` steps single envs for them."""
+    mujoco = [i for i in env_ids() if is_mujoco(i)]
+    assert mujoco
+    for env_id in mujoco:
+        with pytest.raises(gym.error.Error, match="doesn't have a vector entry point defined"):
+            gym.make_vec(env_id, num_envs=2, vectorization_mode="vector_entry_point")
+        assert isinstance(gym.make_vec(env_id, num_envs=2), gym.vector.SyncVectorEnv)
+    for env_id in [i for i in env_ids() if not is_mujoco(i)]:
         venv = gym.make_vec(env_id, num_envs=3, vectorization_mode="vector_entry_point")
         assert isinstance(venv, LinearQuadraticVectorEnv)
         assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP

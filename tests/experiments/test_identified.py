@@ -380,10 +380,16 @@ def test_identified_lqr_runs_through_the_pipeline(tmp_path):
 BUDGETS = (100, 200, 500, 1000, 2000, 5000, 10_000)
 
 
-def _nominal_tasks() -> list[str]:
+def _nominal_tasks() -> list:
     from lqbench.envs.registration import env_ids
+    from tests.envs.task_kinds import is_mujoco
 
-    return [i for i in env_ids() if not any(s in i for s in ("-Sat", "-PO", "-Finite"))]
+    ids = [i for i in env_ids() if not any(s in i for s in ("-Sat", "-PO", "-Finite"))]
+    skip = pytest.mark.skip(
+        reason="a nonlinear MuJoCo task: IdentifiedLQR fits a linear model to nonlinear data, "
+        "and its regret against the twin's LQR has no exact value to reach"
+    )
+    return [pytest.param(i, marks=skip) if is_mujoco(i) else i for i in ids]
 
 
 @pytest.mark.slow

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from lqbench.envs import VARIANTS, env_ids, plant_family
+from lqbench.envs import FAMILY_SUFFIXES, VARIANTS, env_ids, plant_family
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import ConfigError, expand_runs, load_config
 from lqbench.experiments.learners import SB3_ALGORITHMS
@@ -172,7 +172,7 @@ def test_a_controller_is_not_tuned(tmp_path):
 @pytest.mark.parametrize("env_id", env_ids(namespace=None))
 def test_every_task_is_of_its_plants_family(env_id):
     family = plant_family(env_id)
-    assert any(f"{family}{suffix}-v" in env_id for suffix in VARIANTS.values())
+    assert any(f"{family}{suffix}-v" in env_id for suffix in FAMILY_SUFFIXES)
     assert plant_family(f"some.module:{env_id}") == family
 
 
@@ -182,6 +182,8 @@ def test_plant_families():
     assert plant_family("lqbench/MassSpringDamper6-PO-v1") == "lqbench/MassSpringDamper6"
     assert plant_family("lqbench/MassSpringDamper-PO-v1") == "lqbench/MassSpringDamper"
     assert plant_family("toy/Scalar-v0") == "toy/Scalar"
+    assert plant_family("lqbench/MuJoCoCartPole-Wide-v0") == "lqbench/MuJoCoCartPole"
+    assert plant_family("lqbench/MuJoCoCartPoleTwin-PO-v0") == "lqbench/MuJoCoCartPoleTwin"
     with pytest.raises(ValueError, match=r"plant_family: env_id: expected .*found 'CartPole'"):
         plant_family("CartPole")
 
