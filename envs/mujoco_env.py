@@ -26,6 +26,9 @@ from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilib
 from lqbench.envs.problem import LQProblem, ProblemError
 from lqbench.lq.validation import real_array
 
+#: MuJoCo's ``mjMAXVAL``: a control of larger magnitude is zeroed by ``mj_step``, not applied.
+MUJOCO_MAX_CONTROL = 1e10
+
 #: Integrator names -> MuJoCo's enum (``mjd_transitionFD`` supports all but RK4).
 INTEGRATORS = {
     "euler": mujoco.mjtIntegrator.mjINT_EULER,
@@ -148,7 +151,9 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     the episode is *lost*: it terminates with ``info["lost"] = True`` and
     ``info["terminal_cost"]`` is the held-at-the-bound penalty
     ``(T - k) sum_i Q_ii region_i^2 + sum_i Qf_ii region_i^2`` (``k`` steps done), charged in
-    the reward too, so that leaving is never cheaper than staying at the bound.
+    the reward too, so that leaving is never cheaper than staying at the bound. An input
+    beyond MuJoCo's largest control (``MUJOCO_MAX_CONTROL``, which ``mj_step`` would zero
+    instead of applying) is not applied and loses the episode the same way.
 
     ## Arguments
 
@@ -183,9 +188,9 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         task_name: str | None = None,
         render_mode: None = None,
     ) -> None:
-        owner = task_name or plant.name
         if not isinstance(plant, MuJoCoPlant):
             raise TypeError(f"plant must be a MuJoCoPlant; found {type(plant).__name__}")
+        owner = task_name or plant.name
         if observe not in ("state", "output"):
             raise ValueError(f"observe of {owner} must be 'state' or 'output'; found {observe!r}")
         if render_mode is not None:
@@ -363,14 +368,18 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if k % NOISE_BLOCK == 0:
             self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)
         force = None if self._w is None else self._w[k % NOISE_BLOCK]
-        self._stepper.advance(self.equilibrium.ctrl + du, force)
-        self._dx = self._stepper.state()
+        ctrl = self.equilibrium.ctrl + du
+        # MuJoCo zeroes a control beyond mjMAXVAL (with a warning) instead of applying it
+        applicable = bool(np.all(np.abs(ctrl) <= MUJOCO_MAX_CONTROL))
+        if applicable:
+            self._stepper.advance(ctrl, force)
+            self._dx = self._stepper.state()
         self._k += 1
         info: dict[str, Any] = {"cost": cost}
         if self.large_action is not None and largest > self.large_action:
             info["large_action"] = largest
         reward = -cost
-        lost = not np.all(np.abs(self._dx) <= self.region)  # NaN counts as outside
+        lost = not (applicable and np.all(np.abs(self._dx) <= self.region))  # NaN: outside
         done = self._k == T
         terminated = done and not self.problem.infinite_horizon
         truncated = done and self.problem.infinite_horizon

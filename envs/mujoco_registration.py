@@ -36,17 +36,28 @@ from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
 
 #: Variant -> id suffix of the MuJoCo tasks.
 MUJOCO_SUFFIXES = {"nominal": "", "finite": "-Finite", "po": "-PO", "sat": "-Sat", "wide": "-Wide"}
-#: The variants registered per plant. InvertedPendulum has no ``-Sat``: its LQR input stays
-#: far inside the ``ctrlrange`` of +-3 (RMS 0.07), so the box would never bind.
+#: The variants registered per plant. The Gymnasium pendulums have no ``-Sat``: their LQR
+#: inputs stay far inside the ``ctrlrange`` (RMS 0.07 of +-3 and 0.07 of +-1), so the box would
+#: never bind.
 MUJOCO_VARIANTS = {
     "MuJoCoCartPole": ("nominal", "finite", "po", "sat", "wide"),
     "MuJoCoInvertedPendulum": ("nominal", "finite", "po", "wide"),
+    "MuJoCoInvertedDoublePendulum": ("nominal", "finite", "po", "wide"),
 }
-#: Initial-state spread of the ``-Wide`` variant: the multiple of ``x0_std`` at which the
-#: LQR's mean cost is several tens of percent above the twin's ``E[J*]`` (the pole starts about
-#: 0.3 rad from upright on the cart-pole, 0.08 rad on InvertedPendulum).
-WIDE_SPREAD = {"MuJoCoCartPole": 6.0, "MuJoCoInvertedPendulum": 8.0}
-_PLANT_OF = {"MuJoCoCartPole": "MuJoCoCartPole", "MuJoCoInvertedPendulum": "InvertedPendulum"}
+#: Initial-state spread of the ``-Wide`` variant, well into the nonlinear range: the poles
+#: start about 0.3 rad from upright on the cart-pole, 0.08 rad on InvertedPendulum (whose
+#: region ends at 0.2 rad) and 0.1 rad on the double pendulum, where the LQR of the twin
+#: starts to lose episodes.
+WIDE_SPREAD = {
+    "MuJoCoCartPole": 6.0,
+    "MuJoCoInvertedPendulum": 8.0,
+    "MuJoCoInvertedDoublePendulum": 10.0,
+}
+_PLANT_OF = {
+    "MuJoCoCartPole": "MuJoCoCartPole",
+    "MuJoCoInvertedPendulum": "InvertedPendulum",
+    "MuJoCoInvertedDoublePendulum": "InvertedDoublePendulum",
+}
 
 
 def mujoco_id(plant: str, variant: str = "nominal", *, twin: bool = False) -> str:

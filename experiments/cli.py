@@ -196,7 +196,7 @@ def _list_envs(args: argparse.Namespace) -> int:
     )
 
     print(
-        f"{'id':44s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}"
+        f"{'id':52s} {'n':>3s} {'m':>3s} {'p':>3s} {'horizon':>10s} {'dt':>6s} {'E[J*]':>10s}"
         f"  {'reference':10s} {'P(bound)':>8s} {'gamma':>6s} {'floor':>6s}"
         "  u_scale (input for action 1; clipped on -Sat)"
     )
@@ -210,7 +210,7 @@ def _list_envs(args: argparse.Namespace) -> int:
         floor = discount_floor(pb, gamma)
         # on a "bound" task the unconstrained Riccati value only bounds the optimum from below
         print(
-            f"{env_id:44s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
+            f"{env_id:52s} {pb.n:3d} {pb.m:3d} {pb.p:3d} {horizon:>10s} {pb.dt:6.3g} "
             f"{optimal_cost(pb):10.4g}  {record.reference:10s} {reach:8.1e} {gamma:6g} "
             f"{floor:6.2%}  {scale}"
         )

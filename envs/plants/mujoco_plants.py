@@ -68,7 +68,7 @@ def inverted_pendulum() -> MuJoCoPlant:
     over each step, standard deviation 2 N. ``dx[0]`` standard deviation 0.01 at spread 1
     (Gymnasium starts uniformly in +-0.01). Lost when ``|x| > 0.9`` m (the rail's limit is
     at 1 m), ``|theta| > 0.2`` rad (Gymnasium's termination) or a speed exceeds 10.
-    ``-PO`` sensors: cart position and pole angle, 0.005 m and 0.005 rad noise. Horizon 250
+    ``-PO`` sensors: cart position and pole angle, 0.001 m and 0.001 rad noise. Horizon 250
     steps (10 s).
     """
     dt = 0.04
@@ -82,11 +82,52 @@ def inverted_pendulum() -> MuJoCoPlant:
         x0_std=(0.01, 0.01, 0.01, 0.01),
         region=(0.9, 0.2, 10.0, 10.0),
         measured=(0, 1),
-        sensor_noise=(0.005, 0.005),
+        sensor_noise=(0.001, 0.001),
         free_qpos=(1,),
         horizon=250,
     )
 
 
+def inverted_double_pendulum() -> MuJoCoPlant:
+    r"""Gymnasium's InvertedDoublePendulum-v5 model with a quadratic cost.
+
+    Model: Gymnasium's ``inverted_double_pendulum.xml`` (from OpenAI Gym's
+    ``InvertedDoublePendulum``): a cart (capsule, 10.47 kg) on a rail and two poles (capsules,
+    4.20 kg and 0.6 m each) on hinges, damping 0.05 on every joint, RK4 with a 10 ms step, 5
+    sub-steps per env step (dt = 0.05 s, as InvertedDoublePendulum-v5). Its gravity has a
+    1e-5 m/s^2 component along the rail, so the upright pose ``qpos = 0`` is no equilibrium:
+    the control and both pole angles are solved for (``free_qpos=(1, 2)``), giving
+    ``u* = -3.77e-7`` and ``theta1* = -1.02e-6`` rad.
+
+    State error ``dx = (x [m], theta1, theta2 [rad], x_dot [m/s], theta1_dot, theta2_dot
+    [rad/s])`` (``theta2`` relative to the first pole); input: the motor's control (gear 500:
+    500 N per unit), ``ctrlrange`` +-1. Stage cost per step
+    ``Q = 0.05 diag(1, 10, 10, 0.1, 0.1, 0.1)``, ``R = 0.05 * 0.1``. Noise: a force on the
+    cart held over each step, standard deviation 5 N. ``dx[0]`` standard deviation 0.01 at
+    spread 1. Lost when ``|x| > 0.9`` m (the rail's limit is at 1 m), a pole angle exceeds
+    0.5 rad or a speed 20. ``-PO`` sensors: cart position and both angles, 0.001 noise each.
+    Horizon 200 steps (10 s).
+    """
+    dt = 0.05
+    return MuJoCoPlant(
+        name="InvertedDoublePendulum",
+        model_path=gymnasium_asset("inverted_double_pendulum.xml"),
+        frame_skip=5,
+        state_weights=tuple(dt * w for w in (1.0, 10.0, 10.0, 0.1, 0.1, 0.1)),
+        input_weights=(dt * 0.1,),
+        force_noise=(5.0, 0.0, 0.0),
+        x0_std=(0.01,) * 6,
+        region=(0.9, 0.5, 0.5, 20.0, 20.0, 20.0),
+        measured=(0, 1, 2),
+        sensor_noise=(0.001, 0.001, 0.001),
+        free_qpos=(1, 2),
+        horizon=200,
+    )
+
+
 #: Plant name -> factory of its ``MuJoCoPlant``.
-MUJOCO_PLANTS = {"MuJoCoCartPole": mujoco_cart_pole, "InvertedPendulum": inverted_pendulum}
+MUJOCO_PLANTS = {
+    "MuJoCoCartPole": mujoco_cart_pole,
+    "InvertedPendulum": inverted_pendulum,
+    "InvertedDoublePendulum": inverted_double_pendulum,
+}

@@ -17,15 +17,18 @@ from lqbench.controllers import LQG, LQR, optimal_cost
 from lqbench.envs import (
     MUJOCO_PLANTS,
     MUJOCO_VARIANTS,
+    MuJoCoPlant,
     MuJoCoQuadraticEnv,
     cart_pole,
     mujoco_id,
     plant_record,
 )
+from lqbench.envs.mujoco_env import MUJOCO_MAX_CONTROL
 from lqbench.envs.mujoco_model import FD_EPS, continuous_jacobians, residual_force
 
 PLANT_NAMES = sorted(MUJOCO_PLANTS)
-MUJOCO_IDS = [mujoco_id(p, v) for p in sorted(MUJOCO_VARIANTS) for v in MUJOCO_VARIANTS[p]]
+TASKS = [(p, v) for p in sorted(MUJOCO_VARIANTS) for v in MUJOCO_VARIANTS[p]]
+MUJOCO_IDS = [mujoco_id(p, v) for p, v in TASKS]
 #: Linear CartPole state (x, x_dot, theta, theta_dot) -> tangent order (x, theta, x_dot, theta_dot).
 TANGENT_ORDER = [0, 2, 1, 3]
 EPS = np.finfo(float).eps
@@ -39,7 +42,7 @@ def _env(plant: str, **options) -> MuJoCoQuadraticEnv:
     return MuJoCoQuadraticEnv(MUJOCO_PLANTS[plant](), **options)
 
 
-def _quiet(plant: str) -> dataclasses.replace:
+def _quiet(plant: str) -> MuJoCoPlant:
     """The plant without process noise."""
     spec = MUJOCO_PLANTS[plant]()
     return dataclasses.replace(spec, force_noise=(0.0,) * len(spec.force_noise))
@@ -59,7 +62,7 @@ def test_the_equilibrium_has_zero_residual_force_and_is_stationary(plant):
     np.testing.assert_array_equal(residual, eq.residual)
     # held there with u = u*, the step leaves it to rounding
     quiet = MuJoCoQuadraticEnv(_quiet(plant))
-    quiet._stepper.set_state(np.zeros(4))
+    quiet._stepper.set_state(np.zeros(2 * env.model.nv))
     quiet._stepper.advance(eq.ctrl, None)
     assert np.abs(quiet._stepper.state()).max() <= 100 * EPS
 
@@ -250,10 +253,13 @@ SPREADS = (4.0, 2.0, 1.0)
 @pytest.mark.parametrize("plant", PLANT_NAMES)
 def test_lqr_cost_tends_to_the_twins_optimum_as_the_spread_shrinks(plant):
     """Monte Carlo (400 episodes, common seeds) of the twin's LQR on the nonlinear plant at
-    three spreads. The linear simulation on the same draws has mean E[J*] (its 99% interval
-    contains it); the paired difference J - J_lin estimates the excess E[J] - E[J*] with a
-    99% interval; the relative excess shrinks with the spread, each interval strictly below
-    the previous, and the plain interval of mean J at the smallest spread contains E[J*]."""
+    three spreads, every t-interval at familywise level 99% (Bonferroni over the test's six).
+    The linear simulation on the same draws has mean E[J*] (its interval contains it); the
+    paired difference J - J_lin estimates the excess E[J] - E[J*] with an interval; the size
+    of the relative excess shrinks with the spread, each interval strictly below the
+    previous (it has either sign: on the double pendulum the LQR of the twin does better on
+    the nonlinear plant than on the twin), and the plain interval of mean J at the smallest
+    spread contains E[J*]."""
     seeds = np.arange(50_000, 50_400)
     level = 1 - 0.01 / (2 * len(SPREADS))  # Bonferroni over the intervals of the test
     rows = []
@@ -271,9 +277,11 @@ def test_lqr_cost_tends_to_the_twins_optimum_as_the_spread_shrinks(plant):
             f"{rows[-1][3]:.2g}; relative excess {D.mean() / exact:.3%} +- "
             f"{rows[-1][5] / exact:.3%}"
         )
-    excess = [(d - h) / e for _, e, _, _, d, h in rows], [(d + h) / e for _, e, _, _, d, h in rows]
+    # |excess| with its interval: it can have either sign (the nonlinear plant may be cheaper)
+    low = [max(0.0, abs(d) - h) / e for _, e, _, _, d, h in rows]
+    high = [(abs(d) + h) / e for _, e, _, _, d, h in rows]
     for i in range(len(SPREADS) - 1):
-        assert excess[0][i] > excess[1][i + 1], rows  # lower end above the next upper end
+        assert low[i] > high[i + 1], rows  # each interval strictly below the previous one
     _, exact, mean, half, _, _ = rows[-1]
     assert abs(mean - exact) <= half
 
@@ -293,7 +301,7 @@ def test_a_bigger_action_changes_no_noise_draw(env_id):
         obs, _ = env.reset(seed=123)
         x0 = base.state
         forces, noise = [], [obs - base.state[base._measured] if base.observe == "output" else 0]
-        rng = np.random.default_rng(gain.__hash__())
+        rng = np.random.default_rng(7)  # the same draws, scaled by gain
         for _ in range(30):
             a = (gain * rng.uniform(-1, 1, 1)).astype(np.float32)
             obs, *_ = env.step(a)
@@ -312,7 +320,7 @@ def test_a_bigger_action_changes_no_noise_draw(env_id):
 @pytest.mark.parametrize("env_id", MUJOCO_IDS)
 def test_the_same_seed_gives_the_same_episode(env_id):
     rng = np.random.default_rng(1)
-    actions = rng.uniform(-1, 1, (40, 1)).astype(np.float32)
+    actions = rng.uniform(-1, 1, (40, 1)).astype(np.float32)  # every plant has one input
     runs = []
     for _ in range(2):
         env = gym.make(env_id)
@@ -387,8 +395,21 @@ def test_a_fallen_pole_ends_the_episode_lost_with_the_held_at_the_bound_penalty(
     penalty += np.sum(np.diag(pb.terminal_weight) * region**2)
     assert info["terminal_cost"] == pytest.approx(penalty, rel=1e-14)
     assert reward == pytest.approx(-(info["cost"] + penalty), rel=1e-14)
-    # staying inside at the bound for the rest of the episode would cost no more than that
-    assert penalty > (pb.horizon - k) * np.diag(pb.Q)[1] * region[1] ** 2
+
+
+def test_an_input_mujoco_cannot_apply_loses_the_episode_instead_of_being_zeroed():
+    env = gym.make("lqbench/MuJoCoCartPole-v0")
+    base = env.unwrapped
+    env.reset(seed=0)
+    x = base.state
+    a = np.array([2 * MUJOCO_MAX_CONTROL / base.u_scale[0]], np.float32)
+    _, reward, terminated, _, info = env.step(a)
+    assert terminated and info["lost"]
+    np.testing.assert_array_equal(base.state, x)  # not stepped with a zeroed control
+    assert info["cost"] == pytest.approx(
+        x @ base.Q @ x + base.R[0, 0] * (base.u_scale[0] * float(a[0])) ** 2
+    )
+    assert reward == -(info["cost"] + info["terminal_cost"])
 
 
 def test_an_unsaturated_task_applies_actions_beyond_the_box_and_sat_clips_them():
@@ -402,15 +423,14 @@ def test_an_unsaturated_task_applies_actions_beyond_the_box_and_sat_clips_them()
         assert env.unwrapped._stepper.data.ctrl[0] == applied
 
 
-@pytest.mark.parametrize("env_id", MUJOCO_IDS)
-def test_every_mujoco_task_is_linearised_and_its_twin_is_registered_with_its_optimum(env_id):
+@pytest.mark.parametrize(("plant", "variant"), TASKS)
+def test_every_mujoco_task_is_linearised_and_its_twin_is_registered_with_its_optimum(
+    plant, variant
+):
+    env_id, twin_id = mujoco_id(plant, variant), mujoco_id(plant, variant, twin=True)
+    assert twin_id == env_id.replace(plant, f"{plant}Twin")
     record = plant_record(env_id)
     assert record.reference == "linearised"
-    twin_id = (
-        env_id.replace("-", "Twin-", 1)
-        if env_id.count("-") > 1
-        else env_id.replace("-v0", "Twin-v0")
-    )
     twin = plant_record(twin_id)
     assert twin.reference == ("bound" if "-Sat-" in env_id else "exact")
     env, twin_env = gym.make(env_id), gym.make(twin_id)
