@@ -44,10 +44,12 @@ MUJOCO_VARIANTS = {
     "MuJoCoInvertedPendulum": ("nominal", "finite", "po", "wide"),
     "MuJoCoInvertedDoublePendulum": ("nominal", "finite", "po", "wide"),
 }
-#: Initial-state spread of the ``-Wide`` variant, well into the nonlinear range: the poles
-#: start about 0.3 rad from upright on the cart-pole, 0.08 rad on InvertedPendulum (whose
-#: region ends at 0.2 rad) and 0.1 rad on the double pendulum, where the LQR of the twin
-#: starts to lose episodes.
+#: Initial-state spread of the ``-Wide`` variant, chosen by measurement (200 episodes of the
+#: twin's LQR, the excess paired with the twin's linear run on the same draws): the cart-pole
+#: (poles start about 0.3 rad from upright) loses no episode and costs 15% +- 9% more than on
+#: its twin, one step wider (8) it loses 5 of 200; the double pendulum (0.1 rad) loses 8 of
+#: 200; InvertedPendulum's region (0.2 rad, Gymnasium's termination) leaves little nonlinear
+#: range: at 0.08 rad its excess is 0.8% +- 0.5%, and wider starts begin outside the region.
 WIDE_SPREAD = {
     "MuJoCoCartPole": 6.0,
     "MuJoCoInvertedPendulum": 8.0,
