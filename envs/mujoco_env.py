@@ -151,7 +151,8 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
     the episode is *lost*: it terminates with ``info["lost"] = True`` and
     ``info["terminal_cost"]`` is the held-at-the-bound penalty
     ``(T - k) sum_i Q_ii region_i^2 + sum_i Qf_ii region_i^2`` (``k`` steps done), charged in
-    the reward too, so that leaving is never cheaper than staying at the bound. An input
+    the reward too: a lost episode is charged as if its state were held at the region's
+    bound in every coordinate to the end, so that falling is not a way to stop paying. An input
     beyond MuJoCo's largest control (``MUJOCO_MAX_CONTROL``, which ``mj_step`` would zero
     instead of applying) is not applied and loses the episode the same way.
 
