@@ -1,5 +1,6 @@
 """The SB3 learner: stable-baselines3 and sb3-contrib algorithms (PPO, SAC, TD3, A2C, DDPG,
-RecurrentPPO, ARS) behind the ``Learner`` protocol.
+RecurrentPPO, ARS), and SBX's JAX implementations of SAC, TD3 and DDPG (``SBX-SAC``, ...; the
+optional extra ``lqbench[sbx]``), behind the ``Learner`` protocol.
 
 Reads top to bottom: what a config entry may set (reserved keywords, schedules, action noise,
 the ranges the algorithms need), the algorithm's constructor keywords from it, the training
@@ -13,7 +14,9 @@ from __future__ import annotations
 import dataclasses
 import inspect
 import math
+import os
 import pickle
+import sys
 import types
 import typing
 from collections.abc import Callable, Sequence
@@ -31,7 +34,13 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecFrameStack, VecNormalize, unwrap_vec_normalize
 
-from lqbench.experiments.learners import SB3_ALGORITHMS, EnvFactory, LearnCallback
+from lqbench.experiments.learners import (
+    SB3_ALGORITHMS,
+    SBX_ALGORITHMS,
+    EnvFactory,
+    LearnCallback,
+    LearnerError,
+)
 from lqbench.experiments.sb3_memory import estimate_memory, format_bytes, memory_limit
 from lqbench.experiments.specs import (
     ActionNoiseSpec,
@@ -89,10 +98,55 @@ RANGES: dict[str, tuple[Callable[[float], bool], str]] = {
 }
 
 
+#: ``XLA_FLAGS`` set before JAX is first imported (unless the user set them): one thread of
+#: arithmetic per run, as ``torch.set_num_threads(1)`` for the torch algorithms, so parallel
+#: runs do not compete for cores and a run's CPU time is its cost.
+SBX_XLA_FLAGS = "--xla_cpu_multi_thread_eigen=false intra_op_parallelism_threads=1"
+#: ``torch.nn`` activation names (what configs and search spaces give) -> ``flax.linen``
+#: functions, for the SBX algorithms.
+FLAX_ACTIVATIONS = {
+    "ReLU": "relu",
+    "Tanh": "tanh",
+    "ELU": "elu",
+    "GELU": "gelu",
+    "SiLU": "silu",
+    "LeakyReLU": "leaky_relu",
+    "Sigmoid": "sigmoid",
+    "Softplus": "softplus",
+}
+
+
+def _sbx() -> types.ModuleType:
+    """The ``sbx`` package, imported on first use (JAX is slow to import).
+
+    Raises:
+        LearnerError: sbx-rl is not installed; the message says how to install it.
+    """
+    if "jax" not in sys.modules:
+        os.environ.setdefault("XLA_FLAGS", SBX_XLA_FLAGS)
+    try:
+        import sbx
+    except ImportError as exc:
+        raise LearnerError(
+            f"the SBX algorithms {list(SBX_ALGORITHMS)} need the package sbx-rl (pip install "
+            f"'lqbench[sbx]'); found: {exc}"
+        ) from None
+    return sbx
+
+
 def algorithm_class(name: str) -> type[Any]:
-    """The SB3 (or sb3-contrib) algorithm class of a config method name (``PPO``, ...)."""
+    """The algorithm class of a config method name: SB3's (``PPO``, ...), sb3-contrib's
+    (``RecurrentPPO``, ``ARS``) or SBX's (``SBX-SAC``: ``sbx.SAC``, ...).
+
+    Raises:
+        LearnerError: An SBX name without sbx-rl installed.
+        ValueError: An unknown name.
+    """
+    if name in SBX_ALGORITHMS:
+        return getattr(_sbx(), name.removeprefix("SBX-"))
     if name not in SB3_ALGORITHMS:
-        raise ValueError(f"unknown SB3 algorithm {name!r}; valid: {list(SB3_ALGORITHMS)}")
+        valid = list(SB3_ALGORITHMS + SBX_ALGORITHMS)
+        raise ValueError(f"unknown SB3 algorithm {name!r}; valid: {valid}")
     if name in ("RecurrentPPO", "ARS"):
         return getattr(sb3_contrib, name)
     return getattr(stable_baselines3, name)
@@ -174,12 +228,22 @@ def parse_schedule(value: Any) -> LinearSchedule | None:
     return None if initial is None else LinearSchedule(initial)
 
 
-def _policy_kwargs(policy_kwargs: dict[str, Any]) -> dict[str, Any]:
+def _policy_kwargs(policy_kwargs: dict[str, Any], name: str) -> dict[str, Any]:
     """A fresh copy (SB3 adds keys to the dict it is given) with ``activation_fn`` names such
-    as ``Tanh`` or ``ReLU`` turned into ``torch.nn`` classes."""
+    as ``Tanh`` or ``ReLU`` turned into ``torch.nn`` classes, or for an SBX algorithm ``name``
+    into the ``flax.linen`` functions of ``FLAX_ACTIVATIONS``."""
     out = dict(policy_kwargs)
     act = out.get("activation_fn")
-    if isinstance(act, str):
+    if isinstance(act, str) and name in SBX_ALGORITHMS:
+        import flax.linen
+
+        if act not in FLAX_ACTIVATIONS:
+            raise ValueError(
+                f"policy_kwargs.activation_fn: expected one of {list(FLAX_ACTIVATIONS)} for "
+                f"{name}; found {act!r}"
+            )
+        out["activation_fn"] = getattr(flax.linen, FLAX_ACTIVATIONS[act])
+    elif isinstance(act, str):
         cls = getattr(torch.nn, act, None)
         if not (isinstance(cls, type) and issubclass(cls, torch.nn.Module)):
             raise ValueError(
@@ -210,7 +274,7 @@ def agent_kwargs(method: MethodSpec, n_actions: int) -> dict[str, Any]:
         if schedule is not None:
             value = schedule
         elif key == "policy_kwargs" and isinstance(value, dict):
-            value = _policy_kwargs(value)
+            value = _policy_kwargs(value, method.name)
         elif isinstance(value, list) and _wants_tuple(params[key]):
             value = tuple(value)
         out[key] = value
@@ -359,6 +423,11 @@ def _default_policy(name: str) -> str:
 class SB3Learner:
     """An SB3 or sb3-contrib algorithm as a learner: the config names the algorithm.
 
+    The SBX algorithms (``SBX-SAC``, ``SBX-TD3``, ``SBX-DDPG``) subclass SB3's off-policy
+    algorithm and take the same keywords (SBX's own too, such as ``qf_learning_rate``; an
+    activation is named as for torch, ``ReLU``), so they train, save, load and evaluate here
+    exactly as their SB3 namesakes.
+
     ``hyperparams`` are the algorithm's constructor keywords (checked against its signature);
     the method's ``policy``, ``n_envs``, ``normalize`` (``VecNormalize``, saved with the model
     and frozen at evaluation), ``frame_stack`` (``VecFrameStack``) and ``action_noise`` set up
@@ -366,7 +435,8 @@ class SB3Learner:
     TensorBoard logs go to ``<log_dir>/tensorboard``.
 
     Args:
-        method: A resolved method whose name is one of ``SB3_ALGORITHMS``.
+        method: A resolved method whose name is one of ``SB3_ALGORITHMS`` or
+            ``SBX_ALGORITHMS``.
     """
 
     def __init__(self, method: MethodSpec):
@@ -384,7 +454,10 @@ class SB3Learner:
         Raises:
             ConfigError: Naming the key path, the expected and the found value.
         """
-        algorithm = algorithm_class(method.name)
+        try:
+            algorithm = algorithm_class(method.name)
+        except LearnerError as exc:
+            raise ConfigError(f"{where}.name: {exc}") from None
         params = {k: p.annotation for k, p in algorithm_parameters(method.name).items()}
         for part_where, part in method_parts(method, where):
             for hp, value in part.hyperparams.items():

@@ -1,7 +1,8 @@
 """Learners: what turns experience into a policy, named in configs or by import path.
 
 A learned method of a config names its learner: a registered name (``PPO``, ``SAC``, ``ARS``,
-...: the SB3 learner, ``lqbench.experiments.agents.SB3Learner``; ``IdentifiedLQR``: least
+...: the SB3 learner, ``lqbench.experiments.agents.SB3Learner``, which also trains SBX's JAX
+implementations ``SBX-SAC``, ``SBX-TD3``, ``SBX-DDPG``; ``IdentifiedLQR``: least
 squares and LQR, ``lqbench.experiments.identified``) or any class by import path,
 ``name: package.module:Class``, so users bring their own without touching the package. Every
 learner satisfies the ``Learner`` protocol::
@@ -53,10 +54,14 @@ from lqbench.experiments.specs import (
 
 #: SB3 and sb3-contrib algorithms by config name; the SB3 learner trains each of them.
 SB3_ALGORITHMS = ("PPO", "SAC", "TD3", "A2C", "DDPG", "RecurrentPPO", "ARS")
+#: SBX (package ``sbx-rl``, the optional extra ``lqbench[sbx]``): the SB3 team's JAX
+#: implementations of the off-policy algorithms, by config name; the SB3 learner trains them
+#: with the same keywords, protocol and evaluation as their SB3 namesakes.
+SBX_ALGORITHMS = ("SBX-SAC", "SBX-TD3", "SBX-DDPG")
 #: Learner name in configs -> the learner class, or its import path ``module:Class`` (imported
 #: when first used: torch is slow to import). ``register_learner`` adds to it.
 LEARNERS: dict[str, str | type] = {
-    **dict.fromkeys(SB3_ALGORITHMS, "lqbench.experiments.agents:SB3Learner"),
+    **dict.fromkeys(SB3_ALGORITHMS + SBX_ALGORITHMS, "lqbench.experiments.agents:SB3Learner"),
     "IdentifiedLQR": "lqbench.experiments.identified:IdentifiedLQR",
 }
 #: The members every learner class has (the ``Learner`` protocol).

@@ -33,7 +33,10 @@ BASELINE_ORDER = (
     "ZeroInput",
 )
 #: Learners in report order: system identification, on-policy, then off-policy agents.
-LEARNER_ORDER = ("IdentifiedLQR", "PPO", "RecurrentPPO", "A2C", "ARS", "SAC", "TD3", "DDPG")
+LEARNER_ORDER = (
+    "IdentifiedLQR", "PPO", "RecurrentPPO", "A2C", "ARS",
+    "SAC", "SBX-SAC", "TD3", "SBX-TD3", "DDPG", "SBX-DDPG",
+)  # fmt: skip
 
 #: (colour, line style, marker) of each known baseline: greys, dashed.
 BASELINE_STYLES = {
@@ -58,10 +61,14 @@ LEARNER_COLORS = {
     "SAC": "#d62728",
     "TD3": "#ff7f0e",
     "DDPG": "#9467bd",
+    # SBX: the light shade of its SB3 namesake's colour
+    "SBX-SAC": "#ff9896",
+    "SBX-TD3": "#ffbb78",
+    "SBX-DDPG": "#c5b0d5",
 }
 #: Spare styles for methods the lists do not know.
 SPARE_LEARNER_COLORS = (
-    "#e377c2", "#aec7e8", "#ffbb78", "#98df8a", "#ff9896", "#c5b0d5", "#c49c94", "#f7b6d2",
+    "#e377c2", "#aec7e8", "#98df8a", "#c49c94", "#f7b6d2",
     "#dbdb8d", "#9edae5", "#393b79", "#637939",
 )  # fmt: skip
 SPARE_BASELINE_STYLES = (

@@ -47,7 +47,8 @@ N_ENVS = (1, 2, 4, 8)
 #: Network sizes by name (separate actor and critic networks of these layers).
 ON_POLICY_NETS = {"tiny": [64], "small": [64, 64], "medium": [256, 256]}
 OFF_POLICY_NETS = {"small": [64, 64], "medium": [256, 256], "big": [400, 300]}
-#: ``torch.nn`` activations tried (the SB3 learner takes their names).
+#: Activations tried, by their ``torch.nn`` names (the SB3 learner takes these names, for SBX
+#: too).
 ACTIVATIONS = ("Tanh", "ReLU")
 
 
@@ -167,6 +168,10 @@ SB3_SEARCH_SPACES: dict[str, SearchSpace] = {
     "TD3": td3_space,
     "DDPG": td3_space,
     "ARS": ars_space,
+    # SBX's JAX implementations: the spaces of their SB3 namesakes
+    "SBX-SAC": sac_space,
+    "SBX-TD3": td3_space,
+    "SBX-DDPG": td3_space,
 }
 
 

@@ -16,7 +16,7 @@ import yaml
 from lqbench.envs import FAMILY_SUFFIXES, VARIANTS, env_ids, plant_family
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import ConfigError, expand_runs, load_config
-from lqbench.experiments.learners import SB3_ALGORITHMS
+from lqbench.experiments.learners import SB3_ALGORITHMS, SBX_ALGORITHMS
 from lqbench.experiments.search_spaces import SB3_SEARCH_SPACES, search_space_for
 from lqbench.experiments.specs import (
     MethodSpec,
@@ -214,7 +214,7 @@ def test_a_diverged_episode_makes_the_seed_diverged_and_is_not_dropped():
 # search spaces
 
 
-@pytest.mark.parametrize("algorithm", SB3_ALGORITHMS)
+@pytest.mark.parametrize("algorithm", SB3_ALGORITHMS + SBX_ALGORITHMS)
 def test_the_sb3_search_spaces_give_values_the_learner_accepts(tmp_path, algorithm):
     cfg, _ = _load(tmp_path, _config(tmp_path, methods=[{"name": algorithm, "total_timesteps": 1}]))
     method, env = cfg.methods[1], cfg.envs[0]
