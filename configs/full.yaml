@@ -9,9 +9,14 @@
 # CPU-hours; everything else (1160 runs) adds about 8. The sweep resumes where it stopped
 # (lqbench run configs/full.yaml --jobs 2), so it may be produced over several sittings.
 #
+# The linearised MuJoCo tasks (cart-pole, inverted pendulum, double inverted pendulum: nominal
+# at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO) add 840 runs,
+# most of their cost the 255 off-policy runs: about 27 CPU-hours more (the MuJoCo step runs at
+# about half the linear env's rate, still far above what a learner consumes), about 73 in all.
+#
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
-# steps on the nominal task of each plant family, about 11 CPU-hours (the off-policy methods
-# about 80% of it).
+# steps on the nominal task of each plant family, about 11 CPU-hours for the nine linear
+# families (the off-policy methods about 80% of it), about 4 more for the three MuJoCo ones.
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -50,6 +55,31 @@ envs:
   - id: lqbench/Random-Finite-v0
   - id: lqbench/Random-Sat-v0
   - id: lqbench/Random-PO-v0
+  - id: lqbench/MuJoCoCartPole-v0
+  - id: lqbench/MuJoCoCartPole-v0
+    kwargs: {spread: 0.25}
+  - id: lqbench/MuJoCoCartPole-v0
+    kwargs: {spread: 2}
+  - id: lqbench/MuJoCoCartPole-Finite-v0
+  - id: lqbench/MuJoCoCartPole-Sat-v0
+  - id: lqbench/MuJoCoCartPole-Wide-v0
+  - id: lqbench/MuJoCoCartPole-PO-v0
+  - id: lqbench/MuJoCoInvertedPendulum-v0
+  - id: lqbench/MuJoCoInvertedPendulum-v0
+    kwargs: {spread: 0.25}
+  - id: lqbench/MuJoCoInvertedPendulum-v0
+    kwargs: {spread: 2}
+  - id: lqbench/MuJoCoInvertedPendulum-Finite-v0
+  - id: lqbench/MuJoCoInvertedPendulum-Wide-v0
+  - id: lqbench/MuJoCoInvertedPendulum-PO-v0
+  - id: lqbench/MuJoCoInvertedDoublePendulum-v0
+  - id: lqbench/MuJoCoInvertedDoublePendulum-v0
+    kwargs: {spread: 0.25}
+  - id: lqbench/MuJoCoInvertedDoublePendulum-v0
+    kwargs: {spread: 2}
+  - id: lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+  - id: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+  - id: lqbench/MuJoCoInvertedDoublePendulum-PO-v0
 methods:
   - name: LQR
     envs:
@@ -80,6 +110,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - name: ContinuousLQR
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -100,6 +140,9 @@ methods:
       - lqbench/Spacecraft-PO-v1
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
+      - lqbench/MuJoCoCartPole-PO-v0
+      - lqbench/MuJoCoInvertedPendulum-PO-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-PO-v0
   - name: LQG
     label: LQG-steady
     options: {steady_state_filter: true}
@@ -113,6 +156,9 @@ methods:
       - lqbench/Spacecraft-PO-v1
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
+      - lqbench/MuJoCoCartPole-PO-v0
+      - lqbench/MuJoCoInvertedPendulum-PO-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-PO-v0
   - name: PolePlacementLQG
     envs:
       - lqbench/DoubleIntegrator-PO-v1
@@ -124,6 +170,9 @@ methods:
       - lqbench/Spacecraft-PO-v1
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
+      - lqbench/MuJoCoCartPole-PO-v0
+      - lqbench/MuJoCoInvertedPendulum-PO-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-PO-v0
   - name: ZeroInput  # u = 0 on every task: what leaving the plant alone costs
   - name: IdentifiedLQR  # least squares from observations, actions and rewards, then LQR
     total_timesteps: 10000
@@ -155,6 +204,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
@@ -183,6 +242,9 @@ methods:
       - lqbench/Spacecraft-PO-v1
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
+      - lqbench/MuJoCoCartPole-PO-v0
+      - lqbench/MuJoCoInvertedPendulum-PO-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-PO-v0
   - name: RecurrentPPO
     n_envs: 4
     total_timesteps: 100000
@@ -200,6 +262,9 @@ methods:
       - lqbench/Spacecraft-PO-v1
       - lqbench/ShearBuilding-PO-v1
       - lqbench/Random-PO-v0
+      - lqbench/MuJoCoCartPole-PO-v0
+      - lqbench/MuJoCoInvertedPendulum-PO-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-PO-v0
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
@@ -235,6 +300,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
     envs:
@@ -265,6 +340,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - name: SAC
     total_timesteps: 100000
     hyperparams:
@@ -306,6 +391,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - name: DDPG
     total_timesteps: 100000
     action_noise: {kind: normal, sigma: 0.1}
@@ -340,6 +435,16 @@ methods:
       - lqbench/Random-v0
       - lqbench/Random-Finite-v0
       - lqbench/Random-Sat-v0
+      - lqbench/MuJoCoCartPole-v0
+      - lqbench/MuJoCoCartPole-Finite-v0
+      - lqbench/MuJoCoCartPole-Sat-v0
+      - lqbench/MuJoCoCartPole-Wide-v0
+      - lqbench/MuJoCoInvertedPendulum-v0
+      - lqbench/MuJoCoInvertedPendulum-Finite-v0
+      - lqbench/MuJoCoInvertedPendulum-Wide-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
+      - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
 seeds: [0, 1, 2, 3, 4]
 evaluation:
   episodes: 200
@@ -360,3 +465,7 @@ tuning:
     - lqbench/Spacecraft-v1
     - lqbench/ShearBuilding-v1
     - lqbench/Random-v0
+    # the MuJoCo families on their -Wide task (the nominal id is in envs at three spreads)
+    - lqbench/MuJoCoCartPole-Wide-v0
+    - lqbench/MuJoCoInvertedPendulum-Wide-v0
+    - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0

@@ -34,6 +34,7 @@ from lqbench.experiments.tables import (
     budget_table,
     collect,
     curve_table,
+    plant_of,
     regret_table,
     sample_table,
 )
@@ -79,11 +80,16 @@ def bound_envs(labels: list[str]) -> set[str]:
     return out
 
 
-def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -> pd.DataFrame:
+def shown_regret_table(
+    table: pd.DataFrame,
+    saturated: set[str] = frozenset(),
+    linearised: set[str] = frozenset(),
+) -> pd.DataFrame:
     """The regret table as a reader reads it (the Markdown and LaTeX version), every number
     through ``lqbench.experiments.formatting``: regrets relative to ``E[J*]`` (``E[J*]`` of the
-    ``saturated`` envs marked as a lower bound), intervals ``—`` where none can be computed,
-    exact regrets ``0`` below rounding; ``floor`` and ``tuned`` on learned rows only."""
+    ``saturated`` envs marked as a lower bound, of the ``linearised`` ones as the linear twin's
+    value), intervals ``—`` where none can be computed, exact regrets ``0`` below rounding;
+    ``floor`` and ``tuned`` on learned rows only."""
     t = table
     ok = (t["status"] == "ok").to_numpy()
     learned = t["learned"].astype(bool).to_numpy()
@@ -105,7 +111,8 @@ def shown_regret_table(table: pd.DataFrame, saturated: set[str] = frozenset()) -
             "budget (steps)": t["budget (steps)"],
             "seeds": t["seeds"],
             "E[J*]": [
-                number_text(v) + (" (bound)" if env in saturated else "")
+                number_text(v)
+                + (" (bound)" if env in saturated else " (twin)" if env in linearised else "")
                 for v, env in zip(t["E[J*]"], t["env"], strict=True)
             ],
             "relative regret": [
@@ -297,13 +304,20 @@ def progress_lines(runs_dir: Path, config: Path) -> list[str]:
     return [*lines, ""]
 
 
+#: What the spread figures of the linearised MuJoCo tasks show.
+SPREAD_CAPTION = (
+    "On a linearised MuJoCo task the plant is nonlinear and the reference is the LQR designed "
+    "on its linear twin. Each figure is one plant: every method's mean episode cost divided by "
+    "the twin's `E[J*]` at the same initial spread (1, dotted: the twin's optimum), with its "
+    "95% interval over the evaluation episodes, against the spread of the initial state (a "
+    "multiple of the plant's nominal spread; its `-Wide` task is the widest). As the spread "
+    "shrinks the linearisation becomes exact and the LQR reference tends to 1; as it grows the "
+    "plant leaves the range where the linear–quadratic answer is right, and a method below the "
+    "LQR line has beaten it there. Means above 1,000 times `E[J*]` (lost episodes dominate) "
+    "are drawn at that level with ▲."
+)
 #: Above this many env x method rows the regret figure is split into one figure per plant.
 MAX_FIGURE_ROWS = 40
-
-
-def plant_of(env: str) -> str:
-    """The plant of a task id: ``lqbench/CartPole-Sat-v1`` -> ``CartPole``."""
-    return env.split("/")[-1].split("-")[0]
 
 
 def failed_run_lines(failed: pd.DataFrame) -> list[str]:
@@ -336,10 +350,10 @@ class NoFinishedRunsError(FileNotFoundError):
     """The run store holds no finished run to report."""
 
 
-def regret_caption(n_eval: int, saturated: bool) -> str:
+def regret_caption(n_eval: int, saturated: bool, linearised: bool = False) -> str:
     """What the regret table's columns mean, for the report (``n_eval`` episodes per seed;
-    ``saturated``: some tasks have a bound for ``E[J*]``): two paragraphs, the columns, and
-    why the rows of a task err together."""
+    ``saturated``: some tasks have a bound for ``E[J*]``; ``linearised``: some are nonlinear
+    MuJoCo tasks): two paragraphs, the columns, and why the rows of a task err together."""
     columns = (
         "Regret of each method against the Riccati-optimal controller, paired on the same "
         f"{n_eval} evaluation episodes per seed (common random numbers: the same initial states "
@@ -374,6 +388,15 @@ def regret_caption(n_eval: int, saturated: bool) -> str:
             "relative regret still divides by that bound. The box is the tightest from which "
             "the clipped LQR does not lose the plant (`lqbench list-envs` prints it)."
         )
+    if linearised:
+        columns += (
+            " On the linearised MuJoCo tasks (`E[J*]` marked `(twin)`) the plant is nonlinear: "
+            "regret is measured against the LQR (LQG on `-PO`) designed on the task's linear "
+            "twin and applied to the nonlinear plant, and `E[J*]` is the twin's optimum, the "
+            "small-signal value, not an optimum of the task. Regret there can be negative "
+            "(a method that beats the linear–quadratic answer on the nonlinear plant) and is "
+            "reported as it comes; `exact` is left empty."
+        )
     shared = (
         "The rows of a task share one evaluation draw: every method runs on the same episode "
         "seeds, so their Monte Carlo errors move together. When the draw is kinder or harsher "
@@ -406,6 +429,11 @@ def write_report(
     from lqbench.experiments.curve_figures import curve_figure
     from lqbench.experiments.figures import overview_figure, regret_figure
     from lqbench.experiments.palette import method_styles
+    from lqbench.experiments.spread_figures import (
+        linearised_envs,
+        spread_figure,
+        spread_table,
+    )
     from lqbench.experiments.summary import (
         SUMMARY_CAPTION,
         replace_summary,
@@ -424,6 +452,7 @@ def write_report(
     regret = regret_table(store)
     styles = method_styles(zip(regret["method"], regret["learned"].astype(bool), strict=True))
     saturated = bound_envs(list(regret["env"].unique()))
+    linearised = linearised_envs(list(regret["env"].unique()))
     summary = summary_table(regret)
     shown = shown_summary(summary, regret, saturated)
     block = f"{SUMMARY_CAPTION}\n\n{_write_table(out_dir, 'summary', summary, shown)}\n"
@@ -444,9 +473,9 @@ def write_report(
         *(progress_lines(runs_dir, config) if config is not None else []),
         "## Regret",
         "",
-        regret_caption(n_eval, bool(saturated)),
+        regret_caption(n_eval, bool(saturated), bool(linearised)),
         "",
-        _write_table(out_dir, "regret", regret, shown_regret_table(regret, saturated)),
+        _write_table(out_dir, "regret", regret, shown_regret_table(regret, saturated, linearised)),
         "",
         "Data: [regret.csv](regret.csv), [regret.tex](regret.tex).",
         "",
@@ -464,6 +493,20 @@ def write_report(
                 regret_figure(regret[plants == plant], out_dir, f"relative_regret-{plant}", styles)
             )
             lines += [f"![final relative regret, {plant}]({written[-1].name})", ""]
+    spreads = spread_table(store, regret, SAT_LOST_FACTOR)
+    if not spreads.empty:
+        atomic_write(out_dir / "spreads.csv", spreads.to_csv(index=False, float_format="%.10g"))
+        lines += [
+            "",
+            "## Linearised MuJoCo tasks: cost against the initial spread",
+            "",
+            SPREAD_CAPTION,
+            "",
+        ]
+        for plant in dict.fromkeys(spreads["plant"]):
+            written.append(spread_figure(spreads, plant, styles, out_dir))
+            lines += [f"![relative cost against spread, {plant}]({written[-1].name})", ""]
+        lines += ["Data: [spreads.csv](spreads.csv).", ""]
     samples = sample_table(store)
     if not samples.empty:
         curves = curve_table(store)
@@ -523,7 +566,8 @@ def write_report(
         lines += ["", "## Incomplete runs", ""] + [f"- `{d}`" for d in store.incomplete]
     path = out_dir / "report.md"
     atomic_write(path, "\n".join(lines) + "\n")
-    for stale in {*out_dir.glob("relative_regret*.png"), *out_dir.glob("curves-*.png")}:
+    figures = ("relative_regret*.png", "curves-*.png", "spreads-*.png")
+    for stale in {p for pattern in figures for p in out_dir.glob(pattern)}:
         if stale not in written:  # a figure of an earlier report that this one replaced
             stale.unlink()
     if readme is not None:

@@ -87,6 +87,11 @@ class RunStore:
     incomplete: list[Path] = field(default_factory=list)
 
 
+def plant_of(env: str) -> str:
+    """The plant of a task id: ``lqbench/CartPole-Sat-v1`` -> ``CartPole``."""
+    return env.split("/")[-1].split("-")[0]
+
+
 def env_label(env: dict) -> str:
     """An env's name in the report: its id, with its kwargs when it has any."""
     if not env.get("kwargs"):

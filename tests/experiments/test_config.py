@@ -493,7 +493,13 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
         assert is_complete(path.parent, config_hash(json.loads(path.read_text()))), path
     full = ROOT / "configs" / "full.yaml"  # checked by test_shipped_configs_are_valid
     runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
-    unchanged = [r for r in runs if r.env.id.endswith("-v0") and not r.method.learned]
+    unchanged = [  # the MuJoCo tasks (v0 ids too) came after the store
+        r
+        for r in runs
+        if r.env.id.endswith("-v0")
+        and not r.env.id.startswith("lqbench/MuJoCo")
+        and not r.method.learned
+    ]
     assert len(unchanged) > 50
     for run in unchanged:
         resolved = run.resolved()
