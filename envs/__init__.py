@@ -2,8 +2,8 @@
 
 Importing this package registers the catalogue's ids ``lqbench/<Plant>[-Finite|-PO|-Sat]-v<k>``
 and the MuJoCo tasks with their linear twins (``mujoco_registration``) with Gymnasium, each
-through a ``PlantRecord`` with a single-env ``entry_point`` and (linear tasks) a natively
-batched ``vector_entry_point``; other modules register their plants with ``register_plant``.
+through a ``PlantRecord`` with a single-env ``entry_point`` and a natively batched
+``vector_entry_point``; other modules register their plants with ``register_plant``.
 """
 
 from __future__ import annotations
@@ -15,10 +15,12 @@ from lqbench.envs.mujoco_registration import (
     MUJOCO_VARIANTS,
     WIDE_SPREAD,
     make_mujoco_env,
+    make_mujoco_vector_env,
     mujoco_id,
     register_mujoco_envs,
     twin_problem,
 )
+from lqbench.envs.mujoco_vector_env import MuJoCoQuadraticVectorEnv
 from lqbench.envs.plants import (
     PLANTS,
     cart_pole,
@@ -79,6 +81,7 @@ __all__ = [
     "MatrixError",
     "MuJoCoPlant",
     "MuJoCoQuadraticEnv",
+    "MuJoCoQuadraticVectorEnv",
     "PlantRecord",
     "ProblemError",
     "RiccatiError",
@@ -91,6 +94,7 @@ __all__ = [
     "is_detectable",
     "is_stabilisable",
     "make_mujoco_env",
+    "make_mujoco_vector_env",
     "make_plant_env",
     "make_plant_vector_env",
     "make_task",

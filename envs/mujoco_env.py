@@ -3,6 +3,7 @@ and its linear twin (``linearize()``)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -22,6 +23,7 @@ from lqbench.envs.linear_env import (
     noise_block,
     noise_factor,
 )
+from lqbench.envs.mujoco_kernel import in_region, quadratic_costs, terminal_costs
 from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilibrium
 from lqbench.envs.problem import LQProblem, ProblemError
 from lqbench.lq.validation import real_array
@@ -250,6 +252,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (nu,), np.float32)
         self._finite_qf_factor = finite_qf_factor
+        #: [diag Q, diag R]: the stage cost's weights (``mujoco_kernel.quadratic_costs``)
+        self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
+        self._z = np.zeros((1, 2 * nv + nu))
+        self._scratch = np.empty_like(self._z)
         self._k = -1
         self._dx = np.zeros(2 * nv)
 
@@ -357,21 +363,23 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if a.shape != (nu,) and not (a.shape == () and nu == 1):
             raise ValueError(f"{self.name}: action must have shape ({nu},); found shape {a.shape}")
         a = a.reshape(nu)
-        if not np.all(np.isfinite(a)):
+        if not math.isfinite(a.sum()) and not np.all(np.isfinite(a)):  # one reduction usually
             raise ValueError(f"{self.name}: action must be finite; found {a}")
-        largest = float(np.abs(a).max()) if nu else 0.0
+        largest = float(np.abs(a).max())
         if self.saturate:
             a = np.clip(a, -1.0, 1.0)
-        du = self.u_scale * a
-        dx = self._dx
-        cost = float(dx @ self.Q @ dx + du @ self.R @ du)
+        z, n = self._z, 2 * self.model.nv
+        du = z[0, n:]
+        np.multiply(self.u_scale, a, out=du)
+        z[0, :n] = self._dx
+        cost = float(quadratic_costs(z, self.cost_weights, self._scratch)[0])
         k = self._k
         if k % NOISE_BLOCK == 0:
             self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)
         force = None if self._w is None else self._w[k % NOISE_BLOCK]
         ctrl = self.equilibrium.ctrl + du
         # MuJoCo zeroes a control beyond mjMAXVAL (with a warning) instead of applying it
-        applicable = bool(np.all(np.abs(ctrl) <= MUJOCO_MAX_CONTROL))
+        applicable = float(np.abs(ctrl).max()) <= MUJOCO_MAX_CONTROL
         if applicable:
             self._stepper.advance(ctrl, force)
             self._dx = self._stepper.state()
@@ -380,7 +388,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         if self.large_action is not None and largest > self.large_action:
             info["large_action"] = largest
         reward = -cost
-        lost = not (applicable and np.all(np.abs(self._dx) <= self.region))  # NaN: outside
+        lost = not (applicable and in_region(self._dx[None], self.region)[0])  # NaN: outside
         done = self._k == T
         terminated = done and not self.problem.infinite_horizon
         truncated = done and self.problem.infinite_horizon
@@ -392,7 +400,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             reward -= penalty
             terminated = True
         elif done:
-            terminal = float(self._dx @ self._terminal @ self._dx)
+            terminal = float(terminal_costs(self._dx[None], self._terminal)[0])
             info["terminal_cost"] = terminal
             if terminated:
                 reward -= terminal

@@ -142,10 +142,18 @@ class TangentStepper:
         return np.concatenate([dq, self.data.qvel])
 
     def advance(self, ctrl: NDArray, force: NDArray | None) -> None:
-        """``frame_skip`` steps of the data with ``ctrl`` (nu,) and ``qfrc_applied = force``."""
+        """``frame_skip`` steps of the data with ``ctrl`` (nu,) and ``qfrc_applied = force``.
+
+        The constraint solver's warm start is zeroed first, so that an env step is a function
+        of the physics state (``mjSTATE_FULLPHYSICS``) and the inputs alone: the function that
+        ``linearize`` differences (from ``mj_resetData``) and that a batched rollout from
+        stored states (``mujoco.rollout``) computes. Within the step the sub-steps warm-start
+        each other as usual; a model without active constraints is not affected at all.
+        """
         m, d = self.model, self.data
         d.ctrl[:] = ctrl
         d.qfrc_applied[:] = 0.0 if force is None else force
+        d.qacc_warmstart[:] = 0.0
         for _ in range(self.frame_skip):
             mujoco.mj_step(m, d)
 

@@ -2,7 +2,8 @@
 
 Every MuJoCo plant of ``MUJOCO_PLANTS`` is registered as ``lqbench/<Plant><suffix>-v0``, a
 nonlinear ``MuJoCoQuadraticEnv`` with reference kind ``"linearised"`` (reference: LQR, or LQG
-on ``-PO``, designed on the linear twin), and its twin as the linear task
+on ``-PO``, designed on the linear twin) and its natively batched ``MuJoCoQuadraticVectorEnv``
+(``gym.make_vec``), and its twin as the linear task
 ``lqbench/<Plant>Twin<suffix>-v0`` (a ``LinearQuadraticEnv`` on ``env.linearize()``, with its
 exact optimum; ``"bound"`` on ``-Sat``):
 
@@ -24,6 +25,7 @@ from typing import Any
 
 from lqbench.envs.linear_env import LARGE_ACTION, LinearQuadraticEnv
 from lqbench.envs.mujoco_env import MuJoCoQuadraticEnv
+from lqbench.envs.mujoco_vector_env import MuJoCoQuadraticVectorEnv
 from lqbench.envs.plants.mujoco_plants import MUJOCO_PLANTS
 from lqbench.envs.problem import LQProblem
 from lqbench.envs.registration import (
@@ -112,6 +114,41 @@ def make_mujoco_env(
     )
 
 
+def make_mujoco_vector_env(
+    plant: str,
+    variant: str = "nominal",
+    *,
+    num_envs: int = 1,
+    spread: float | None = None,
+    autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+    nthread: int | None = None,
+    large_action: float | None = LARGE_ACTION,
+    frame_skip: int | None = None,
+    timestep: float | None = None,
+    integrator: str | None = None,
+) -> MuJoCoQuadraticVectorEnv:
+    """The natively batched vector env of a MuJoCo task (its ``vector_entry_point``):
+    ``num_envs`` envs of ``make_mujoco_env(plant, variant, ...)`` stepped by one
+    ``mujoco.rollout`` call on ``nthread`` threads (``MuJoCoQuadraticVectorEnv``).
+
+    Raises:
+        ValueError: Unknown plant or variant (listing the valid ones), or a bad argument.
+    """
+    name = mujoco_id(plant, variant).removeprefix("lqbench/").rsplit("-v", 1)[0]
+    return MuJoCoQuadraticVectorEnv(
+        MUJOCO_PLANTS[_PLANT_OF[plant]](),
+        num_envs,
+        autoreset_mode=autoreset_mode,
+        nthread=nthread,
+        **_env_options(plant, variant, spread),
+        large_action=large_action,
+        frame_skip=frame_skip,
+        timestep=timestep,
+        integrator=integrator,
+        task_name=name,
+    )
+
+
 @functools.lru_cache(maxsize=64)
 def _twin(plant: str, variant: str, spread: float | None) -> LQProblem:
     return make_mujoco_env(plant, variant, spread=spread).problem
@@ -172,9 +209,11 @@ def register_mujoco_envs() -> None:
                     make_env=functools.partial(make_mujoco_env, plant, variant),
                     reference="linearised",
                     make_problem=problem,
+                    make_vector_env=functools.partial(make_mujoco_vector_env, plant, variant),
                     description=f"{plant} (MuJoCo), {variant}; reference: LQ design on its twin",
                 ),
                 entry_point=f"{module}:make_mujoco_env",
+                vector_entry_point=f"{module}:make_mujoco_vector_env",
                 kwargs={"plant": plant, "variant": variant},
                 disable_env_checker=False,
             )

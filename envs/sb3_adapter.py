@@ -1,4 +1,5 @@
-"""Stable-Baselines3 ``VecEnv`` over the natively batched ``LinearQuadraticVectorEnv``."""
+"""Stable-Baselines3 ``VecEnv`` over lqbench's natively batched vector envs
+(``LinearQuadraticVectorEnv``, ``MuJoCoQuadraticVectorEnv``)."""
 
 from __future__ import annotations
 
@@ -12,16 +13,23 @@ from numpy.typing import NDArray
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
 
+from lqbench.envs.mujoco_vector_env import MuJoCoQuadraticVectorEnv
 from lqbench.envs.vector_env import AutoresetMode, LinearQuadraticVectorEnv
+
+#: The vector envs the adapter accepts.
+NATIVE_VECTOR_ENVS = (LinearQuadraticVectorEnv, MuJoCoQuadraticVectorEnv)
 
 
 class SB3VecEnv(VecEnv):
-    """SB3's ``VecEnv`` semantics on a ``LinearQuadraticVectorEnv``: a drop-in ``DummyVecEnv``.
+    """SB3's ``VecEnv`` semantics on a native vector env (``NATIVE_VECTOR_ENVS``): a drop-in
+    ``DummyVecEnv``.
 
-    ``step`` autoresets every env whose episode ended and reports, per env,
-    ``infos[i]["cost"]``, ``infos[i]["TimeLimit.truncated"]`` (truncated and not terminated),
-    and at an episode's end ``infos[i]["terminal_observation"]``, ``infos[i]["terminal_cost"]``
-    and Monitor's ``infos[i]["episode"] = {"r", "l", "t"}`` (so ``env_is_wrapped(Monitor)`` is
+    ``step`` autoresets every env whose episode ended (all at once on a linear task, each on
+    its own on a MuJoCo task, whose episodes end early when lost) and reports, per env, the
+    single env's info (``infos[i]["cost"]``, and ``"terminal_cost"``, ``"lost"``,
+    ``"large_action"`` where it has them), ``infos[i]["TimeLimit.truncated"]`` (truncated and
+    not terminated), and at an episode's end ``infos[i]["terminal_observation"]`` and
+    Monitor's ``infos[i]["episode"] = {"r", "l", "t"}`` (so ``env_is_wrapped(Monitor)`` is
     True and SB3 logs episode returns). Rewards are float32, as in ``DummyVecEnv``.
 
     Seeding follows ``DummyVecEnv``: after ``seed(s)`` the next ``reset`` seeds env i with
@@ -36,15 +44,19 @@ class SB3VecEnv(VecEnv):
         venv: The vector env; it is switched to ``SAME_STEP`` autoreset, SB3's convention.
     """
 
-    def __init__(self, venv: LinearQuadraticVectorEnv) -> None:
-        if not isinstance(venv, LinearQuadraticVectorEnv):
-            raise TypeError(f"venv must be a LinearQuadraticVectorEnv; found {type(venv).__name__}")
+    def __init__(self, venv: LinearQuadraticVectorEnv | MuJoCoQuadraticVectorEnv) -> None:
+        if not isinstance(venv, NATIVE_VECTOR_ENVS):
+            raise TypeError(
+                "venv must be a LinearQuadraticVectorEnv or a MuJoCoQuadraticVectorEnv; found "
+                f"{type(venv).__name__}"
+            )
         venv.autoreset_mode = AutoresetMode.SAME_STEP
         venv.metadata = {**venv.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
         self.venv = venv
         super().__init__(venv.num_envs, venv.single_observation_space, venv.single_action_space)
         self._actions: NDArray[np.float32] | None = None
         self._returns = np.zeros(venv.num_envs)
+        self._lengths = np.zeros(venv.num_envs, dtype=np.int64)
         self._t_start = time.time()
 
     # -- VecEnv API ----------------------------------------------------------------------
@@ -59,7 +71,7 @@ class SB3VecEnv(VecEnv):
         self._reset_seeds()
         self._reset_options()
         self._returns[:] = 0.0
-        self._length = 0
+        self._lengths[:] = 0
         return obs
 
     def step_async(self, actions: NDArray[np.float32]) -> None:
@@ -75,25 +87,23 @@ class SB3VecEnv(VecEnv):
         self._actions = None
         done = terminated | truncated
         self._returns += rewards
-        self._length += 1
+        self._lengths += 1
+        infos = [{} for _ in range(self.num_envs)]
+        _unbatch(info, infos)
         if done.any():
-            final = info["final_info"]
+            _unbatch(info["final_info"], infos)
             t = round(time.time() - self._t_start, 6)
-            infos = [
-                {
-                    "cost": float(final["cost"][i]),
-                    "terminal_cost": float(final["terminal_cost"][i]),
-                    "TimeLimit.truncated": bool(truncated[i] and not terminated[i]),
-                    "terminal_observation": info["final_obs"][i],
-                    "episode": {"r": round(float(self._returns[i]), 6), "l": self._length, "t": t},
+            for i in np.flatnonzero(done):
+                infos[i]["terminal_observation"] = info["final_obs"][i]
+                infos[i]["episode"] = {
+                    "r": round(float(self._returns[i]), 6),
+                    "l": int(self._lengths[i]),
+                    "t": t,
                 }
-                for i in range(self.num_envs)
-            ]
-            self._returns[:] = 0.0
-            self._length = 0
-        else:
-            cost = info["cost"].tolist()
-            infos = [{"cost": c, "TimeLimit.truncated": False} for c in cost]
+            self._returns[done] = 0.0
+            self._lengths[done] = 0
+        for i, entry in enumerate(infos):
+            entry["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
         return obs, rewards.astype(np.float32), done, infos
 
     def close(self) -> None:
@@ -167,3 +177,14 @@ def make_sb3_vec_env(
     if seed is not None:
         env.seed(seed)
     return env
+
+
+def _unbatch(info: dict[str, Any], infos: list[dict[str, Any]]) -> None:
+    """Each env's entries of a Gymnasium vector info (``key`` with mask ``_key``) into
+    ``infos[i]``, as Python scalars (the single env's types); ``final_obs``/``final_info``
+    are left to the caller."""
+    for key, values in info.items():
+        if key.startswith("_") or key in ("final_obs", "final_info"):
+            continue
+        for i in np.flatnonzero(info[f"_{key}"]):
+            infos[i][key] = values[i].item()

@@ -112,8 +112,8 @@ class EnvFactory:
     def vector_env(self, n_envs: int, seed: int) -> Any:
         """An SB3 ``VecEnv`` of ``n_envs`` envs, env ``i`` seeded ``seed + i``: the native
         batched vector env (``lqbench.envs.sb3_adapter``) where the task's ``PlantRecord`` has
-        one and no state bound ends episodes (its envs run in lockstep), else SB3's
-        ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
+        one and no state bound ends episodes (the protocol's bound is a wrapper of the single
+        env), else SB3's ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
 
         This is the only place that builds batched training envs, so the vector env
         implementation is chosen here alone.

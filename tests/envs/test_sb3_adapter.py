@@ -48,6 +48,37 @@ def test_adapter_reproduces_dummy_vec_env_exactly(env_id):
     assert dones == 6  # two episode ends of three envs
 
 
+def test_adapter_reproduces_dummy_vec_env_on_a_mujoco_task_whose_envs_end_apart():
+    """A MuJoCo task's envs end their episodes on their own (lost, here under random actions):
+    each env's observations, rewards, dones and info (``lost`` included) are DummyVecEnv's."""
+    env_id = "lqbench/MuJoCoInvertedPendulum-v0"
+    ours = make_sb3_vec_env(env_id, 3, seed=5)
+    ref = make_vec_env(env_id, 3, seed=5)
+    np.testing.assert_array_equal(ours.reset(), ref.reset())
+    rng = np.random.default_rng(1)
+    apart = 0
+    for _ in range(40):
+        act = rng.uniform(-1, 1, (3, 1)).astype(np.float32)
+        (o1, r1, d1, i1), (o2, r2, d2, i2) = ours.step(act), ref.step(act)
+        for x, y in [(o1, o2), (r1, r2), (d1, d2)]:
+            np.testing.assert_array_equal(x, y)
+            assert x.dtype == y.dtype
+        apart += int(0 < d1.sum() < 3)
+        for a, b in zip(i1, i2, strict=True):
+            plain = ("episode", "terminal_observation")
+            assert {k: v for k, v in a.items() if k not in plain} == {
+                k: v for k, v in b.items() if k not in plain
+            }
+            assert ("episode" in a) == ("episode" in b)
+            if "episode" in b:
+                assert (a["episode"]["r"], a["episode"]["l"]) == (
+                    b["episode"]["r"],
+                    b["episode"]["l"],
+                )
+                np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
+    assert apart > 0  # some steps end some envs' episodes and not the others'
+
+
 def test_truncation_flag_and_attributes_for_controllers():
     env = make_sb3_vec_env("lqbench/DoubleIntegrator-v1", 2, seed=0, horizon=2)
     env.reset()
@@ -64,7 +95,7 @@ def test_truncation_flag_and_attributes_for_controllers():
     assert env.env_is_wrapped(Monitor) == [True, True]
     with pytest.raises(ValueError, match="set_attr sets 'time_aware' for all envs"):
         env.set_attr("time_aware", True, indices=[0])
-    with pytest.raises(TypeError, match="LinearQuadraticVectorEnv"):
+    with pytest.raises(TypeError, match="LinearQuadraticVectorEnv or a MuJoCoQuadraticVectorEnv"):
         SB3VecEnv("not a vector env")
 
 

@@ -28,15 +28,11 @@ def test_every_plant_is_registered_in_every_variant():
     assert "lqbench/CartPole-Finite-v1" in expected and "lqbench/Quadrotor-Sat-v1" in expected
 
 
-#: Why the tests of the linear noise and of the native vector env skip the MuJoCo tasks.
+#: Why the test of the linear noise skips the MuJoCo tasks.
 NO_LINEAR_NOISE = (
     "its noise is a generalised force inside MuJoCo's step, not an additive w[k] to recover "
-    "from x[k+1] - A x[k] - B u[k], and it has no native vector env (test_mujoco_env.py tests "
-    "its common random numbers from the applied forces)"
-)
-NO_VECTOR_ENV = (
-    "it has no native vector env to compare single envs with (batched MuJoCo stepping is not "
-    "implemented); its reference's paired regret runs through single envs only"
+    "from x[k+1] - A x[k] - B u[k] (test_mujoco_env.py tests its common random numbers from "
+    "the applied forces)"
 )
 
 
@@ -92,21 +88,28 @@ class _Exploring:
 
 def _trajectories(env_id_, seeds, policy_for):
     """One vector env of len(seeds) envs (env i reset with seeds[i]) under ``policy_for(venv)``:
-    the states (E, T+1, n), physical inputs applied (E, T, m), observations (E, T+1, d) and J."""
+    the states (E, T+1, n), physical inputs applied (E, T, m), observations (E, T+1, d) and J
+    of each env's first episode (which ends before T where a MuJoCo task's state is lost)."""
     venv = gym.make_vec(env_id_, num_envs=len(seeds)).unwrapped
     pb, policy = venv.problem, policy_for(venv)
     obs, _ = venv.reset(seed=list(seeds))
     X, U, Y, J, state = [venv.states], [], [obs], np.zeros(len(seeds)), None
+    running = np.ones(len(seeds), dtype=bool)
     for _ in range(pb.horizon):
         a, state = policy.predict(obs, state)
         a = np.asarray(a, np.float32).astype(np.float64)
         U.append(pb.u_scale * (np.clip(a, -1.0, 1.0) if pb.saturate else a))
-        obs, _, _, _, info = venv.step(a)
+        obs, _, terminated, truncated, info = venv.step(a)
         X.append(venv.states)
         Y.append(obs)
-        J += info["cost"]
+        J += np.where(running, info["cost"], 0.0)
+        ended = running & (terminated | truncated)
+        if ended.any():
+            J[ended] += info["terminal_cost"][ended]
+        running &= ~ended
+    assert not running.any()
     X, U, Y = (np.stack(v, axis=1) for v in (X, U, Y))
-    return X, U, Y, J + info["terminal_cost"]
+    return X, U, Y, J
 
 
 def _process_noise(pb, X, U):
@@ -157,8 +160,8 @@ def test_paired_regret_of_the_optimal_controller_is_exactly_zero(env_id_):
     """The optimal controller scored twice through different code paths: built from a fresh
     ``make_vec`` task and stepped in one batched vector env, and built ``from_env`` and
     stepped in separate single envs (``gym.make``, all wrappers) reset with the same seeds.
-    Both see the same episodes, so their paired regret is exactly zero, episode by episode."""
-    skip_mujoco(env_id_, NO_VECTOR_ENV)
+    Both see the same episodes, so their paired regret is exactly zero, episode by episode
+    (an episode lost early, on a MuJoCo task, ends at the same step in both)."""
     seeds = list(range(1_000_000, 1_000_008))
     J_vector = _trajectories(env_id_, seeds, _optimal_policy)[-1]
     envs = [gym.make(env_id_) for _ in seeds]
@@ -166,13 +169,16 @@ def test_paired_regret_of_the_optimal_controller_is_exactly_zero(env_id_):
     policy = reference.from_env(envs[0])
     obs = np.stack([env.reset(seed=s)[0] for env, s in zip(envs, seeds, strict=True)])
     J_single, state = np.zeros(len(seeds)), None
+    done = np.zeros(len(seeds), dtype=bool)
     for _ in range(envs[0].unwrapped.problem.horizon):
         actions, state = policy.predict(obs, state)
-        steps = [env.step(a) for env, a in zip(envs, actions, strict=True)]
-        obs = np.stack([step[0] for step in steps])
-        J_single += [step[4]["cost"] for step in steps]
-    J_single += [step[4]["terminal_cost"] for step in steps]
-    assert np.all(np.isfinite(J_vector))
+        for i in np.flatnonzero(~done):
+            obs[i], _, terminated, truncated, info = envs[i].step(actions[i])
+            J_single[i] += info["cost"]
+            if terminated or truncated:
+                J_single[i] += info["terminal_cost"]
+                done[i] = True
+    assert done.all() and np.all(np.isfinite(J_vector))
     np.testing.assert_array_equal(J_vector - J_single, np.zeros(len(seeds)))
 
 

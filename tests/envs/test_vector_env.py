@@ -11,6 +11,7 @@ from lqbench.envs import (
     AutoresetMode,
     LinearQuadraticEnv,
     LinearQuadraticVectorEnv,
+    MuJoCoQuadraticVectorEnv,
     env_ids,
     make_task,
     spawn_seeds,
@@ -93,17 +94,13 @@ def test_spawn_seeds_are_the_documented_function_of_the_seed():
 
 
 def test_make_vec_uses_the_native_vector_env_for_every_id():
-    """Every linear task has a native vector env; the MuJoCo tasks have none yet (batched
-    MuJoCo stepping is not implemented): ``make_vec`` steps single envs for them."""
-    mujoco = [i for i in env_ids() if is_mujoco(i)]
-    assert mujoco
-    for env_id in mujoco:
-        with pytest.raises(gym.error.Error, match="doesn't have a vector entry point defined"):
-            gym.make_vec(env_id, num_envs=2, vectorization_mode="vector_entry_point")
-        assert isinstance(gym.make_vec(env_id, num_envs=2), gym.vector.SyncVectorEnv)
-    for env_id in [i for i in env_ids() if not is_mujoco(i)]:
+    """Every task has a native vector env: the linear ones a ``LinearQuadraticVectorEnv``, the
+    MuJoCo ones a ``MuJoCoQuadraticVectorEnv``, with the single env's spaces and options."""
+    assert any(is_mujoco(i) for i in env_ids())
+    for env_id in env_ids():
         venv = gym.make_vec(env_id, num_envs=3, vectorization_mode="vector_entry_point")
-        assert isinstance(venv, LinearQuadraticVectorEnv)
+        native = MuJoCoQuadraticVectorEnv if is_mujoco(env_id) else LinearQuadraticVectorEnv
+        assert isinstance(venv, native)
         assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
         modes = set(venv.metadata["autoreset_modes"])
         assert modes == {AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP}
@@ -111,6 +108,7 @@ def test_make_vec_uses_the_native_vector_env_for_every_id():
         assert venv.single_observation_space == single.observation_space
         assert venv.single_action_space == single.action_space
         assert venv.time_aware == single.time_aware and venv.observe == single.observe
+        venv.close()
     venv = gym.make_vec("lqbench/CartPole-v1", num_envs=2)  # the default mode picks it too
     assert isinstance(venv, LinearQuadraticVectorEnv)
     same = gym.make_vec("lqbench/CartPole-v1", num_envs=2, autoreset_mode="SameStep")

@@ -1,0 +1,79 @@
+"""Batched arithmetic of a MuJoCo task's step, shared by the single and the vector env.
+
+Both envs call these functions on arrays laid out ``(batch, coordinate)``, the single env with
+batch 1. Every elementwise numpy operation rounds each entry identically whatever the batch
+size, and every sum is numpy's reduction along one contiguous row of a fixed length (the same
+pairwise summation for each row, whatever the number of rows), so env ``i`` of the vector env
+computes bit for bit what the single env computes from the same state. No BLAS call is made:
+its kernels may group a sum differently with the batch size.
+
+The physics state of a batch row is MuJoCo's ``mjSTATE_FULLPHYSICS`` vector (``mj_getState``):
+``time``, then ``qpos`` (nq) and ``qvel`` (nv), then the model's other physics state
+(activations, history, plugins), whatever the model has of them.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
+#: The ``mj_getState`` specification of a batch row: everything ``mj_step`` reads besides the
+#: inputs (``ctrl``, ``qfrc_applied``) and the warm start (zeroed at every env step).
+PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
+#: The inputs held over one env step, in ``mj_setState`` order: ``ctrl`` (nu), then
+#: ``qfrc_applied`` (nv).
+INPUTS = mujoco.mjtState.mjSTATE_CTRL.value | mujoco.mjtState.mjSTATE_QFRC_APPLIED.value
+
+
+def quadratic_costs(
+    z: NDArray[np.float64], weights: NDArray[np.float64], out: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """``c_i = sum_j weights_j z_ij^2`` per row: the stage cost ``dx'Q dx + du'R du`` of
+    diagonal ``Q``, ``R`` with ``z = [dx, du]`` and ``weights = [diag Q, diag R]``.
+
+    Args:
+        z: (batch, K) C-contiguous. weights: (K,). out: (batch, K) scratch, overwritten.
+
+    Returns:
+        (batch,) a new array.
+    """
+    np.multiply(z, z, out=out)
+    out *= weights
+    return np.add.reduce(out, axis=1)
+
+
+def terminal_costs(dx: NDArray[np.float64], P: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``dx_i' P dx_i`` per row, as ``sum_a dx_ia (sum_b P_ab dx_ib)``.
+
+    Args:
+        dx: (batch, n). P: (n, n).
+
+    Returns:
+        (batch,) a new array.
+    """
+    Px = np.add.reduce(P[None, :, :] * dx[:, None, :], axis=2)
+    return np.add.reduce(Px * dx, axis=1)
+
+
+def tangent_states(
+    model: mujoco.MjModel,
+    qpos_eq: NDArray[np.float64],
+    physics: NDArray[np.float64],
+    out: NDArray[np.float64],
+) -> None:
+    """The state errors ``dx = (mj_differentiatePos(q*, qpos), qvel)`` of physics rows.
+
+    Args:
+        model: The model. qpos_eq: (nq,) the equilibrium pose.
+        physics: (batch, nstate) ``PHYSICS`` rows. out: (batch, 2 nv), written in place.
+    """
+    nq, nv = model.nq, model.nv
+    for row, state in zip(out, physics, strict=True):
+        mujoco.mj_differentiatePos(model, row[:nv], 1.0, qpos_eq, state[1 : 1 + nq])
+    out[:, nv:] = physics[:, 1 + nq : 1 + nq + nv]
+
+
+def in_region(dx: NDArray[np.float64], region: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """(batch,) whether every ``|dx_ij| <= region_j`` (False where an entry is NaN)."""
+    return np.all(np.abs(dx) <= region, axis=1)
