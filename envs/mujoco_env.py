@@ -23,11 +23,16 @@ from lqbench.envs.linear_env import (
     noise_block,
     noise_factor,
 )
-from lqbench.envs.mujoco_kernel import in_region, quadratic_costs, terminal_costs
+from lqbench.envs.mujoco_kernel import quadratic_costs, terminal_costs
 from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilibrium
 from lqbench.envs.problem import LQProblem, ProblemError
 from lqbench.lq.validation import real_array
 
+#: ``max`` and ``all`` of a vector without ``ndarray.max``'s Python wrapper (a step is a few
+#: microseconds of MuJoCo, so its Python overhead is what the env adds)
+_largest, _every = np.maximum.reduce, np.logical_and.reduce
+#: Action dtypes taken as they are (anything else goes through ``real_array``'s checks).
+_FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 #: MuJoCo's ``mjMAXVAL``: a control of larger magnitude is zeroed by ``mj_step``, not applied.
 MUJOCO_MAX_CONTROL = 1e10
 
@@ -254,10 +259,13 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._finite_qf_factor = finite_qf_factor
         #: [diag Q, diag R]: the stage cost's weights (``mujoco_kernel.quadratic_costs``)
         self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
+        # [dx, du] of the step, dx kept in place: a view updated by each step
         self._z = np.zeros((1, 2 * nv + nu))
         self._scratch = np.empty_like(self._z)
+        self._dx, self._du = self._z[0, : 2 * nv], self._z[0, 2 * nv :]
+        self._ctrl = np.zeros(nu)
+        self._T, self._infinite = pb.horizon, pb.infinite_horizon
         self._k = -1
-        self._dx = np.zeros(2 * nv)
 
     # -- the linear twin -------------------------------------------------------------------
 
@@ -349,49 +357,53 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         x0_rng, self._w_rng, self._v_rng = episode_streams(episode_entropy(self.np_random))
         dx0 = self._x0_std * x0_rng.standard_normal(self._x0_std.shape[0])
         self._stepper.set_state(dx0)
-        self._dx = self._stepper.state()
+        self._stepper.state_into(self._dx)
         self._k = 0
         return self._observation(), {}
 
     def step(
         self, action: NDArray[np.float32]
     ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
-        T, nu = self.problem.horizon, self.model.nu
+        T, nu = self._T, self.model.nu
         if self._k < 0 or self._k >= T:
             raise RuntimeError(f"{self.name}: call reset() before step() (episode is over)")
-        a = real_array(action, f"{self.name}: action")
-        if a.shape != (nu,) and not (a.shape == () and nu == 1):
-            raise ValueError(f"{self.name}: action must have shape ({nu},); found shape {a.shape}")
-        a = a.reshape(nu)
-        if not math.isfinite(a.sum()) and not np.all(np.isfinite(a)):  # one reduction usually
+        if type(action) is np.ndarray and action.dtype in _FLOATS and action.shape == (nu,):
+            a = action.astype(np.float64)
+        else:
+            a = real_array(action, f"{self.name}: action")
+            if a.shape != (nu,) and not (a.shape == () and nu == 1):
+                raise ValueError(
+                    f"{self.name}: action must have shape ({nu},); found shape {a.shape}"
+                )
+            a = a.reshape(nu).copy()
+        largest = float(_largest(np.abs(a)))  # NaN or inf where an entry is
+        if not math.isfinite(largest):
             raise ValueError(f"{self.name}: action must be finite; found {a}")
-        largest = float(np.abs(a).max())
         if self.saturate:
-            a = np.clip(a, -1.0, 1.0)
-        z, n = self._z, 2 * self.model.nv
-        du = z[0, n:]
+            np.clip(a, -1.0, 1.0, out=a)
+        du = self._du
         np.multiply(self.u_scale, a, out=du)
-        z[0, :n] = self._dx
-        cost = float(quadratic_costs(z, self.cost_weights, self._scratch)[0])
+        cost = float(quadratic_costs(self._z, self.cost_weights, self._scratch)[0])
         k = self._k
         if k % NOISE_BLOCK == 0:
             self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)
         force = None if self._w is None else self._w[k % NOISE_BLOCK]
-        ctrl = self.equilibrium.ctrl + du
+        ctrl = np.add(self.equilibrium.ctrl, du, out=self._ctrl)
         # MuJoCo zeroes a control beyond mjMAXVAL (with a warning) instead of applying it
-        applicable = float(np.abs(ctrl).max()) <= MUJOCO_MAX_CONTROL
+        applicable = float(_largest(np.abs(ctrl))) <= MUJOCO_MAX_CONTROL
         if applicable:
             self._stepper.advance(ctrl, force)
-            self._dx = self._stepper.state()
+            self._stepper.state_into(self._dx)
         self._k += 1
         info: dict[str, Any] = {"cost": cost}
         if self.large_action is not None and largest > self.large_action:
             info["large_action"] = largest
         reward = -cost
-        lost = not (applicable and in_region(self._dx[None], self.region)[0])  # NaN: outside
+        # NaN: outside (``in_region`` of the vector env, the same booleans)
+        lost = not (applicable and _every(np.abs(self._dx) <= self.region))
         done = self._k == T
-        terminated = done and not self.problem.infinite_horizon
-        truncated = done and self.problem.infinite_horizon
+        terminated = done and not self._infinite
+        truncated = done and self._infinite
         if lost:
             info["lost"] = True
         if lost and not done:
@@ -407,18 +419,21 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         return self._observation(), reward, terminated, truncated, info
 
     def _observation(self) -> NDArray[np.float32]:
-        k, T = self._k, self.problem.horizon
+        k, T = self._k, self._T
         if self.observe == "state":
-            obs = self._dx
+            values = self._dx
         else:
             if k % NOISE_BLOCK == 0:
                 self._v = noise_block(self._v_rng, min(NOISE_BLOCK, T + 1 - k), self._v_factor)
-            obs = self._dx[self._measured]
+            values = self._dx[self._measured]
             if self._v is not None:
-                obs = obs + self._v[k % NOISE_BLOCK]
-        if self.time_aware:
-            obs = np.append(obs, k / T)
-        return obs.astype(np.float32)
+                values = values + self._v[k % NOISE_BLOCK]
+        if not self.time_aware:
+            return values.astype(np.float32)
+        obs = np.empty(values.shape[0] + 1, dtype=np.float32)
+        obs[:-1] = values
+        obs[-1] = k / T
+        return obs
 
 
 __all__ = ["MuJoCoPlant", "MuJoCoQuadraticEnv", "ProblemError"]
