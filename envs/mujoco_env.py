@@ -4,6 +4,7 @@ and its linear twin (``linearize()``)."""
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -11,6 +12,7 @@ from typing import Any, Literal
 import gymnasium as gym
 import mujoco
 import numpy as np
+import scipy.linalg
 from gymnasium import spaces
 from numpy.typing import NDArray
 
@@ -68,6 +70,12 @@ class MuJoCoPlant:
         free_qpos: ``qpos`` coordinates solved for in the equilibrium (besides the controls).
         horizon: Episode length in env steps.
         timestep: ``mj_step`` time step [s]; None: the model's.
+        keyframe: The model keyframe whose ``qpos`` starts the equilibrium search; None: the
+            model's ``qpos0``.
+        equilibrium_solver: ``solver(model, qpos, name=...) -> Equilibrium``; None:
+            ``solve_equilibrium`` over the controls and ``free_qpos``.
+        state_cost: ``state_cost(model, equilibrium) -> Q`` (2nv, 2nv), a full state weight;
+            then ``state_weights`` is empty. None: ``Q = diag(state_weights)``.
     """
 
     name: str
@@ -83,6 +91,9 @@ class MuJoCoPlant:
     free_qpos: tuple[int, ...] = ()
     horizon: int = 250
     timestep: float | None = None
+    keyframe: int | None = None
+    equilibrium_solver: Callable[..., Equilibrium] | None = None
+    state_cost: Callable[[mujoco.MjModel, Equilibrium], NDArray[np.float64]] | None = None
 
     def load(self, timestep: float | None = None, integrator: str | None = None) -> mujoco.MjModel:
         """The compiled model, with ``timestep`` (or the plant's) as its time step and
@@ -219,7 +230,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.model = model
         nv, nu = model.nv, model.nu
         for name, value, size in (
-            ("state_weights", plant.state_weights, 2 * nv),
+            ("state_weights", plant.state_weights, 0 if plant.state_cost else 2 * nv),
             ("x0_std", plant.x0_std, 2 * nv),
             ("region", plant.region, 2 * nv),
             ("input_weights", plant.input_weights, nu),
@@ -233,13 +244,25 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 f"{owner}: every actuator needs a ctrlrange (it sets the input for action 1); "
                 f"found ctrllimited={model.actuator_ctrllimited.tolist()}"
             )
-        self.equilibrium: Equilibrium = solve_equilibrium(
-            model, model.qpos0.copy(), free_qpos=plant.free_qpos, name=owner
-        )
+        pose = model.qpos0 if plant.keyframe is None else model.key_qpos[plant.keyframe]
+        if plant.equilibrium_solver is None:
+            self.equilibrium: Equilibrium = solve_equilibrium(
+                model, pose.copy(), free_qpos=plant.free_qpos, name=owner
+            )
+        else:
+            self.equilibrium = plant.equilibrium_solver(model, pose.copy(), name=owner)
         if not self.saturate:
             model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
         self.u_scale = 0.5 * (model.actuator_ctrlrange[:, 1] - model.actuator_ctrlrange[:, 0])
-        self.Q = np.diag(np.asarray(plant.state_weights, dtype=np.float64))
+        if plant.state_cost is None:
+            self.Q = np.diag(np.asarray(plant.state_weights, dtype=np.float64))
+        else:
+            self.Q = np.array(plant.state_cost(model, self.equilibrium), dtype=np.float64)
+            if self.Q.shape != (2 * nv, 2 * nv):
+                raise ValueError(
+                    f"state_cost of {owner} must return a ({2 * nv}, {2 * nv}) matrix; found "
+                    f"shape {self.Q.shape}"
+                )
         self.R = np.diag(np.asarray(plant.input_weights, dtype=np.float64))
         self.region = np.asarray(plant.region, dtype=np.float64)
         self._stepper = TangentStepper(model, self.equilibrium, self.frame_skip)
@@ -257,8 +280,12 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (nu,), np.float32)
         self._finite_qf_factor = finite_qf_factor
-        #: [diag Q, diag R]: the stage cost's weights (``mujoco_kernel.quadratic_costs``)
-        self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
+        #: the stage cost's weights (``mujoco_kernel.quadratic_costs``): [diag Q, diag R], or
+        #: the block-diagonal matrix of Q and R where Q is not diagonal
+        if np.count_nonzero(self.Q - np.diag(np.diag(self.Q))):
+            self.cost_weights = scipy.linalg.block_diag(self.Q, self.R)
+        else:
+            self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
         # [dx, du] of the step, dx kept in place: a view updated by each step
         self._z = np.zeros((1, 2 * nv + nu))
         self._scratch = np.empty_like(self._z)

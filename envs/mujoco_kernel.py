@@ -29,15 +29,19 @@ INPUTS = mujoco.mjtState.mjSTATE_CTRL.value | mujoco.mjtState.mjSTATE_QFRC_APPLI
 def quadratic_costs(
     z: NDArray[np.float64], weights: NDArray[np.float64], out: NDArray[np.float64]
 ) -> NDArray[np.float64]:
-    """``c_i = sum_j weights_j z_ij^2`` per row: the stage cost ``dx'Q dx + du'R du`` of
-    diagonal ``Q``, ``R`` with ``z = [dx, du]`` and ``weights = [diag Q, diag R]``.
+    """The stage cost ``dx'Q dx + du'R du`` per row, ``z = [dx, du]``: with diagonal ``Q``
+    and ``R``, ``weights = [diag Q, diag R]`` and ``c_i = sum_j weights_j z_ij^2``; else
+    ``weights`` is the block-diagonal matrix of ``Q`` and ``R`` and ``c_i = z_i' W z_i``
+    (``terminal_costs``).
 
     Args:
-        z: (batch, K) C-contiguous. weights: (K,). out: (batch, K) scratch, overwritten.
+        z: (batch, K) C-contiguous. weights: (K,) or (K, K). out: (batch, K) scratch.
 
     Returns:
         (batch,) a new array.
     """
+    if weights.ndim == 2:
+        return terminal_costs(z, weights)
     np.multiply(z, z, out=out)
     out *= weights
     return np.add.reduce(out, axis=1)

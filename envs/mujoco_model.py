@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+import scipy.optimize
 from numpy.typing import NDArray
 
 #: Relative step of the centred finite differences of the linearisations.
@@ -107,6 +108,88 @@ def solve_equilibrium(
         )
     q, u = unpack(z)
     return Equilibrium(qpos=q, ctrl=u.copy(), residual=r)
+
+
+def actuator_moments(model: mujoco.MjModel, data: mujoco.MjData) -> NDArray[np.float64]:
+    """The dense actuator moment matrix (nu, nv) of the data (``qfrc_actuator = M' ctrl`` for
+    motors), from MuJoCo's sparse ``actuator_moment`` (``mj_forward`` must have run)."""
+    moments = np.zeros((model.nu, model.nv))
+    mujoco.mju_sparse2dense(
+        moments,
+        data.actuator_moment.reshape(-1),
+        data.moment_rownnz,
+        data.moment_rowadr,
+        data.moment_colind.reshape(-1),
+    )
+    return moments
+
+
+def solve_contact_equilibrium(
+    model: mujoco.MjModel,
+    qpos: NDArray,
+    *,
+    height: int = 2,
+    search: float = 1e-3,
+    name: str = "model",
+) -> Equilibrium:
+    """An equilibrium in contact, as MuJoCo's LQR tutorial finds it (``python/LQR.ipynb``).
+
+    1. The height offset: ``qpos[height]`` is moved by the offset in ``[-search, search]``
+       (2001 points, 1 um apart at the default) whose inverse dynamics at ``qacc = 0`` needs
+       the smallest vertical force ``|qfrc_inverse[height]|``; here that offset is then
+       refined to the sign change of that force next to it (Brent's method), so the vertical
+       residual is zero to rounding rather than to the grid.
+    2. The control: ``qfrc_inverse`` at that pose mapped through the actuator moments by least
+       squares, ``u* = argmin |M' u - qfrc_inverse|`` (``actuator_moments``).
+
+    What the actuators cannot supply is left as the residual generalised force
+    (``Equilibrium.residual``): on a free-floating body, the torques on its root that the
+    contact forces of this pose do not balance.
+
+    Raises:
+        EquilibriumError: No sign change of the vertical force in the search range, or a
+            residual on the actuated coordinates above ``EQUILIBRIUM_RTOL`` of the gravity and
+            bias forces (the least squares did not reach what the actuators can apply).
+    """
+    data = mujoco.MjData(model)
+    base = np.array(qpos, dtype=np.float64)
+
+    def inverse(offset: float) -> NDArray[np.float64]:
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = base
+        data.qpos[height] += offset
+        mujoco.mj_forward(model, data)
+        data.qacc[:] = 0.0
+        mujoco.mj_inverse(model, data)
+        return data.qfrc_inverse.copy()
+
+    offsets = np.linspace(-search, search, 2001)
+    vertical = np.array([inverse(h)[height] for h in offsets])
+    best = int(np.argmin(np.abs(vertical)))
+    sides = [j for j in (best - 1, best) if 0 <= j < offsets.size - 1]
+    bracket = [j for j in sides if vertical[j] * vertical[j + 1] <= 0]
+    if not bracket:
+        raise EquilibriumError(
+            f"{name}: the vertical force {vertical[best]:.3g} N at the best height offset "
+            f"{offsets[best]:.3g} m changes sign nowhere in +-{search} m: no pose in contact "
+            "holds the body without an external vertical force"
+        )
+    j = bracket[0]
+    offset = scipy.optimize.brentq(lambda h: inverse(h)[height], offsets[j], offsets[j + 1])
+    q = base.copy()
+    q[height] += offset
+    qfrc = inverse(offset)
+    moments = actuator_moments(model, data)
+    ctrl = np.linalg.lstsq(moments.T, qfrc, rcond=None)[0]
+    residual = residual_force(model, data, q, ctrl)
+    actuated = np.abs(moments).sum(axis=0) > 0
+    scale = max(float(np.abs(data.qfrc_bias).max()), 1.0)
+    if not np.abs(residual[actuated]).max() <= EQUILIBRIUM_RTOL * scale:
+        raise EquilibriumError(
+            f"{name}: the actuators leave a residual {residual[actuated]} on the coordinates "
+            f"they move (largest accepted {EQUILIBRIUM_RTOL * scale:.3g})"
+        )
+    return Equilibrium(qpos=q, ctrl=ctrl, residual=residual)
 
 
 class TangentStepper:

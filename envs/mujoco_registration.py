@@ -45,6 +45,7 @@ MUJOCO_VARIANTS = {
     "MuJoCoCartPole": ("nominal", "finite", "po", "sat", "wide"),
     "MuJoCoInvertedPendulum": ("nominal", "finite", "po", "wide"),
     "MuJoCoInvertedDoublePendulum": ("nominal", "finite", "po", "wide"),
+    "MuJoCoHumanoid": ("nominal",),
 }
 #: Initial-state spread of the ``-Wide`` variant, chosen by measurement (200 episodes of the
 #: twin's LQR, the excess paired with the twin's linear run on the same draws): the cart-pole
@@ -61,6 +62,7 @@ _PLANT_OF = {
     "MuJoCoCartPole": "MuJoCoCartPole",
     "MuJoCoInvertedPendulum": "InvertedPendulum",
     "MuJoCoInvertedDoublePendulum": "InvertedDoublePendulum",
+    "MuJoCoHumanoid": "Humanoid",
 }
 
 

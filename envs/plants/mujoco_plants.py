@@ -5,7 +5,12 @@ from __future__ import annotations
 from importlib import resources
 from pathlib import Path
 
+import mujoco
+import numpy as np
+from numpy.typing import NDArray
+
 from lqbench.envs.mujoco_env import MuJoCoPlant
+from lqbench.envs.mujoco_model import Equilibrium, solve_contact_equilibrium
 
 #: lqbench's own MJCF files.
 ASSETS = Path(__file__).resolve().parent.parent / "assets"
@@ -125,9 +130,105 @@ def inverted_double_pendulum() -> MuJoCoPlant:
     )
 
 
+#: The humanoid's cost coefficients, MuJoCo's LQR tutorial's: the centre of mass over the foot,
+#: the joints that balancing needs (the abdomen's and the left leg's, their z joints aside),
+#: the other joints.
+BALANCE_COST, BALANCE_JOINT_COST, OTHER_JOINT_COST = 1000.0, 3.0, 0.3
+#: Weight on the humanoid's horizontal root position [1/m^2]: the dynamics on a flat floor do
+#: not change when the whole body slides or turns on it, which leaves modes at |lambda| = 1
+#: that the tutorial's cost does not see; this weight (1e-5 of the balancing cost's) makes the
+#: twin detectable and barely changes the tutorial's gains.
+ROOT_POSITION_COST = 0.01
+
+
+def humanoid_balance_cost(model: mujoco.MjModel, equilibrium: Equilibrium) -> NDArray[np.float64]:
+    r"""The state weight of MuJoCo's LQR tutorial at the equilibrium, ``Q = [[Qpos, 0], [0, 0]]``
+    (no velocity weight), with
+
+    .. math::
+        Q_{pos} = 1000\, J'J + Q_{joint},\qquad J = J_{com} - J_{foot},
+
+    ``J_com`` the Jacobian of the torso subtree's centre of mass (``mj_jacSubtreeCom``), ``J_foot``
+    that of the left foot's (``mj_jacBodyCom``), and ``Q_joint`` diagonal: 0 on the root's six
+    coordinates, ``BALANCE_JOINT_COST`` on the balancing joints, ``OTHER_JOINT_COST`` on the
+    others; plus ``ROOT_POSITION_COST`` on the root's x and y.
+    """
+    nv = model.nv
+    data = mujoco.MjData(model)
+    data.qpos[:] = equilibrium.qpos
+    mujoco.mj_forward(model, data)
+    jac_com, jac_foot = np.zeros((3, nv)), np.zeros((3, nv))
+    mujoco.mj_jacSubtreeCom(model, data, jac_com, model.body("torso").id)
+    mujoco.mj_jacBodyCom(model, data, jac_foot, None, model.body("foot_left").id)
+    J = jac_com - jac_foot
+    names = [model.joint(i).name for i in range(model.njnt)]
+    abdomen = [model.joint(n).dofadr[0] for n in names if "abdomen" in n and "z" not in n]
+    left_leg = [
+        model.joint(n).dofadr[0]
+        for n in names
+        if "left" in n and any(j in n for j in ("hip", "knee", "ankle")) and "z" not in n
+    ]
+    balance = abdomen + left_leg
+    joint = np.full(nv, OTHER_JOINT_COST)
+    joint[:6] = 0.0
+    joint[balance] = BALANCE_JOINT_COST
+    joint[:2] = ROOT_POSITION_COST
+    Q = np.zeros((2 * nv, 2 * nv))
+    Qpos = BALANCE_COST * J.T @ J + np.diag(joint)
+    Q[:nv, :nv] = 0.5 * (Qpos + Qpos.T)  # exactly symmetric (the product may round apart)
+    return Q
+
+
+def humanoid() -> MuJoCoPlant:
+    r"""MuJoCo's humanoid balancing on its left leg, as in MuJoCo's LQR tutorial.
+
+    Model: ``assets/humanoid.xml``, MuJoCo's ``model/humanoid/humanoid.xml`` (Apache 2.0, from
+    the DeepMind Control Suite's humanoid; google-deepmind/mujoco at commit 395129bb): a
+    torso on a free joint (``qpos`` 7: position and unit quaternion; 6 tangent coordinates) and
+    21 hinge joints, each with a torque motor (``ctrlrange`` +-1, gears 20-120 N m), contacts
+    with the floor (pyramidal friction cones), Euler with a 5 ms step, one step per env step
+    (the tutorial's LQR rate). ``nq = 28``, ``nv = 27``: 54 states, 21 inputs.
+
+    Equilibrium: the keyframe ``stand_on_left_leg`` lowered by the height offset at which the
+    inverse dynamics needs no vertical force (-0.507 mm), its control the inverse dynamics'
+    generalised forces through the actuator moments by least squares
+    (``solve_contact_equilibrium``); what remains are torques of about 3.5, 0.2 and 0.8 N m on
+    the root (the contact forces of this pose balance the rest), which the closed loop
+    compensates by a small steady offset.
+
+    State error ``dx = (dq, qvel)`` in tangent coordinates (``mj_differentiatePos``: the root's
+    orientation error is a rotation vector). Stage cost per step: the tutorial's,
+    ``humanoid_balance_cost`` and ``R = I``. Noise: generalised forces with standard deviation
+    0.5 N m on every hinge, none on the root. ``dx[0]`` standard deviation 0.002 (m, rad, m/s,
+    rad/s) at spread 1. Lost when the root is 0.2 m above or below its pose (it fell), its
+    horizontal position 1 m away, its orientation 0.5 rad, a joint 1.5 rad, or a speed
+    exceeds 20. ``-PO`` sensors: every position coordinate, 0.001 noise. Horizon 1000 steps
+    (5 s, the tutorial's balancing run).
+    """
+    nv = 27
+    root = (1.0, 1.0, 0.2, 0.5, 0.5, 0.5)
+    return MuJoCoPlant(
+        name="Humanoid",
+        model_path=ASSETS / "humanoid.xml",
+        frame_skip=1,
+        state_weights=(),
+        input_weights=(1.0,) * 21,
+        force_noise=(0.0,) * 6 + (0.5,) * (nv - 6),
+        x0_std=(0.002,) * (2 * nv),
+        region=root + (1.5,) * (nv - 6) + (20.0,) * nv,
+        measured=tuple(range(nv)),
+        sensor_noise=(0.001,) * nv,
+        horizon=1000,
+        keyframe=1,
+        equilibrium_solver=solve_contact_equilibrium,
+        state_cost=humanoid_balance_cost,
+    )
+
+
 #: Plant name -> factory of its ``MuJoCoPlant``.
 MUJOCO_PLANTS = {
     "MuJoCoCartPole": mujoco_cart_pole,
     "InvertedPendulum": inverted_pendulum,
     "InvertedDoublePendulum": inverted_double_pendulum,
+    "Humanoid": humanoid,
 }

@@ -27,6 +27,9 @@ from lqbench.envs.mujoco_env import MUJOCO_MAX_CONTROL
 from lqbench.envs.mujoco_model import FD_EPS, continuous_jacobians, residual_force
 
 PLANT_NAMES = sorted(MUJOCO_PLANTS)
+#: The plants without contacts: an exact equilibrium (every coordinate actuated or solved for),
+#: a smooth step and a diagonal cost (the humanoid's tests are at the end).
+SMOOTH_PLANTS = [p for p in PLANT_NAMES if p != "Humanoid"]
 TASKS = [(p, v) for p in sorted(MUJOCO_VARIANTS) for v in MUJOCO_VARIANTS[p]]
 MUJOCO_IDS = [mujoco_id(p, v) for p, v in TASKS]
 #: Linear CartPole state (x, x_dot, theta, theta_dot) -> tangent order (x, theta, x_dot, theta_dot).
@@ -51,7 +54,7 @@ def _quiet(plant: str) -> MuJoCoPlant:
 # -- equilibria --------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("plant", PLANT_NAMES)
+@pytest.mark.parametrize("plant", SMOOTH_PLANTS)
 def test_the_equilibrium_has_zero_residual_force_and_is_stationary(plant):
     env = _env(plant)
     eq = env.equilibrium
@@ -136,7 +139,7 @@ def test_cart_pole_step_converges_to_the_exact_discretisation_at_the_integrators
 # -- the linearisation ---------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("plant", PLANT_NAMES)
+@pytest.mark.parametrize("plant", SMOOTH_PLANTS)
 @pytest.mark.parametrize("integrator", ["euler", "implicitfast"])
 def test_finite_differences_of_the_step_agree_with_composed_mjd_transition_fd(plant, integrator):
     """Both are centred differences of the same map at the same step: they differ by rounding
@@ -157,7 +160,10 @@ def test_mjd_transition_fd_refuses_rk4_with_a_clear_error():
 def test_the_twin_carries_the_cost_noise_and_initial_spread_of_the_env(plant):
     env = _env(plant, spread=3.0)
     pb, spec = env.unwrapped.linearize(), env.plant
-    np.testing.assert_array_equal(pb.Q, np.diag(spec.state_weights))
+    if spec.state_cost is None:
+        np.testing.assert_array_equal(pb.Q, np.diag(spec.state_weights))
+    else:
+        np.testing.assert_array_equal(pb.Q, spec.state_cost(env.model, env.equilibrium))
     np.testing.assert_array_equal(pb.R, np.diag(spec.input_weights))
     np.testing.assert_array_equal(pb.x0_cov, np.diag((3.0 * np.array(spec.x0_std)) ** 2))
     np.testing.assert_array_equal(pb.u_scale, 0.5 * np.diff(env.model.actuator_ctrlrange)[:, 0])
@@ -174,7 +180,7 @@ def test_the_reported_cost_is_the_quadratic_cost_of_the_pre_step_state_and_input
     env.reset(seed=4)
     rng = np.random.default_rng(0)
     for _ in range(5):
-        dx, a = env.state, rng.uniform(-0.2, 0.2, 1).astype(np.float32)
+        dx, a = env.state, rng.uniform(-0.2, 0.2, env.model.nu).astype(np.float32)
         du = pb.u_scale * a.astype(np.float64)
         _, reward, *_, info = env.step(a)
         expected = dx @ pb.Q @ dx + du @ pb.R @ du
@@ -184,7 +190,7 @@ def test_the_reported_cost_is_the_quadratic_cost_of_the_pre_step_state_and_input
 # -- LQR on the twin -------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("plant", PLANT_NAMES)
+@pytest.mark.parametrize("plant", SMOOTH_PLANTS)
 def test_lqr_on_the_twin_stabilises_the_plant_from_small_perturbations(plant):
     """Noise-free, from a perturbation of 1e-3 x0_std, the nonlinear closed loop follows the
     twin's linear closed loop to relative O(amplitude^2) (1e-6, plus the twin's
@@ -250,7 +256,7 @@ SPREADS = (4.0, 2.0, 1.0)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("plant", PLANT_NAMES)
+@pytest.mark.parametrize("plant", SMOOTH_PLANTS)
 def test_lqr_cost_tends_to_the_twins_optimum_as_the_spread_shrinks(plant):
     """Monte Carlo (400 episodes, common seeds) of the twin's LQR on the nonlinear plant at
     three spreads, every t-interval at familywise level 99% (Bonferroni over the test's six).
@@ -320,10 +326,11 @@ def test_a_bigger_action_changes_no_noise_draw(env_id):
 @pytest.mark.parametrize("env_id", MUJOCO_IDS)
 def test_the_same_seed_gives_the_same_episode(env_id):
     rng = np.random.default_rng(1)
-    actions = rng.uniform(-1, 1, (40, 1)).astype(np.float32)  # every plant has one input
     runs = []
     for _ in range(2):
         env = gym.make(env_id)
+        actions = rng.uniform(-1, 1, (40, *env.action_space.shape)).astype(np.float32)
+        rng = np.random.default_rng(1)
         obs, _ = env.reset(seed=99)
         steps = [env.step(a) for a in actions]
         runs.append(([obs] + [s[0] for s in steps], [s[1] for s in steps], [s[4] for s in steps]))
