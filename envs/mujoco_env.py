@@ -286,10 +286,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.cost_weights = scipy.linalg.block_diag(self.Q, self.R)
         else:
             self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
-        # [dx, du] of the step, dx kept in place: a view updated by each step
+        # [dx, du] of the step; no views are kept as attributes (a deep copy would split them)
         self._z = np.zeros((1, 2 * nv + nu))
         self._scratch = np.empty_like(self._z)
-        self._dx, self._du = self._z[0, : 2 * nv], self._z[0, 2 * nv :]
+        self._dx = np.zeros(2 * nv)
         self._ctrl = np.zeros(nu)
         self._T, self._infinite = pb.horizon, pb.infinite_horizon
         self._k = -1
@@ -408,9 +408,11 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             raise ValueError(f"{self.name}: action must be finite; found {a}")
         if self.saturate:
             np.clip(a, -1.0, 1.0, out=a)
-        du = self._du
+        z, n = self._z, self._dx.shape[0]
+        z[0, :n] = self._dx
+        du = z[0, n:]
         np.multiply(self.u_scale, a, out=du)
-        cost = float(quadratic_costs(self._z, self.cost_weights, self._scratch)[0])
+        cost = float(quadratic_costs(z, self.cost_weights, self._scratch)[0])
         k = self._k
         if k % NOISE_BLOCK == 0:
             self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)

@@ -209,9 +209,6 @@ class TangentStepper:
         self.model, self.eq, self.frame_skip = model, equilibrium, frame_skip
         self.data = mujoco.MjData(model)
         self.nv, self.nu = model.nv, model.nu
-        d = self.data  # its arrays, once: each attribute access builds a new view
-        self._ctrl, self._force, self._warm = d.ctrl, d.qfrc_applied, d.qacc_warmstart
-        self._qpos, self._qvel = d.qpos, d.qvel
 
     def set_state(self, dx: NDArray) -> None:
         """Put the data at the state error ``dx`` (2 nv,), time 0, no applied force."""
@@ -229,8 +226,9 @@ class TangentStepper:
 
     def state_into(self, dx: NDArray[np.float64]) -> None:
         """Write the state error of the data into ``dx`` (2 nv,), a contiguous array."""
-        mujoco.mj_differentiatePos(self.model, dx[: self.nv], 1.0, self.eq.qpos, self._qpos)
-        dx[self.nv :] = self._qvel
+        d = self.data
+        mujoco.mj_differentiatePos(self.model, dx[: self.nv], 1.0, self.eq.qpos, d.qpos)
+        dx[self.nv :] = d.qvel
 
     def advance(self, ctrl: NDArray, force: NDArray | None) -> None:
         """``frame_skip`` steps of the data with ``ctrl`` (nu,) and ``qfrc_applied = force``.
@@ -242,9 +240,9 @@ class TangentStepper:
         each other as usual; a model without active constraints is not affected at all.
         """
         m, d = self.model, self.data
-        self._ctrl[:] = ctrl
-        self._force[:] = 0.0 if force is None else force
-        self._warm[:] = 0.0
+        d.ctrl[:] = ctrl
+        d.qfrc_applied[:] = 0.0 if force is None else force
+        d.qacc_warmstart[:] = 0.0
         for _ in range(self.frame_skip):
             mujoco.mj_step(m, d)
 

@@ -3,6 +3,7 @@ autoresets included), Gymnasium's vector API, bad input."""
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 
 import gymnasium as gym
@@ -49,9 +50,8 @@ def test_vector_env_equals_sync_vector_env_of_single_envs_bitwise(plant, options
     that episodes end both lost and at the time limit, each env on its own, and autoreset."""
     spec, opts, E = _short(plant, 40), OPTIONS[options], 4
     vec = MuJoCoQuadraticVectorEnv(spec, E, autoreset_mode=mode, **opts)
-    sync = SyncVectorEnv(
-        [lambda: MuJoCoQuadraticEnv(spec, **opts) for _ in range(E)], autoreset_mode=mode
-    )
+    single = MuJoCoQuadraticEnv(spec, **opts)  # copies: one build (the humanoid's is slow)
+    sync = SyncVectorEnv([lambda: copy.deepcopy(single) for _ in range(E)], autoreset_mode=mode)
     K = LQR.from_problem(vec.problem.replace(C=None, V=None)).K / vec.env.u_scale[:, None]
     obs_v, _ = vec.reset(seed=3)
     obs_s, _ = sync.reset(seed=spawn_seeds(3, E))
@@ -84,7 +84,7 @@ def test_env_i_follows_the_single_env_across_noise_blocks_and_an_autoreset(plant
     time-limit end, the NEXT_STEP reset and into the second episode."""
     spec, E = _short(plant, NOISE_BLOCK + 4), 3
     vec = MuJoCoQuadraticVectorEnv(spec, E, observe="output")
-    singles = [MuJoCoQuadraticEnv(spec, observe="output") for _ in range(E)]
+    singles = [copy.deepcopy(vec.env) for _ in range(E)]
     K = LQR.from_problem(vec.problem.replace(C=None, V=None)).K
     obs_v, _ = vec.reset(seed=11)
     for env, s in zip(singles, spawn_seeds(11, E), strict=True):
@@ -114,7 +114,7 @@ def test_a_step_that_mujoco_warns_about_is_recomputed_as_the_single_env_steps():
     env's step, so it still equals the single env bit for bit (and the episode is lost)."""
     spec, E = MUJOCO_PLANTS["InvertedPendulum"](), 3
     vec = MuJoCoQuadraticVectorEnv(spec, E)
-    sync = SyncVectorEnv([lambda: MuJoCoQuadraticEnv(spec) for _ in range(E)])
+    sync = SyncVectorEnv([lambda: copy.deepcopy(vec.env) for _ in range(E)])
     vec.reset(seed=1)
     sync.reset(seed=spawn_seeds(1, E))
     a = np.zeros((E, 1), np.float32)

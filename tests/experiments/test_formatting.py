@@ -87,13 +87,19 @@ def test_the_rounding_threshold_separates_rounding_from_regret(env_id):
     """On every task the optimal controller's exact regret, the difference of two float64
     costs that are equal in exact arithmetic, is below the threshold, and the smallest
     genuine regret the report shows beside it (the discount floor at the largest gamma of
-    the ladder) is far above it."""
+    the ladder) is far above it. That floor is finite unless the plant has an unstable mode
+    the discount hides, ``1 <= |lambda| < 1/sqrt(gamma)`` (the discounted problem of
+    ``(sqrt(gamma) A, sqrt(gamma) B)`` sees it as stable and leaves it: the humanoid's slow
+    sliding on the floor, |lambda| = 1 + 2e-6)."""
     env = gym.make(env_id)
     problem = env.unwrapped.problem
     cost = exact_cost(reference_policy(env), problem)
     optimal = optimal_cost(problem)
     assert abs(cost - optimal) < EXACT_ZERO * optimal
     assert exact_text(cost - optimal, optimal) == "0"
-    floor = task_discount_floor(env_id, {}, GAMMA_LADDER[-1])
+    gamma = GAMMA_LADDER[-1]
+    floor = task_discount_floor(env_id, {}, gamma)
     assert floor > 1e3 * EXACT_ZERO
-    assert np.isfinite(floor)
+    size = np.abs(np.linalg.eigvals(problem.A))
+    hidden = np.any((size >= 1.0) & (size < 1.0 / np.sqrt(gamma)))
+    assert np.isfinite(floor) or hidden
