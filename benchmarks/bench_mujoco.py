@@ -9,7 +9,8 @@ for the same wall time, and the table gives the median over repeats with the ran
 * Single env: ``env.step`` replaying the actions of a closed-loop run of the twin's LQR
   (recorded before the clock starts, so the episodes are those of the LQR, none lost, with a
   reset every ``horizon`` steps), against ``frame_skip`` calls of ``mj_step`` on the same model
-  from Python (the physics alone: the floor of any env step) and, for InvertedPendulum,
+  from Python from the same equilibrium (the physics alone, with the episodes' contacts: the
+  floor of any env step) and, for InvertedPendulum,
   against ``gym.make("InvertedPendulum-v5")`` (the same model and frame_skip) replaying its
   own LQR run the same way. The vector envs replay the same recorded runs per env.
 * Batched: env-steps/s of ``MuJoCoQuadraticVectorEnv`` on ``--threads`` rollout threads and on
@@ -95,14 +96,20 @@ def _stepper(env: gym.Env, actions: np.ndarray, seed: int, batch: int = 100):
     return run
 
 
-def _raw(model: mujoco.MjModel, frame_skip: int, batch: int = 100) -> Callable[[], int]:
+def _raw(env: MuJoCoQuadraticEnv, batch: int = 100) -> Callable[[], int]:
+    """``batch`` env steps of ``frame_skip`` ``mj_step`` calls on the env's model from its
+    equilibrium with its control held (the contacts the env's episodes have), restarted there
+    after each batch."""
+    model, frame_skip, eq = env.model, env.frame_skip, env.equilibrium
     data = mujoco.MjData(model)
 
     def run() -> int:
+        mujoco.mj_resetData(model, data)
+        data.qpos[:] = eq.qpos
+        data.ctrl[:] = eq.ctrl
         for _ in range(batch):
             for _ in range(frame_skip):
                 mujoco.mj_step(model, data)
-        mujoco.mj_resetData(model, data)
         return batch
 
     return run
@@ -141,7 +148,7 @@ def single_table(repeats: int, seconds: float) -> list[str]:
         env = MuJoCoQuadraticEnv(MUJOCO_PLANTS[plant]())
         K, zero = _lqr(env), np.zeros(env.problem.n)
         actions = _closed_loop(env, K, zero, 1000, 0)
-        contenders = {"env": _stepper(env, actions, 0), "raw": _raw(env.model, env.frame_skip)}
+        contenders = {"env": _stepper(env, actions, 0), "raw": _raw(env)}
         if plant == "InvertedPendulum":
             v5 = gym.make("InvertedPendulum-v5").unwrapped  # no time limit: one long episode
             assert v5.frame_skip == env.frame_skip

@@ -25,7 +25,7 @@ from lqbench.envs.linear_env import (
     noise_block,
     noise_factor,
 )
-from lqbench.envs.mujoco_kernel import quadratic_costs, terminal_costs
+from lqbench.envs.mujoco_kernel import CoupledWeights, quadratic_costs, terminal_costs
 from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilibrium
 from lqbench.envs.problem import LQProblem, ProblemError
 from lqbench.lq.validation import real_array
@@ -281,9 +281,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.action_space = spaces.Box(-1.0, 1.0, (nu,), np.float32)
         self._finite_qf_factor = finite_qf_factor
         #: the stage cost's weights (``mujoco_kernel.quadratic_costs``): [diag Q, diag R], or
-        #: the block-diagonal matrix of Q and R where Q is not diagonal
+        #: the block-diagonal matrix of Q and R split where Q is not diagonal
+        self.cost_weights: NDArray[np.float64] | CoupledWeights
         if np.count_nonzero(self.Q - np.diag(np.diag(self.Q))):
-            self.cost_weights = scipy.linalg.block_diag(self.Q, self.R)
+            self.cost_weights = CoupledWeights.of(scipy.linalg.block_diag(self.Q, self.R))
         else:
             self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
         # [dx, du] of the step; no views are kept as attributes (a deep copy would split them)

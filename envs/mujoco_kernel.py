@@ -14,6 +14,8 @@ The physics state of a batch row is MuJoCo's ``mjSTATE_FULLPHYSICS`` vector (``m
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
@@ -26,22 +28,49 @@ PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS.value
 INPUTS = mujoco.mjtState.mjSTATE_CTRL.value | mujoco.mjtState.mjSTATE_QFRC_APPLIED.value
 
 
+@dataclass(frozen=True, eq=False)
+class CoupledWeights:
+    """A weight matrix ``W`` (K, K) split for ``z' W z``: the coordinates that some
+    off-diagonal entry couples, with ``W`` among them, and the others with their nonzero
+    diagonal weights (coordinates of zero weight are left out: they add nothing)."""
+
+    coupled: NDArray[np.intp]
+    W: NDArray[np.float64]
+    single: NDArray[np.intp]
+    w: NDArray[np.float64]
+
+    @classmethod
+    def of(cls, W: NDArray[np.float64]) -> CoupledWeights:
+        off = W - np.diag(np.diag(W))
+        coupled = np.flatnonzero(np.any(off != 0, axis=0) | np.any(off != 0, axis=1))
+        single = np.setdiff1d(np.flatnonzero(np.diag(W)), coupled)
+        return cls(coupled, W[np.ix_(coupled, coupled)].copy(), single, np.diag(W)[single].copy())
+
+
 def quadratic_costs(
-    z: NDArray[np.float64], weights: NDArray[np.float64], out: NDArray[np.float64]
+    z: NDArray[np.float64],
+    weights: NDArray[np.float64] | CoupledWeights,
+    out: NDArray[np.float64],
 ) -> NDArray[np.float64]:
     """The stage cost ``dx'Q dx + du'R du`` per row, ``z = [dx, du]``: with diagonal ``Q``
     and ``R``, ``weights = [diag Q, diag R]`` and ``c_i = sum_j weights_j z_ij^2``; else
-    ``weights`` is the block-diagonal matrix of ``Q`` and ``R`` and ``c_i = z_i' W z_i``
-    (``terminal_costs``).
+    ``weights`` is ``CoupledWeights.of`` the block-diagonal matrix of ``Q`` and ``R``, and
+    ``c_i`` is the coupled coordinates' ``terminal_costs`` plus the others' weighted squares.
 
     Args:
-        z: (batch, K) C-contiguous. weights: (K,) or (K, K). out: (batch, K) scratch.
+        z: (batch, K) C-contiguous. weights: (K,) or ``CoupledWeights``. out: (batch, K)
+            scratch.
 
     Returns:
         (batch,) a new array.
     """
-    if weights.ndim == 2:
-        return terminal_costs(z, weights)
+    if isinstance(weights, CoupledWeights):
+        cost = terminal_costs(z[:, weights.coupled], weights.W)
+        # a column selection may come out in Fortran order; the rows must be contiguous
+        rest = np.ascontiguousarray(z[:, weights.single])
+        rest *= rest
+        rest *= weights.w
+        return cost + np.add.reduce(rest, axis=1)
     np.multiply(z, z, out=out)
     out *= weights
     return np.add.reduce(out, axis=1)
@@ -56,6 +85,7 @@ def terminal_costs(dx: NDArray[np.float64], P: NDArray[np.float64]) -> NDArray[n
     Returns:
         (batch,) a new array.
     """
+    dx = np.ascontiguousarray(dx)  # rows in memory order: each reduced the same way
     Px = np.add.reduce(P[None, :, :] * dx[:, None, :], axis=2)
     return np.add.reduce(Px * dx, axis=1)
 
