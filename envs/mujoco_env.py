@@ -3,6 +3,8 @@ and its linear twin (``linearize()``)."""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -10,6 +12,7 @@ from typing import Any, Literal
 import gymnasium as gym
 import mujoco
 import numpy as np
+import scipy.linalg
 from gymnasium import spaces
 from numpy.typing import NDArray
 
@@ -22,10 +25,16 @@ from lqbench.envs.linear_env import (
     noise_block,
     noise_factor,
 )
+from lqbench.envs.mujoco_kernel import CoupledWeights, quadratic_costs, terminal_costs
 from lqbench.envs.mujoco_model import Equilibrium, TangentStepper, solve_equilibrium
 from lqbench.envs.problem import LQProblem, ProblemError
 from lqbench.lq.validation import real_array
 
+#: ``max`` and ``all`` of a vector without ``ndarray.max``'s Python wrapper (a step is a few
+#: microseconds of MuJoCo, so its Python overhead is what the env adds)
+_largest, _every = np.maximum.reduce, np.logical_and.reduce
+#: Action dtypes taken as they are (anything else goes through ``real_array``'s checks).
+_FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 #: MuJoCo's ``mjMAXVAL``: a control of larger magnitude is zeroed by ``mj_step``, not applied.
 MUJOCO_MAX_CONTROL = 1e10
 
@@ -61,6 +70,12 @@ class MuJoCoPlant:
         free_qpos: ``qpos`` coordinates solved for in the equilibrium (besides the controls).
         horizon: Episode length in env steps.
         timestep: ``mj_step`` time step [s]; None: the model's.
+        keyframe: The model keyframe whose ``qpos`` starts the equilibrium search; None: the
+            model's ``qpos0``.
+        equilibrium_solver: ``solver(model, qpos, name=...) -> Equilibrium``; None:
+            ``solve_equilibrium`` over the controls and ``free_qpos``.
+        state_cost: ``state_cost(model, equilibrium) -> Q`` (2nv, 2nv), a full state weight;
+            then ``state_weights`` is empty. None: ``Q = diag(state_weights)``.
     """
 
     name: str
@@ -76,6 +91,9 @@ class MuJoCoPlant:
     free_qpos: tuple[int, ...] = ()
     horizon: int = 250
     timestep: float | None = None
+    keyframe: int | None = None
+    equilibrium_solver: Callable[..., Equilibrium] | None = None
+    state_cost: Callable[[mujoco.MjModel, Equilibrium], NDArray[np.float64]] | None = None
 
     def load(self, timestep: float | None = None, integrator: str | None = None) -> mujoco.MjModel:
         """The compiled model, with ``timestep`` (or the plant's) as its time step and
@@ -212,7 +230,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.model = model
         nv, nu = model.nv, model.nu
         for name, value, size in (
-            ("state_weights", plant.state_weights, 2 * nv),
+            ("state_weights", plant.state_weights, 0 if plant.state_cost else 2 * nv),
             ("x0_std", plant.x0_std, 2 * nv),
             ("region", plant.region, 2 * nv),
             ("input_weights", plant.input_weights, nu),
@@ -226,13 +244,25 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 f"{owner}: every actuator needs a ctrlrange (it sets the input for action 1); "
                 f"found ctrllimited={model.actuator_ctrllimited.tolist()}"
             )
-        self.equilibrium: Equilibrium = solve_equilibrium(
-            model, model.qpos0.copy(), free_qpos=plant.free_qpos, name=owner
-        )
+        pose = model.qpos0 if plant.keyframe is None else model.key_qpos[plant.keyframe]
+        if plant.equilibrium_solver is None:
+            self.equilibrium: Equilibrium = solve_equilibrium(
+                model, pose.copy(), free_qpos=plant.free_qpos, name=owner
+            )
+        else:
+            self.equilibrium = plant.equilibrium_solver(model, pose.copy(), name=owner)
         if not self.saturate:
             model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
         self.u_scale = 0.5 * (model.actuator_ctrlrange[:, 1] - model.actuator_ctrlrange[:, 0])
-        self.Q = np.diag(np.asarray(plant.state_weights, dtype=np.float64))
+        if plant.state_cost is None:
+            self.Q = np.diag(np.asarray(plant.state_weights, dtype=np.float64))
+        else:
+            self.Q = np.array(plant.state_cost(model, self.equilibrium), dtype=np.float64)
+            if self.Q.shape != (2 * nv, 2 * nv):
+                raise ValueError(
+                    f"state_cost of {owner} must return a ({2 * nv}, {2 * nv}) matrix; found "
+                    f"shape {self.Q.shape}"
+                )
         self.R = np.diag(np.asarray(plant.input_weights, dtype=np.float64))
         self.region = np.asarray(plant.region, dtype=np.float64)
         self._stepper = TangentStepper(model, self.equilibrium, self.frame_skip)
@@ -250,8 +280,20 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self.observation_space = spaces.Box(-np.inf, np.inf, (obs_dim,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (nu,), np.float32)
         self._finite_qf_factor = finite_qf_factor
-        self._k = -1
+        #: the stage cost's weights (``mujoco_kernel.quadratic_costs``): [diag Q, diag R], or
+        #: the block-diagonal matrix of Q and R split where Q is not diagonal
+        self.cost_weights: NDArray[np.float64] | CoupledWeights
+        if np.count_nonzero(self.Q - np.diag(np.diag(self.Q))):
+            self.cost_weights = CoupledWeights.of(scipy.linalg.block_diag(self.Q, self.R))
+        else:
+            self.cost_weights = np.concatenate([np.diag(self.Q), np.diag(self.R)])
+        # [dx, du] of the step; no views are kept as attributes (a deep copy would split them)
+        self._z = np.zeros((1, 2 * nv + nu))
+        self._scratch = np.empty_like(self._z)
         self._dx = np.zeros(2 * nv)
+        self._ctrl = np.zeros(nu)
+        self._T, self._infinite = pb.horizon, pb.infinite_horizon
+        self._k = -1
 
     # -- the linear twin -------------------------------------------------------------------
 
@@ -343,47 +385,55 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         x0_rng, self._w_rng, self._v_rng = episode_streams(episode_entropy(self.np_random))
         dx0 = self._x0_std * x0_rng.standard_normal(self._x0_std.shape[0])
         self._stepper.set_state(dx0)
-        self._dx = self._stepper.state()
+        self._stepper.state_into(self._dx)
         self._k = 0
         return self._observation(), {}
 
     def step(
         self, action: NDArray[np.float32]
     ) -> tuple[NDArray[np.float32], float, bool, bool, dict[str, Any]]:
-        T, nu = self.problem.horizon, self.model.nu
+        T, nu = self._T, self.model.nu
         if self._k < 0 or self._k >= T:
             raise RuntimeError(f"{self.name}: call reset() before step() (episode is over)")
-        a = real_array(action, f"{self.name}: action")
-        if a.shape != (nu,) and not (a.shape == () and nu == 1):
-            raise ValueError(f"{self.name}: action must have shape ({nu},); found shape {a.shape}")
-        a = a.reshape(nu)
-        if not np.all(np.isfinite(a)):
+        if type(action) is np.ndarray and action.dtype in _FLOATS and action.shape == (nu,):
+            a = action.astype(np.float64)
+        else:
+            a = real_array(action, f"{self.name}: action")
+            if a.shape != (nu,) and not (a.shape == () and nu == 1):
+                raise ValueError(
+                    f"{self.name}: action must have shape ({nu},); found shape {a.shape}"
+                )
+            a = a.reshape(nu).copy()
+        largest = float(_largest(np.abs(a)))  # NaN or inf where an entry is
+        if not math.isfinite(largest):
             raise ValueError(f"{self.name}: action must be finite; found {a}")
-        largest = float(np.abs(a).max()) if nu else 0.0
         if self.saturate:
-            a = np.clip(a, -1.0, 1.0)
-        du = self.u_scale * a
-        dx = self._dx
-        cost = float(dx @ self.Q @ dx + du @ self.R @ du)
+            np.clip(a, -1.0, 1.0, out=a)
+        z, n = self._z, self._dx.shape[0]
+        z[0, :n] = self._dx
+        du = z[0, n:]
+        np.multiply(self.u_scale, a, out=du)
+        cost = float(quadratic_costs(z, self.cost_weights, self._scratch)[0])
         k = self._k
         if k % NOISE_BLOCK == 0:
             self._w = noise_block(self._w_rng, min(NOISE_BLOCK, T - k), self._w_factor)
         force = None if self._w is None else self._w[k % NOISE_BLOCK]
-        ctrl = self.equilibrium.ctrl + du
+        ctrl = np.add(self.equilibrium.ctrl, du, out=self._ctrl)
         # MuJoCo zeroes a control beyond mjMAXVAL (with a warning) instead of applying it
-        applicable = bool(np.all(np.abs(ctrl) <= MUJOCO_MAX_CONTROL))
+        applicable = float(_largest(np.abs(ctrl))) <= MUJOCO_MAX_CONTROL
         if applicable:
             self._stepper.advance(ctrl, force)
-            self._dx = self._stepper.state()
+            self._stepper.state_into(self._dx)
         self._k += 1
         info: dict[str, Any] = {"cost": cost}
         if self.large_action is not None and largest > self.large_action:
             info["large_action"] = largest
         reward = -cost
-        lost = not (applicable and np.all(np.abs(self._dx) <= self.region))  # NaN: outside
+        # NaN: outside (``in_region`` of the vector env, the same booleans)
+        lost = not (applicable and _every(np.abs(self._dx) <= self.region))
         done = self._k == T
-        terminated = done and not self.problem.infinite_horizon
-        truncated = done and self.problem.infinite_horizon
+        terminated = done and not self._infinite
+        truncated = done and self._infinite
         if lost:
             info["lost"] = True
         if lost and not done:
@@ -392,25 +442,28 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             reward -= penalty
             terminated = True
         elif done:
-            terminal = float(self._dx @ self._terminal @ self._dx)
+            terminal = float(terminal_costs(self._dx[None], self._terminal)[0])
             info["terminal_cost"] = terminal
             if terminated:
                 reward -= terminal
         return self._observation(), reward, terminated, truncated, info
 
     def _observation(self) -> NDArray[np.float32]:
-        k, T = self._k, self.problem.horizon
+        k, T = self._k, self._T
         if self.observe == "state":
-            obs = self._dx
+            values = self._dx
         else:
             if k % NOISE_BLOCK == 0:
                 self._v = noise_block(self._v_rng, min(NOISE_BLOCK, T + 1 - k), self._v_factor)
-            obs = self._dx[self._measured]
+            values = self._dx[self._measured]
             if self._v is not None:
-                obs = obs + self._v[k % NOISE_BLOCK]
-        if self.time_aware:
-            obs = np.append(obs, k / T)
-        return obs.astype(np.float32)
+                values = values + self._v[k % NOISE_BLOCK]
+        if not self.time_aware:
+            return values.astype(np.float32)
+        obs = np.empty(values.shape[0] + 1, dtype=np.float32)
+        obs[:-1] = values
+        obs[-1] = k / T
+        return obs
 
 
 __all__ = ["MuJoCoPlant", "MuJoCoQuadraticEnv", "ProblemError"]
