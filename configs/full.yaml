@@ -10,13 +10,14 @@
 # (lqbench run configs/full.yaml --jobs 2), so it may be produced over several sittings.
 #
 # The linearised MuJoCo tasks (cart-pole, inverted pendulum, double inverted pendulum: nominal
-# at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO) add 840 runs,
-# most of their cost the 255 off-policy runs: about 27 CPU-hours more (the MuJoCo step runs at
-# about half the linear env's rate, still far above what a learner consumes), about 73 in all.
+# at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO; the humanoid
+# balancing on one leg) add 885 runs, most of their cost the 270 off-policy runs: about 29
+# CPU-hours more (the MuJoCo step runs at about half the linear env's rate, still far above
+# what a learner consumes), about 75 in all.
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps on the nominal task of each plant family, about 11 CPU-hours for the nine linear
-# families (the off-policy methods about 80% of it), about 4 more for the three MuJoCo ones.
+# families (the off-policy methods about 80% of it), about 5 more for the four MuJoCo ones.
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -80,6 +81,7 @@ envs:
   - id: lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
   - id: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - id: lqbench/MuJoCoInvertedDoublePendulum-PO-v0
+  - id: lqbench/MuJoCoHumanoid-v0
 methods:
   - name: LQR
     envs:
@@ -120,6 +122,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
   - name: ContinuousLQR
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -214,6 +217,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
@@ -310,6 +314,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
     envs:
@@ -350,6 +355,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
   - name: SAC
     total_timesteps: 100000
     hyperparams:
@@ -401,6 +407,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
   - name: DDPG
     total_timesteps: 100000
     action_noise: {kind: normal, sigma: 0.1}
@@ -445,6 +452,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+      - lqbench/MuJoCoHumanoid-v0
 seeds: [0, 1, 2, 3, 4]
 evaluation:
   episodes: 200
@@ -469,3 +477,4 @@ tuning:
     - lqbench/MuJoCoCartPole-Wide-v0
     - lqbench/MuJoCoInvertedPendulum-Wide-v0
     - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
+    - lqbench/MuJoCoHumanoid-v0
