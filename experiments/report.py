@@ -454,7 +454,7 @@ def write_report(
     saturated = bound_envs(list(regret["env"].unique()))
     linearised = linearised_envs(list(regret["env"].unique()))
     summary = summary_table(regret)
-    shown = shown_summary(summary, regret, saturated)
+    shown = shown_summary(summary, regret, saturated, linearised)
     block = f"{SUMMARY_CAPTION}\n\n{_write_table(out_dir, 'summary', summary, shown)}\n"
     atomic_write(out_dir / "summary.md", f"# lqbench summary: {runs_dir.name}\n\n{block}")
     n_eval = (

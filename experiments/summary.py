@@ -124,7 +124,10 @@ def summary_table(regret: pd.DataFrame) -> pd.DataFrame:
 
 
 def shown_summary(
-    summary: pd.DataFrame, regret: pd.DataFrame, saturated: set[str] = frozenset()
+    summary: pd.DataFrame,
+    regret: pd.DataFrame,
+    saturated: set[str] = frozenset(),
+    linearised: set[str] = frozenset(),
 ) -> pd.DataFrame:
     """The summary with formatted numbers (``lqbench.experiments.formatting``): what the report
     and the README show. A reference method that ran and failed reads ``failed``.
@@ -133,6 +136,7 @@ def shown_summary(
         summary: ``summary_table`` rows.
         regret: The ``regret_table`` it came from (for the failed references).
         saturated: Env labels whose ``E[J*]`` is only a lower bound, marked ``(bound)``.
+        linearised: Env labels whose ``E[J*]`` is the linear twin's, marked ``(twin)``.
     """
     bad = regret[regret["status"] != "ok"]
     failed = set(zip(bad["env"], bad["method"], strict=True))
@@ -141,7 +145,10 @@ def shown_summary(
         has_best = isinstance(r["best learner"], str) and r["best learner"] != ""
         row = {
             "task": r["env"],
-            "E[J*]": number_text(r["E[J*]"]) + (" (bound)" if r["env"] in saturated else ""),
+            "E[J*]": number_text(r["E[J*]"])
+            + (
+                " (bound)" if r["env"] in saturated else " (twin)" if r["env"] in linearised else ""
+            ),
             "best learner": (
                 f"{r['best learner']} ({int(r['budget']):,} steps)" if has_best else MISSING
             ),

@@ -77,6 +77,12 @@ def test_the_report_says_what_the_reference_of_a_linearised_task_is(spread_repor
     regret = pd.read_csv(spread_report / "regret.csv")
     shown = shown_regret_table(regret, linearised=linearised_envs(list(regret["env"])))
     assert shown["E[J*]"].str.endswith(" (twin)").all()
+    summary_rows = [
+        line.split("|")[2].strip()  # the E[J*] cell
+        for line in text.split("## Regret")[0].splitlines()
+        if line.startswith("| lqbench/MuJoCo")
+    ]
+    assert len(summary_rows) == 4 and all(cell.endswith(" (twin)") for cell in summary_rows)
     # the exact regret is left empty: the closed form holds on the twin only
     assert regret["exact regret"].isna().all()
 
