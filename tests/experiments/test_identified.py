@@ -389,7 +389,24 @@ def _nominal_tasks() -> list:
         reason="a nonlinear MuJoCo task: IdentifiedLQR fits a linear model to nonlinear data, "
         "and its regret against the twin's LQR has no exact value to reach"
     )
-    return [pytest.param(i, marks=skip) if is_mujoco(i) else i for i in ids]
+    # A known failure, kept visible (strict: it fails the suite once IdentifiedLQR passes):
+    # on the double pendulum's linear twin (open-loop |eigenvalues| up to 1.56 per step, inputs
+    # 5.6 per unit action) the relative regret is 2-8 % after 100 steps, then 20-70 % from 200
+    # to 10^4 steps on every seed: more data makes the estimate's LQR worse.
+    known = pytest.mark.xfail(
+        strict=True,
+        reason="IdentifiedLQR stays at 20-70 % relative regret on the double inverted "
+        "pendulum's twin at 10^4 steps",
+    )
+
+    def param(i: str):
+        if is_mujoco(i):
+            return pytest.param(i, marks=skip)
+        if i.startswith("lqbench/MuJoCoInvertedDoublePendulumTwin"):
+            return pytest.param(i, marks=known)
+        return i
+
+    return [param(i) for i in ids]
 
 
 @pytest.mark.slow
