@@ -29,8 +29,7 @@ from lqbench.envs.mujoco_kernel import (
     tangent_states,
     terminal_costs,
 )
-from lqbench.envs.vector_env import spawn_seeds
-from lqbench.lq.validation import real_array
+from lqbench.envs.vector_env import check_batch_actions, spawn_seeds
 
 __all__ = ["MuJoCoQuadraticVectorEnv"]
 
@@ -365,21 +364,7 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         return out
 
     def _check_actions(self, actions: Any) -> NDArray[np.float64]:
-        E, nu = self.num_envs, self.model.nu
-        a = real_array(actions, f"{self.name}: actions")
-        if a.shape != (E, nu):
-            raise ValueError(
-                f"{self.name}: actions must have shape (num_envs, nu) = ({E}, {nu}); "
-                f"found shape {a.shape}"
-            )
-        if not np.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
-            bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
-            if bad.size:  # else the sum overflowed on finite actions
-                raise ValueError(
-                    f"{self.name}: actions must be finite; found NaN or inf in envs "
-                    f"{bad[:10].tolist()}"
-                )
-        return a
+        return check_batch_actions(actions, self.num_envs, self.model.nu, "nu", self.name)
 
     def _observation(self, rows: NDArray[np.int64]) -> NDArray[np.float32]:
         """The observations of every env (``rows``, those just stepped or reset, draw their

@@ -281,21 +281,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
         return obs, rewards, terminated, truncated, info
 
     def _check_actions(self, actions: Any) -> NDArray[np.float64]:
-        E, m = self.num_envs, self.problem.m
-        a = real_array(actions, f"{self.name}: actions")
-        if a.shape != (E, m):
-            raise ValueError(
-                f"{self.name}: actions must have shape (num_envs, m) = ({E}, {m}); "
-                f"found shape {a.shape}"
-            )
-        if not np.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
-            bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
-            if bad.size:  # else the sum overflowed on finite actions
-                raise ValueError(
-                    f"{self.name}: actions must be finite; found NaN or inf in envs "
-                    f"{bad[:10].tolist()}"
-                )
-        return a
+        return check_batch_actions(actions, self.num_envs, self.problem.m, "m", self.name)
 
     def _observation(self) -> NDArray[np.float32]:
         pb, k, E = self.problem, self._k, self.num_envs
@@ -312,3 +298,31 @@ class LinearQuadraticVectorEnv(VectorEnv):
         if self.time_aware:
             obs[:, -1] = k / pb.horizon
         return obs
+
+
+def check_batch_actions(
+    actions: Any, num_envs: int, width: int, width_name: str, name: str
+) -> NDArray[np.float64]:
+    """A vector env's actions as float64 ``(num_envs, width)``, refused by a clear error when
+    they are not real, of another shape, or not finite (naming the envs).
+
+    Args:
+        actions: What ``step`` was given.
+        num_envs: Envs of the batch.
+        width: Inputs per env.
+        width_name: The name of ``width`` in the message (``m``, ``nu``).
+        name: The env's name in the message.
+    """
+    a = real_array(actions, f"{name}: actions")
+    if a.shape != (num_envs, width):
+        raise ValueError(
+            f"{name}: actions must have shape (num_envs, {width_name}) = ({num_envs}, {width}); "
+            f"found shape {a.shape}"
+        )
+    if not np.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
+        bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+        if bad.size:  # else the sum overflowed on finite actions
+            raise ValueError(
+                f"{name}: actions must be finite; found NaN or inf in envs {bad[:10].tolist()}"
+            )
+    return a

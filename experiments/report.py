@@ -34,6 +34,7 @@ from lqbench.experiments.tables import (
     budget_table,
     collect,
     curve_table,
+    envs_of_reference,
     plant_of,
     regret_table,
     sample_table,
@@ -62,22 +63,10 @@ REGRET_COLUMNS = [
 
 
 def bound_envs(labels: list[str]) -> set[str]:
-    """The env labels (``env_label``) whose task's record says ``"bound"`` (constrained or
-    saturated): there the Riccati ``E[J*]`` is only a lower bound and the reference policy is
-    the clipped LQR. The record is looked up by id (an older version of a task gives its current
-    record); an id no record knows (e.g. registered by a module this process cannot import)
-    counts as not bounded."""
-    import lqbench.envs  # noqa: F401  (registers the lqbench ids)
-    from lqbench.envs.registration import plant_record
-
-    out = set()
-    for label in labels:
-        try:
-            if plant_record(label.partition(" ")[0]).reference == "bound":
-                out.add(label)
-        except (ValueError, ImportError):
-            continue
-    return out
+    """The env labels whose task's record says ``"bound"`` (constrained or saturated): there
+    the Riccati ``E[J*]`` is only a lower bound and the reference policy is the clipped LQR
+    (``envs_of_reference``)."""
+    return envs_of_reference(labels, "bound")
 
 
 def shown_regret_table(

@@ -28,7 +28,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
 from lqbench.experiments.evaluation import mean_interval
 from lqbench.experiments.figures import DPI, plt
 from lqbench.experiments.palette import MethodStyle
-from lqbench.experiments.tables import plant_of
+from lqbench.experiments.tables import envs_of_reference, plant_of
 
 #: Where relative costs above it are drawn (they are lost-dominated).
 SPREAD_TOP = 1e3
@@ -50,19 +50,8 @@ _NOMINAL_OR_WIDE = re.compile(r"^(?P<ns>[^/]+)/(?P<plant>[A-Za-z0-9]+)(-Wide)?-v
 
 
 def linearised_envs(labels: list[str]) -> set[str]:
-    """The env labels whose task's record says ``"linearised"`` (an id no record knows counts
-    as not linearised)."""
-    import lqbench.envs  # noqa: F401  (registers the lqbench ids)
-    from lqbench.envs.registration import plant_record
-
-    out = set()
-    for label in labels:
-        try:
-            if plant_record(label.partition(" ")[0]).reference == "linearised":
-                out.add(label)
-        except (ValueError, ImportError):
-            continue
-    return out
+    """The env labels whose task's record says ``"linearised"`` (``envs_of_reference``)."""
+    return envs_of_reference(labels, "linearised")
 
 
 def _spread(label: str) -> float:

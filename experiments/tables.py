@@ -87,6 +87,21 @@ class RunStore:
     incomplete: list[Path] = field(default_factory=list)
 
 
+def envs_of_reference(labels: list[str], kind: str) -> set[str]:
+    """The env labels (``env_label``) whose task's record has reference kind ``kind``
+    (``"bound"``, ``"linearised"``). The record is looked up by id (an older version of a task
+    gives its current record); an id no record knows (e.g. registered by a module this process
+    cannot import) is of no kind."""
+    out = set()
+    for label in labels:
+        try:
+            if plant_record(label.partition(" ")[0]).reference == kind:
+                out.add(label)
+        except (ValueError, ImportError):
+            continue
+    return out
+
+
 def plant_of(env: str) -> str:
     """The plant of a task id: ``lqbench/CartPole-Sat-v1`` -> ``CartPole``."""
     return env.split("/")[-1].split("-")[0]
