@@ -74,13 +74,22 @@ def copy(store, tmp_path):
 
 def test_cpu_time_and_wall_time_are_recorded_apart(store):
     """The paced run sleeps (wall-clock time, no CPU time) and makes a child compute (CPU
-    time of a child, which counts): its CPU time holds the child's and leaves out the sleep."""
+    time of a child, which counts): its CPU time holds the child's and leaves out the sleep.
+
+    The learner times its own phases by the runner's clock; the run's CPU time holds the CPU
+    time of the child and of the learning (which may exceed their wall-clock time: BLAS
+    threads), and less than half the sleep's length besides. (A sleeping process's threads
+    may still spin: BLAS worker threads wait busily for a while after a call.)"""
     run = store / "runs" / "labels" / "DoubleIntegrator-v1" / "PacedLeastSquaresLQR" / "seed0"
     marker = json.loads((run / "complete.json").read_text())
     trained = json.loads((run / "trained.json").read_text())
+    phases = json.loads((run / "phases.json").read_text())
     assert marker["train_cpu_seconds"] == trained["train_cpu_seconds"]
-    assert marker["train_seconds"] >= SLEEP + CHILD_CPU
-    assert CHILD_CPU <= marker["train_cpu_seconds"] <= marker["train_seconds"] - 0.8 * SLEEP
+    assert phases["sleep"][0] >= SLEEP and phases["sleep"][1] < 0.25 * SLEEP
+    assert phases["child"][1] >= CHILD_CPU
+    assert marker["train_seconds"] >= sum(wall for wall, _ in phases.values())
+    work = phases["child"][1] + phases["learn"][1]
+    assert work <= marker["train_cpu_seconds"] < work + 0.5 * SLEEP
     assert 0 < marker["eval_cpu_seconds"] and 0 < marker["eval_seconds"]
     lqr = json.loads(run.parents[1].joinpath("LQR", "seed0", "complete.json").read_text())
     assert lqr["train_cpu_seconds"] == 0.0 and lqr["eval_cpu_seconds"] > 0

@@ -147,11 +147,16 @@ class LeastSquaresLQR(BaseLearner):
 class PacedLeastSquaresLQR(LeastSquaresLQR):
     """``LeastSquaresLQR`` that takes time, with its results: before learning it sleeps
     ``sleep`` seconds (wall-clock time without CPU time), then runs a child process that
-    computes for ``child_cpu`` seconds of CPU time (a child's CPU time)."""
+    computes for ``child_cpu`` seconds of CPU time (a child's CPU time).
+
+    It times each phase (``sleep``, ``child``, ``learn``) by wall clock and by the runner's
+    ``cpu_seconds`` and saves them with the gain, in ``phases.json``: ``{phase: [wall, cpu]}``.
+    """
 
     def __init__(self, exploration: float = 1.0, sleep: float = 0.0, child_cpu: float = 0.0):
         super().__init__(exploration)
         self.sleep, self.child_cpu = float(sleep), float(child_cpu)
+        self.phases: dict[str, list[float]] = {}
 
     def learn(
         self,
@@ -162,14 +167,30 @@ class PacedLeastSquaresLQR(LeastSquaresLQR):
         log_dir: Path | None = None,
     ) -> None:
         """Sleep, compute in a child, then ``LeastSquaresLQR.learn``."""
-        time.sleep(self.sleep)
+        from lqbench.experiments.runner import cpu_seconds
+
+        def timed(phase: str, work) -> None:
+            start, cpu = time.perf_counter(), cpu_seconds()
+            work()
+            self.phases[phase] = [time.perf_counter() - start, cpu_seconds() - cpu]
+
+        busy = (
+            "import time\nt = time.process_time()\n"
+            f"while time.process_time() - t < {self.child_cpu}: pass"
+        )
+        timed("sleep", lambda: time.sleep(self.sleep))
         if self.child_cpu > 0:
-            busy = (
-                "import time\nt = time.process_time()\n"
-                f"while time.process_time() - t < {self.child_cpu}: pass"
+            timed(
+                "child",
+                lambda: subprocess.run([sys.executable, "-c", busy], check=True, timeout=60),
             )
-            subprocess.run([sys.executable, "-c", busy], check=True, timeout=60)
-        super().learn(env_factory, budget, seed, callback, log_dir)
+        learn = super().learn
+        timed("learn", lambda: learn(env_factory, budget, seed, callback, log_dir))
+
+    def save(self, directory: Path) -> None:
+        """The gain, and the phases' timings."""
+        super().save(directory)
+        atomic_write(directory / "phases.json", json.dumps(self.phases))
 
 
 class KilledOnce(PacedLeastSquaresLQR):
