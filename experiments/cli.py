@@ -137,7 +137,8 @@ def _backend_problem(args: argparse.Namespace) -> str | None:
     )
 
     try:
-        check_store(args.runs_dir, "--runs-dir")
+        if hasattr(args, "runs_dir"):
+            check_store(args.runs_dir, "--runs-dir")
         import_ray()  # the sweep imports it next anyway
     except (StoreURIError, RayNotInstalledError) as exc:
         return str(exc)
@@ -206,6 +207,9 @@ def _tune(args: argparse.Namespace) -> int:
             trials=args.trials,
             storage=args.storage,
             out=Path(args.out) if args.out else None,
+            jobs=args.jobs,
+            backend=args.backend,
+            address=args.address,
         )
     except LockedRunError as exc:
         print(f"lqbench: tune: a study is being tuned by another process: {exc}", file=sys.stderr)
@@ -285,30 +289,35 @@ def _bench(args: argparse.Namespace) -> int:
     return status
 
 
+def _workers(parser: argparse.ArgumentParser, task: str, shared: str) -> None:
+    """``--jobs``, ``--backend`` and ``--address``: where each ``task`` executes."""
+    parser.add_argument(
+        "-j",
+        "--jobs",
+        type=int,
+        default=1,
+        help=f"{task}s in parallel: processes, or the CPUs of a local Ray cluster (default: 1)",
+    )
+    parser.add_argument(
+        "--backend",
+        choices=BACKENDS,
+        default="local",
+        help=f"where {task}s execute: 'local', this machine's processes, or 'ray', one Ray "
+        f"task per {task} (needs the ray extra; {shared} must be on a shared file "
+        "system) (default: local)",
+    )
+    parser.add_argument(
+        "--address",
+        help="with --backend ray: the address of a running Ray cluster ('auto': the one "
+        "started on this machine); default: start a local cluster of --jobs CPUs",
+    )
+
+
 def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
     parser.add_argument("config", help="YAML experiment config, e.g. configs/quick.yaml")
     parser.add_argument("--runs-dir", default="runs", help="run store root (default: runs)")
     if jobs:
-        parser.add_argument(
-            "-j",
-            "--jobs",
-            type=int,
-            default=1,
-            help="runs in parallel: processes, or the CPUs of a local Ray cluster (default: 1)",
-        )
-        parser.add_argument(
-            "--backend",
-            choices=BACKENDS,
-            default="local",
-            help="where runs execute: 'local', this machine's processes, or 'ray', one Ray "
-            "task per run (needs the ray extra; the run store must be on a shared file "
-            "system) (default: local)",
-        )
-        parser.add_argument(
-            "--address",
-            help="with --backend ray: the address of a running Ray cluster ('auto': the one "
-            "started on this machine); default: start a local cluster of --jobs CPUs",
-        )
+        _workers(parser, "run", "the run store")
     parser.add_argument("--env", action="append", help="only this env id (repeatable)")
     parser.add_argument("--method", action="append", help="only this method (repeatable)")
     parser.add_argument("--seed", action="append", type=int, help="only this seed (repeatable)")
@@ -399,6 +408,7 @@ def build_parser() -> argparse.ArgumentParser:
     tune.add_argument(
         "--out", metavar="DIR", help="folder of the tuned files (default: tuned/ beside CONFIG)"
     )
+    _workers(tune, "trial", "the studies' storage")
     tune.set_defaults(func=_tune)
 
     list_envs = sub.add_parser(

@@ -28,6 +28,7 @@ import resource
 import shutil
 import time
 import traceback
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
@@ -426,6 +427,44 @@ def _worker(
     return locked_run(run, runs_root, stage, progress=False, wait=wait, retry_failed=retry_failed)
 
 
+def worker_pool(
+    jobs: int, backend: Backend = "local", address: str | None = None
+) -> tuple[Any, Callable[[Iterable[Any]], Iterator[Any]]]:
+    """Where a sweep's runs or a study's trials execute, unentered: ``(pool, as_completed)``.
+
+    ``backend="ray"``: a ``RayPool`` (one Ray task per call, on the cluster at ``address`` or
+    a new local one of ``jobs`` CPUs) and its ``as_completed``; ``"local"`` with ``jobs > 1``:
+    a pool of ``jobs`` fresh (spawned) processes that die with this one, and
+    ``concurrent.futures.as_completed``; ``"local"`` with one job: ``(None, as_completed)``,
+    for work done in this process. Either pool takes ``submit(function, *args)`` with an
+    importable ``function``.
+
+    Raises:
+        ValueError: An unknown ``backend``, an ``address`` without ``backend="ray"``, or
+            ``jobs`` below 1.
+    """
+    if backend not in BACKENDS:
+        raise ValueError(f"backend: expected one of {BACKENDS}; found {backend!r}")
+    if address is not None and backend != "ray":
+        raise ValueError(f"address: only used with backend 'ray'; found backend {backend!r}")
+    if jobs < 1:
+        raise ValueError(f"jobs: expected an integer >= 1; found {jobs}")
+    if backend == "ray":
+        from lqbench.experiments.ray_backend import RayPool
+
+        pool = RayPool(jobs, address, log.getEffectiveLevel())
+        return pool, pool.as_completed
+    if jobs == 1:
+        return None, as_completed
+    pool = ProcessPoolExecutor(
+        max_workers=jobs,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=init_worker,
+        initargs=(os.getpid(), log.getEffectiveLevel()),
+    )
+    return pool, as_completed
+
+
 def run_sweep(
     cfg: ExperimentConfig,
     runs_root: Path,
@@ -462,25 +501,11 @@ def run_sweep(
     from tqdm import tqdm
     from tqdm.contrib.logging import logging_redirect_tqdm
 
-    if backend not in BACKENDS:
-        raise ValueError(f"backend: expected one of {BACKENDS}; found {backend!r}")
-    if address is not None and backend != "ray":
-        raise ValueError(f"address: only used with backend 'ray'; found backend {backend!r}")
-    pool: Any = None
     if backend == "ray":
-        from lqbench.experiments.ray_backend import RayPool, check_store
+        from lqbench.experiments.ray_backend import check_store
 
         check_store(runs_root)
-        pool = RayPool(jobs, address, log.getEffectiveLevel())
-        completed = pool.as_completed
-    elif jobs > 1:
-        pool = ProcessPoolExecutor(
-            max_workers=jobs,
-            mp_context=multiprocessing.get_context("spawn"),
-            initializer=init_worker,
-            initargs=(os.getpid(), log.getEffectiveLevel()),
-        )
-        completed = as_completed
+    pool, completed = worker_pool(jobs, backend, address)
     todo = expand_runs(cfg) if runs is None else runs
     results: list[RunResult | None] = [None] * len(todo)
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)

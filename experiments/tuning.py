@@ -39,6 +39,21 @@ refused rather than mixing trials of different budgets. TPE is seeded from the s
 and the number of its trials, so a study and its resumption draw reproducibly and a resumed
 study does not repeat the random start-up draws of the first run.
 
+Workers: ``lqbench tune --jobs K`` puts K workers on each study, processes of this machine or,
+with ``--backend ray``, one Ray task per trial (one CPU each) on a local or running cluster.
+The process that runs ``lqbench tune`` holds the study's lock, submits exactly the missing
+trials, one task each, and waits for them; each worker loads the study from the shared
+storage (sqlite: every worker must see the file, on a local disk or a shared file system),
+asks it for a trial, trains and tells the result, so the trials, their pruning and the tuned
+file are those of one study, as with one worker. Each worker's TPE sampler has its own seed,
+from the study's name and the trial's place, and counts the trials still running elsewhere
+as bad ones (``constant_liar``), so that workers that sample at once spread out. Which trials
+are finished when a worker samples depends on timing, so the values drawn after the random
+start-up trials may differ between two runs with several workers; with one worker (the
+default) a study draws reproducibly, as below. A Ray worker that dies mid-trial leaves its
+trial running; Ray runs the task again (a new trial), and once all tasks are done the dead
+one is marked interrupted and does not count, so the budget is still exactly ``trials``.
+
 Failures: a trial whose training raises is marked failed, with the error's first line as its
 user attribute ``error``; the study goes on, and ``lqbench tune`` says how many failed.
 
@@ -49,6 +64,7 @@ seeds, the best objective and the CPU and wall-clock seconds of each study's tri
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -57,7 +73,7 @@ import math
 import re
 import tempfile
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -72,7 +88,7 @@ from lqbench.envs import env_ids, plant_family
 from lqbench.experiments.config import resolve_method
 from lqbench.experiments.learners import EnvFactory, learner_class, make_env
 from lqbench.experiments.locks import RunLock
-from lqbench.experiments.runner import cpu_seconds, first_line
+from lqbench.experiments.runner import Backend, cpu_seconds, first_line, worker_pool
 from lqbench.experiments.search_spaces import TUNABLE, SearchSpace, search_space_for
 from lqbench.experiments.specs import (
     MIN_EVAL_SEED,
@@ -99,6 +115,8 @@ REGRET_FLOOR = 1e-9
 DIVERGED_VALUE = 309.0
 #: Complete trials before TPE models the space and before the median pruner prunes.
 STARTUP_TRIALS = 5
+#: Seconds a worker waits for another one's write lock on the studies' sqlite file.
+STORAGE_TIMEOUT = 60.0
 #: The objective, in words, for the tuned file's header.
 OBJECTIVE = (
     "log10 of the median over the tuning seeds of the final relative regret on the "
@@ -382,10 +400,18 @@ def _describe(study: optuna.Study, number: int) -> str:
 
 
 def tune_study(
-    cfg: ExperimentConfig, method: MethodSpec, env: EnvSpec, trials: int, storage: str
+    cfg: ExperimentConfig,
+    method: MethodSpec,
+    env: EnvSpec,
+    trials: int,
+    storage: str,
+    pool: Any = None,
+    completed: Callable[[Iterable[Any]], Iterator[Any]] | None = None,
 ) -> StudyOutcome:
     """Tune one learned method on one env of the config's tuning section until ``trials``
-    trials count (see the module).
+    trials count (see the module): in this process, or with an entered ``pool`` of workers
+    (``lqbench.experiments.runner.worker_pool``) one task per trial, ``completed`` its
+    ``as_completed``.
 
     Raises:
         ConfigError: The method has no search space, or the stored study has other settings.
@@ -402,23 +428,89 @@ def tune_study(
     optimal = optimal_cost(probe.unwrapped.problem)
     probe.close()
     with RunLock(path.with_name(f"{path.name}.{_SAFE.sub('_', name)}")):
-        rdb = optuna.storages.RDBStorage(url)
-        pruner = optuna.pruners.MedianPruner(
-            n_startup_trials=STARTUP_TRIALS, n_warmup_steps=tuning.steps // 3
-        )
+        rdb = _storage(url)
         study = optuna.create_study(
-            storage=rdb, study_name=name, direction="minimize", pruner=pruner, load_if_exists=True
+            storage=rdb,
+            study_name=name,
+            direction="minimize",
+            pruner=_pruner(tuning.steps),
+            load_if_exists=True,
         )
         _check_settings(study, _settings(cfg, base, env, tuning.seeds), str(path))
         _mark_interrupted(study, rdb)
-        missing = trials - len(_counted(study))
-        study.sampler = optuna.samplers.TPESampler(
-            n_startup_trials=STARTUP_TRIALS, seed=_sampler_seed(name, len(study.trials))
-        )
-        for _ in range(max(missing, 0)):
-            _one_trial(study, lambda t: _run_trial(t, cfg, base, env, space, optimal))
+        missing = max(trials - len(_counted(study)), 0)
+        if pool is None:
+            study.sampler = optuna.samplers.TPESampler(
+                n_startup_trials=STARTUP_TRIALS, seed=_sampler_seed(name, len(study.trials))
+            )
+            for _ in range(missing):
+                _one_trial(study, lambda t: _run_trial(t, cfg, base, env, space, optimal))
+        else:
+            first = len(study.trials)
+            futures = [
+                pool.submit(
+                    run_trial_task,
+                    TrialTask(cfg, base, env, url, name, optimal, _sampler_seed(name, first + i)),
+                )
+                for i in range(missing)
+            ]
+            for future in completed(futures):
+                future.result()
+            _mark_interrupted(study, rdb)  # the trials of workers that died (their task reran)
         counted = _counted(study)[:trials]
-    return _outcome(env, name, storage, counted, max(missing, 0))
+    return _outcome(env, name, storage, counted, missing)
+
+
+@dataclass(frozen=True)
+class TrialTask:
+    """One trial of a study, as a worker runs it (``run_trial_task``; picklable).
+
+    Attributes:
+        cfg: The config. base: The method as its trials start from (``tuning_base``).
+        env: The tuned env. url: The studies' storage (SQLAlchemy URL). name: The study.
+        optimal: ``E[J*]`` of the env. seed: The seed of the worker's TPE sampler.
+    """
+
+    cfg: ExperimentConfig
+    base: MethodSpec
+    env: EnvSpec
+    url: str
+    name: str
+    optimal: float
+    seed: int
+
+
+def run_trial_task(task: TrialTask) -> None:
+    """A worker's trial: load the study from its storage, with a TPE sampler of the task's
+    seed that counts the trials other workers are running as bad ones (``constant_liar``)
+    and the study's pruner, and run one trial of it (``_one_trial``)."""
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    tuning = task.cfg.tuning
+    assert tuning is not None
+    sampler = optuna.samplers.TPESampler(
+        n_startup_trials=STARTUP_TRIALS, seed=task.seed, constant_liar=True
+    )
+    study = optuna.load_study(
+        study_name=task.name,
+        storage=_storage(task.url),
+        sampler=sampler,
+        pruner=_pruner(tuning.steps),
+    )
+    space = search_space_for(task.base, f"method {task.base.key}")
+    _one_trial(study, lambda t: _run_trial(t, task.cfg, task.base, task.env, space, task.optimal))
+
+
+def _storage(url: str) -> optuna.storages.RDBStorage:
+    """The studies' storage; a writer waits up to ``STORAGE_TIMEOUT`` seconds for another
+    one's lock on the sqlite file (several workers tell their trials to one study)."""
+    return optuna.storages.RDBStorage(
+        url, engine_kwargs={"connect_args": {"timeout": STORAGE_TIMEOUT}}
+    )
+
+
+def _pruner(steps: int) -> optuna.pruners.MedianPruner:
+    """The median rule, after ``STARTUP_TRIALS`` complete trials and a third of a seed."""
+    return optuna.pruners.MedianPruner(n_startup_trials=STARTUP_TRIALS, n_warmup_steps=steps // 3)
 
 
 def _outcome(
@@ -550,9 +642,12 @@ def tune_config(
     trials: int | None = None,
     storage: str | None = None,
     out: Path | None = None,
+    jobs: int = 1,
+    backend: Backend = "local",
+    address: str | None = None,
 ) -> list[TuneResult]:
     """Tune the learned methods of a config, each with the same budget, and write their tuned
-    files (see the module).
+    files (see the module); ``jobs`` workers run each study's trials (``worker_pool``).
 
     Args:
         cfg: The config (loaded without its tuned files: ``load_config(path, tuned=False)``).
@@ -563,10 +658,17 @@ def tune_config(
             ``default_storage``).
         out: Folder of the tuned files ``<method key>.yaml`` (default: ``tuned/`` beside the
             config file).
+        jobs: Workers on each study: processes of this machine, or the CPUs of a local Ray
+            cluster; 1 with the local backend: the trials run one after the other in this
+            process.
+        backend: ``"local"`` or ``"ray"`` (one Ray task per trial).
+        address: The Ray cluster's address (``backend="ray"`` only); None starts a local one.
 
     Raises:
         ConfigError: See ``tuned_methods``, ``tune_study``; ``trials`` below 1.
         LockedRunError: Another process is tuning one of the studies.
+        ValueError: See ``worker_pool``.
+        RayNotInstalledError: ``backend="ray"`` without the ray extra.
     """
     chosen = tuned_methods(cfg, file, learners)
     assert cfg.tuning is not None
@@ -577,12 +679,16 @@ def tune_config(
     storage_location(storage)
     out = Path(file).parent / "tuned" if out is None else out
     optuna.logging.set_verbosity(optuna.logging.WARNING)
+    pool, completed = worker_pool(jobs, backend, address)
     results = []
-    for method, envs in chosen:
-        outcomes = [tune_study(cfg, method, env, trials, storage) for env in envs]
-        path = None
-        if all(o.values is not None for o in outcomes):
-            path = out / f"{method.key}.yaml"
-            write_tuned_file(path, tuned_file(cfg, method, outcomes, trials))
-        results.append(TuneResult(method, outcomes, path))
+    with pool if pool is not None else contextlib.nullcontext():
+        for method, envs in chosen:
+            outcomes = [
+                tune_study(cfg, method, env, trials, storage, pool, completed) for env in envs
+            ]
+            path = None
+            if all(o.values is not None for o in outcomes):
+                path = out / f"{method.key}.yaml"
+                write_tuned_file(path, tuned_file(cfg, method, outcomes, trials))
+            results.append(TuneResult(method, outcomes, path))
     return results

@@ -25,8 +25,10 @@ from lqbench.experiments.ray_backend import (
     StoreURIError,
 )
 from lqbench.experiments.runner import run_sweep
+from lqbench.experiments.tuned import read_tuned_file
+from lqbench.experiments.tuning import tune_config
 from tests.experiments import test_processes
-from tests.experiments.test_config import write_config
+from tests.experiments.test_config import DI, write_config
 from tests.experiments.test_pipeline import _assert_same_tables
 from tests.experiments.test_processes import (
     _alive,
@@ -39,6 +41,8 @@ from tests.experiments.test_processes import (
     _wait_until,
     _work_log,
 )
+from tests.experiments.test_tuning import PACED, _study, assert_one_study_of_workers
+from tests.experiments.test_tuning import _config as _tuning_config
 
 ray = pytest.importorskip("ray")
 
@@ -204,3 +208,39 @@ def test_a_worker_killed_mid_run_is_retried_and_nothing_is_lost(
     assert pid != os.getpid() and (_stat(pid) is None or _stat(pid)[0] in "ZX")
     # another learner class under the reference's label: other hashes, the same tables
     _assert_all_finished(tmp_path, reference)
+
+
+@pytest.mark.slow
+def test_ray_workers_tune_one_study(tmp_path, cluster, capsys):
+    """``lqbench tune --backend ray``: one Ray task per trial, two at a time on one study."""
+
+    path = write_config(tmp_path, _tuning_config(tmp_path, methods=[PACED]))
+    cfg = load_config(path, tuned=False)
+    results = tune_config(cfg, "cfg.yaml", out=tmp_path / "tuned", trials=4, backend="ray", jobs=2)
+    assert len(assert_one_study_of_workers(tmp_path, results, 4, 4)) == 4
+
+
+@pytest.mark.slow
+def test_a_dead_tuning_workers_trial_is_run_again_and_does_not_count(tmp_path, cluster, capsys):
+    """The first trial to train ``kill -9``s its Ray worker: Ray runs the task again, the
+    dead trial is marked interrupted, and the study still ends with exactly the budget's
+    trials counted."""
+
+    marker = tmp_path / "killed"
+    killed = {
+        **PACED,
+        "name": "tests.experiments.toy_learner:TunableKilledOnce",
+        "label": "TunablePaced",
+        "hyperparams": {**PACED["hyperparams"], "marker": str(marker)},
+    }
+    data = _tuning_config(tmp_path, methods=[killed], tuning={"trials": 3})
+    path = write_config(tmp_path, data)
+    assert main(["tune", str(path), "--out", str(tmp_path / "tuned"), *RAY]) == 0
+    err = capsys.readouterr().err
+    assert "TunablePaced on lqbench/DoubleIntegrator-v1: 3 trials (3 run now): 3 complete" in err
+    assert int(marker.read_text()) != os.getpid()
+    trials = _study(tmp_path, "TunablePaced").trials
+    dead = [t for t in trials if t.user_attrs.get("interrupted")]
+    assert len(trials) == 4 and [t.state.name for t in dead] == ["FAIL"]
+    tuned = read_tuned_file(tmp_path / "tuned" / "TunablePaced.yaml", "here")
+    assert (tuned.trials, tuned.studies[DI].complete, tuned.studies[DI].failed) == (3, 3, 0)

@@ -367,6 +367,71 @@ def test_a_method_whose_trials_all_fail_gets_no_tuned_file(tmp_path, capsys):
     assert not (tmp_path / "tuned").exists()
 
 
+def _overlapping(trials) -> bool:
+    """Whether two of the trials ran at the same time."""
+    spans = sorted((t.datetime_start, t.datetime_complete) for t in trials)
+    return any(later[0] < earlier[1] for earlier, later in itertools.pairwise(spans))
+
+
+def assert_one_study_of_workers(
+    tmp_path, results, trials: int, new: int, overlap: bool = True
+) -> list:
+    """Several workers tuned one study, ``new`` trials in the last call: it holds the
+    budget's ``trials`` counted trials, all complete, with their own values, some of them at
+    the same time (unless not ``overlap``); the tuned file says so and holds the best one.
+    Returns the study's trials."""
+    (result,) = results
+    (outcome,) = result.outcomes
+    assert outcome.new_trials == new and outcome.errors == []
+    done = [
+        t for t in _study(tmp_path, "TunablePaced").trials if not t.user_attrs.get("interrupted")
+    ]
+    assert [t.state.name for t in done] == ["COMPLETE"] * trials
+    assert len({t.params["exploration"] for t in done}) == trials
+    assert _overlapping(done) or not overlap
+    tuned = read_tuned_file(result.path, "here")
+    assert tuned.trials == trials and tuned.studies[DI].complete == trials
+    best = min(done, key=lambda t: t.value)
+    assert tuned.studies[DI].best_value == best.value
+    assert tuned.envs[DI].hyperparams["exploration"] == best.params["exploration"]
+    return _study(tmp_path, "TunablePaced").trials
+
+
+#: A tunable learner whose training sleeps 0.5 s per seed, so trials overlap when they can.
+PACED = _toy("tests.experiments.toy_learner:TunablePaced", hyperparams={"sleep": 0.5})
+
+
+@pytest.mark.slow
+def test_two_worker_processes_tune_one_study(tmp_path, capsys):
+    """``--jobs 2``: two processes run the trials of one study through its storage; the
+    budget is exact and a rerun adds nothing."""
+    path = write_config(tmp_path, _config(tmp_path, methods=[PACED], tuning={"trials": 4}))
+    argv = ["tune", str(path), "--out", str(tmp_path / "tuned"), "--jobs", "2"]
+    assert main(argv) == 0
+    assert "TunablePaced on lqbench/DoubleIntegrator-v1: 4 trials (4 run now): 4 complete" in (
+        capsys.readouterr().err
+    )
+    cfg, file = _load(tmp_path, _config(tmp_path, methods=[PACED], tuning={"trials": 4}), False)
+    results = tune_config(cfg, file, out=tmp_path / "tuned", jobs=2)
+    assert results[0].outcomes[0].new_trials == 0
+    results = tune_config(cfg, file, trials=6, out=tmp_path / "tuned", jobs=2)
+    assert len(assert_one_study_of_workers(tmp_path, results, 6, 2)) == 6
+
+
+def test_tune_refuses_bad_worker_arguments(tmp_path, capsys):
+    path = write_config(tmp_path, _config(tmp_path))
+    assert main(["tune", str(path), "--jobs", "0"]) == 2
+    assert "lqbench: --jobs: expected an integer >= 1; found 0" in capsys.readouterr().err
+    assert main(["tune", str(path), "--address", "auto"]) == 2
+    assert "--address: only used with --backend ray; found --backend local" in (
+        capsys.readouterr().err
+    )
+    cfg, file = _load(tmp_path, _config(tmp_path), tuned=False)
+    with pytest.raises(ValueError, match=r"^jobs: expected an integer >= 1; found 0"):
+        tune_config(cfg, file, jobs=0)
+    assert not (tmp_path / "tuned").exists() and not (tmp_path / "studies.db").exists()
+
+
 # configs that use tuned files
 
 

@@ -320,6 +320,20 @@ class TunableFailing(Failing):
         return values
 
 
+class TunablePaced(PacedLeastSquaresLQR):
+    """``PacedLeastSquaresLQR`` with ``Tunable``'s search space: trials that take time, for
+    several workers on one study."""
+
+    search_space = Tunable.search_space
+
+
+class TunableKilledOnce(KilledOnce):
+    """``KilledOnce`` with ``Tunable``'s search space: the first trial to train kills its
+    worker."""
+
+    search_space = Tunable.search_space
+
+
 class BadSpace(LeastSquaresLQR):
     """A search space that draws a value the learner refuses (``exploration`` must be > 0),
     so every trial fails."""
