@@ -418,6 +418,53 @@ def test_two_worker_processes_tune_one_study(tmp_path, capsys):
     assert len(assert_one_study_of_workers(tmp_path, results, 6, 2)) == 6
 
 
+@pytest.mark.slow
+def test_a_killed_tuning_driver_and_its_workers_resume_with_the_budget_exact(tmp_path):
+    """``kill -9`` of ``lqbench tune --jobs 2`` once a trial has finished: its workers die
+    with it, a rerun keeps the finished trials, marks those left running interrupted (not
+    counted) and runs only the missing ones."""
+    from tests.experiments.test_processes import _alive, _descendants, _kill, _lqbench, _wait_until
+
+    slow = {**PACED, "hyperparams": {"sleep": 1.0}}
+    path = write_config(tmp_path, _config(tmp_path, methods=[slow], tuning={"trials": 5}))
+    argv = ["tune", str(path), "--out", str(tmp_path / "tuned"), "--jobs", "2"]
+
+    def finished() -> list:
+        if not (tmp_path / "studies.db").exists():
+            return []
+        try:
+            trials = _study(tmp_path, "TunablePaced").trials
+        except KeyError:  # the study is not created yet
+            return []
+        return [t.number for t in trials if t.state.name == "COMPLETE"]
+
+    driver, rerun, workers = _lqbench(*argv), None, {}
+    try:
+        _wait_until(lambda: _descendants(driver.pid), 60, "the workers", driver)
+        before = _wait_until(finished, 120, "a finished trial", driver)
+        workers = _descendants(driver.pid)
+        driver.kill()
+        _wait_until(lambda: not _alive(workers), 10, f"the end of the workers {workers}")
+        before = finished()
+        assert 0 < len(before) < 5
+        rerun = _lqbench(*argv)
+        assert rerun.wait(timeout=180) == 0, rerun.output
+    finally:
+        driver.kill()
+        if rerun is not None:
+            rerun.kill()
+        _kill(workers)
+    trials = _study(tmp_path, "TunablePaced").trials
+    counted = [t for t in trials if not t.user_attrs.get("interrupted")]
+    assert [t.state.name for t in counted] == ["COMPLETE"] * 5
+    assert set(before) <= {t.number for t in counted}
+    interrupted = [t for t in trials if t.user_attrs.get("interrupted")]
+    assert all(t.state.name == "FAIL" for t in interrupted)
+    assert len(trials) == 5 + len(interrupted)
+    assert f"5 trials ({5 - len(before)} run now): 5 complete" in rerun.output
+    assert read_tuned_file(tmp_path / "tuned" / "TunablePaced.yaml", "here").trials == 5
+
+
 def test_tune_refuses_bad_worker_arguments(tmp_path, capsys):
     path = write_config(tmp_path, _config(tmp_path))
     assert main(["tune", str(path), "--jobs", "0"]) == 2
