@@ -5,9 +5,11 @@ lqbench imports alone in a fresh interpreter."""
 from __future__ import annotations
 
 import ast
+import os
 import subprocess
 import sys
 import tomllib
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -123,23 +125,23 @@ def _top_packages() -> list[str]:
 
 @pytest.mark.slow  # about 40 s on 2 cores: interpreters importing torch
 def test_every_module_imports_alone():
-    """Each in its own fresh interpreter, all at once (an import that only works after some
-    other module was imported first fails here)."""
-    processes = {
-        name: subprocess.Popen(
+    """Each in its own fresh interpreter, a few at a time (an import that only works after
+    some other module was imported first fails here)."""
+
+    def imports_alone(name: str) -> str | None:
+        result = subprocess.run(
             [sys.executable, "-c", f"import {name}"],
             cwd=ROOT,
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,
+            timeout=300,
         )
-        for name in MODULES
-    }
-    failed = {}
-    for name, process in processes.items():
-        out, _ = process.communicate(timeout=120)
-        if process.returncode:
-            failed[name] = out.strip().splitlines()[-1]
+        return result.stdout.strip().splitlines()[-1] if result.returncode else None
+
+    with ThreadPoolExecutor(max_workers=2 * (os.cpu_count() or 1)) as pool:
+        outcomes = dict(zip(MODULES, pool.map(imports_alone, MODULES), strict=True))
+    failed = {name: line for name, line in outcomes.items() if line is not None}
     assert MODULES and not failed, failed
 
 
