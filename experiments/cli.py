@@ -4,7 +4,8 @@
 ``evaluate`` run one stage for all or some runs of a config; ``report`` rebuilds a report from
 a run store; ``tune`` tunes every learned method with the config's tuning budget and writes
 their tuned files; ``list-envs`` prints the registered tasks; ``bench`` runs
-``benchmarks/bench_*.py``.
+``benchmarks/bench_*.py``. A run store is a directory or an fsspec URI
+(``lqbench.experiments.uri_store``).
 Exit codes: 0 success, 1 failure (runs that failed, with or without this call, or runs left
 untrained), 2 bad config or arguments. A failing run does not stop a sweep: the other runs
 and the report are done first, then the command names the failed runs and exits 1.
@@ -13,6 +14,7 @@ and the report are done first, then the command names the failed runs and exits 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import os
 import subprocess
@@ -49,11 +51,12 @@ def _select(args: argparse.Namespace):
 def _sweep(args: argparse.Namespace, stage: str) -> int:
     from lqbench.experiments.runner import FAILED_ACTIONS, run_sweep
     from lqbench.experiments.store import FAILED_FILE
+    from lqbench.experiments.uri_store import LocalCopy, is_uri
 
     cfg, runs = _select(args)
     results = run_sweep(
         cfg,
-        Path(args.runs_dir),
+        args.runs_dir if is_uri(args.runs_dir) else Path(args.runs_dir),
         jobs=args.jobs,
         stage=stage,
         runs=runs,
@@ -64,23 +67,30 @@ def _sweep(args: argparse.Namespace, stage: str) -> int:
     counts: dict[str, int] = {}
     for r in results:
         counts[r.action] = counts.get(r.action, 0) + 1
-    if stage == "all" and not (args.env or args.method or args.seed):
-        from lqbench.experiments.online import run_online
-        from lqbench.experiments.robustness import run_robustness
+    studies = stage == "all" and not (args.env or args.method or args.seed)
+    report = stage == "all" and not args.no_report
+    # a URI store's studies and report work in a local copy of the config's runs
+    copy = LocalCopy(args.runs_dir, cfg.name, "--runs-dir")
+    with copy if studies or report else contextlib.nullcontext():
+        if studies:
+            from lqbench.experiments.online import ONLINE_DIR, run_online
+            from lqbench.experiments.robustness import ROBUSTNESS_DIR, run_robustness
 
-        for study, run in (("online", run_online), ("robustness", run_robustness)):
-            for name, action in run(cfg, Path(args.runs_dir)):
-                counts[f"{study} {action}"] = counts.get(f"{study} {action}", 0) + 1
-                if action == "failed":
-                    log.error("%s: failed (its record holds the exception)", name)
-    log.info("%s: %s", cfg.name, ", ".join(f"{n} {a}" for a, n in sorted(counts.items())))
-    if stage == "all" and not args.no_report:
-        from lqbench.experiments.report import write_report
+            for study, run in (("online", run_online), ("robustness", run_robustness)):
+                for name, action in run(cfg, copy.root):
+                    counts[f"{study} {action}"] = counts.get(f"{study} {action}", 0) + 1
+                    if action == "failed":
+                        log.error("%s: failed (its record holds the exception)", name)
+            copy.push((ONLINE_DIR, ROBUSTNESS_DIR))
+        log.info("%s: %s", cfg.name, ", ".join(f"{n} {a}" for a, n in sorted(counts.items())))
+        if report:
+            from lqbench.experiments.report import write_report
 
-        out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
-        readme = Path(args.readme) if args.readme else None
-        report = write_report(Path(args.runs_dir) / cfg.name, out, Path(args.config), readme)
-        print(f"report: {report}")
+            out = Path(args.report_dir) if args.report_dir else Path("reports") / cfg.name
+            readme = Path(args.readme) if args.readme else None
+            source = f"{args.runs_dir.rstrip('/')}/{cfg.name}" if copy.uri else None
+            written = write_report(copy.root / cfg.name, out, Path(args.config), readme, source)
+            print(f"report: {written}")
     failed = [r for r in results if r.action in FAILED_ACTIONS]
     if failed:
         log.error(
@@ -122,24 +132,27 @@ def _readme_problem(readme: str | None) -> str | None:
 
 
 def _backend_problem(args: argparse.Namespace) -> str | None:
-    """Why ``--backend``/``--address`` cannot run the sweep (an address without Ray, a URI
-    store or no ray extra with Ray), or None; checked before any config is read."""
+    """Why ``--runs-dir``/``--backend``/``--address`` cannot run the sweep (a store URI that
+    fsspec cannot open, an address without Ray, no ray extra with Ray), or None; checked
+    before any config is read."""
+    from lqbench.experiments.uri_store import StoreURIError, is_uri, open_store
+
+    store = getattr(args, "runs_dir", None) if hasattr(args, "backend") else None  # a sweep
+    try:
+        if store is not None and is_uri(store):
+            open_store(store, "--runs-dir")
+    except StoreURIError as exc:
+        return str(exc)
     backend = getattr(args, "backend", "local")
     if getattr(args, "address", None) is not None and backend != "ray":
         return f"--address: only used with --backend ray; found --backend {backend}"
     if backend != "ray":
         return None
-    from lqbench.experiments.ray_backend import (
-        RayNotInstalledError,
-        StoreURIError,
-        check_store,
-        import_ray,
-    )
+    from lqbench.experiments.ray_backend import RayNotInstalledError, import_ray
 
     try:
-        check_store(args.runs_dir, "--runs-dir")
         import_ray()  # the sweep imports it next anyway
-    except (StoreURIError, RayNotInstalledError) as exc:
+    except RayNotInstalledError as exc:
         return str(exc)
     return None
 
@@ -162,17 +175,26 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 def _report(args: argparse.Namespace) -> int:
     from lqbench.experiments.report import NoFinishedRunsError, write_report
+    from lqbench.experiments.uri_store import LocalCopy, StoreURIError, folder_problem, is_uri
 
+    uri = is_uri(args.runs_dir)
     runs = Path(args.runs_dir)
-    if not runs.is_dir():
+    try:
+        what = folder_problem(args.runs_dir) if uri else None
+    except StoreURIError as exc:
+        print(f"lqbench: report: {exc}", file=sys.stderr)
+        return 2
+    if not uri and not runs.is_dir():
         what = "is not a folder" if runs.exists() else "does not exist"
+    if what is not None:
         print(
-            f"lqbench: report: run store {runs} {what} (expected the folder of one config's "
-            "runs, e.g. runs/quick)",
+            f"lqbench: report: run store {args.runs_dir} {what} (expected the folder of one "
+            "config's runs, e.g. runs/quick)",
             file=sys.stderr,
         )
         return 2
-    out = Path(args.out) if args.out else Path("reports") / runs.name
+    store, _, name = args.runs_dir.rstrip("/").rpartition("/") if uri else ("", "", runs.name)
+    out = Path(args.out) if args.out else Path("reports") / name
     config = Path(args.config) if args.config else None
     problem = _readme_problem(args.readme)
     if problem is not None:
@@ -180,7 +202,11 @@ def _report(args: argparse.Namespace) -> int:
         return 2
     readme = Path(args.readme) if args.readme else None
     try:
-        report = write_report(runs, out, config, readme)
+        if uri:  # a local copy of the runs, without their models
+            with LocalCopy(store, name, "runs_dir") as copy:
+                report = write_report(copy.root / name, out, config, readme, args.runs_dir)
+        else:
+            report = write_report(runs, out, config, readme)
     except NoFinishedRunsError as exc:
         print(f"lqbench: report: {exc}", file=sys.stderr)
         return 2
@@ -287,7 +313,12 @@ def _bench(args: argparse.Namespace) -> int:
 
 def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
     parser.add_argument("config", help="YAML experiment config, e.g. configs/quick.yaml")
-    parser.add_argument("--runs-dir", default="runs", help="run store root (default: runs)")
+    parser.add_argument(
+        "--runs-dir",
+        default="runs",
+        help="run store root: a directory, or a URI that fsspec opens, e.g. s3://bucket/runs "
+        "(each run is staged in a local scratch copy) (default: runs)",
+    )
     if jobs:
         parser.add_argument(
             "-j",
@@ -302,7 +333,7 @@ def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
             default="local",
             help="where runs execute: 'local', this machine's processes, or 'ray', one Ray "
             "task per run (needs the ray extra; the run store must be on a shared file "
-            "system) (default: local)",
+            "system, or a URI) (default: local)",
         )
         parser.add_argument(
             "--address",
@@ -365,7 +396,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="write report.md (tables as Markdown, CSV, LaTeX; PNG figures) from a run store",
         description="Write the report of one config's runs from the run store alone.",
     )
-    report.add_argument("runs_dir", help="folder of one config's runs, e.g. runs/quick")
+    report.add_argument(
+        "runs_dir",
+        help="folder of one config's runs, e.g. runs/quick or s3://bucket/runs/quick",
+    )
     report.add_argument("--out", help="report folder (default: reports/<runs folder name>)")
     report.add_argument(
         "--config",

@@ -14,9 +14,14 @@ crashed run (finished stages are kept). A retry that finds the lock still held (
 lost node that still runs) returns ``locked``, and the sweep waits for the run after the
 others, as it does for a run that another sweep holds.
 
-The run store must be a directory that every node sees at the same path (a shared file system
-with working ``flock``: a local disk for a one-machine cluster, NFS); object-store URIs
-(``s3://``, ``gs://``) are refused (``check_store``). Every worker must import lqbench, and
+The run store is either a directory that every node sees at the same path (a shared file
+system with working ``flock``: a local disk for a one-machine cluster, NFS), or a URI that
+fsspec can open on every node (``s3://bucket/runs``, ``gs://...``, with s3fs or gcsfs
+installed there; ``file:///...``). With a URI, each task stages its run: it downloads the
+run into a scratch store on its node, runs it there under the same lock, and uploads what
+changed with the markers last (``lqbench.experiments.uri_store``, which also says what
+replaces the run locks there). A killed worker's retry downloads the run again, finds the dead
+attempt's uploads without their marker, and redoes the run. Every worker must import lqbench, and
 the modules of learners named by import path, from the same versions as the driver: a local
 cluster's workers use the driver's interpreter and ``sys.path``; on a remote cluster install
 lqbench on every node, or start the driver as a Ray job that carries it in its runtime
@@ -28,9 +33,7 @@ before ``run_sweep(..., backend="ray")``: a Ray that is already initialised is u
 from __future__ import annotations
 
 import logging
-import re
 from collections.abc import Callable, Iterable, Iterator
-from pathlib import Path
 from types import ModuleType, TracebackType
 from typing import Any
 
@@ -42,35 +45,10 @@ RUN_RESOURCES = {"num_cpus": 1, "num_gpus": 0}
 MAX_RETRIES = 3
 #: The message when the ray extra is not installed.
 RAY_MISSING = "--backend ray needs the ray extra: pip install lqbench[ray]"
-#: A URI scheme (``s3://``, ``gs://``; a ``pathlib.Path`` keeps one slash): two or more
-#: characters, so that a Windows drive (``C:/``) is not one.
-_URI = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]+:/")
 
 
 class RayNotInstalledError(ImportError):
     """``--backend ray`` without the ray extra installed."""
-
-
-class StoreURIError(ValueError):
-    """A run store given as a URI, which the Ray backend does not support."""
-
-
-def check_store(store: str | Path, argument: str = "runs_root") -> None:
-    """Refuse a run store that is a URI rather than a file system path.
-
-    Args:
-        store: The run store, as given.
-        argument: Its name in the message (``--runs-dir`` on the command line).
-
-    Raises:
-        StoreURIError: ``store`` looks like a URI (``scheme://...``).
-    """
-    if _URI.match(str(store)):
-        raise StoreURIError(
-            f"{argument}: --backend ray supports only a run store on a shared file system "
-            f"(a directory path every node sees); found the URI {str(store)!r} (fsspec stores "
-            "such as s3:// and gs:// are not supported yet)"
-        )
 
 
 def import_ray() -> ModuleType:

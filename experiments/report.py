@@ -462,7 +462,11 @@ def regret_caption(n_eval: int, saturated: bool, linearised: bool = False) -> st
 
 
 def write_report(
-    runs_dir: Path, out_dir: Path, config: Path | None = None, readme: Path | None = None
+    runs_dir: Path,
+    out_dir: Path,
+    config: Path | None = None,
+    readme: Path | None = None,
+    source: str | None = None,
 ) -> Path:
     """Write ``report.md``, its tables (CSV, LaTeX) and figures (PNG) from a run store; with
     ``config``, also a progress section counting the config's runs still to do; with
@@ -472,6 +476,9 @@ def write_report(
     ``report.md`` opens with the one-screen summary (also ``summary.md``, ``.csv``, ``.tex``).
     Runs that raised are listed in a ``## Failed runs`` section and their table cells read
     ``failed``.
+
+    ``source`` names the run store in messages and in the README's summary (default
+    ``runs_dir``; the URI of a store that ``runs_dir`` is a local copy of).
 
     Raises:
         NoFinishedRunsError: If ``runs_dir`` holds no finished run (a ``FileNotFoundError``).
@@ -501,7 +508,7 @@ def write_report(
         replace_summary(readme.read_text(), "", str(readme))  # refuse before any work
     store = collect(runs_dir)
     if store.runs.empty:
-        raise NoFinishedRunsError(f"no finished run under {runs_dir}")
+        raise NoFinishedRunsError(f"no finished run under {source or runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
     regret = regret_table(store)
     styles = method_styles(zip(regret["method"], regret["learned"].astype(bool), strict=True))
@@ -644,6 +651,7 @@ def write_report(
             stale.unlink()
     if readme is not None:
         report = Path(os.path.relpath(path.resolve(), readme.resolve().parent)).as_posix()
-        source = f"From the run store `{runs_dir}`; the whole report: [{report}]({report})."
-        write_readme_summary(readme, f"{block}\n{source}")
+        origin = f"From the run store `{source or runs_dir}`; the whole report: "
+        origin += f"[{report}]({report})."
+        write_readme_summary(readme, f"{block}\n{origin}")
     return path

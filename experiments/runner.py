@@ -15,7 +15,9 @@ another sweep is left to it, and waited for once the other runs are done. Pool w
 with the sweep's process (``lqbench.experiments.workers``). Each stage records its wall-clock
 time and its CPU time (this process's threads and its terminated children) separately.
 On a cluster the runs go to Ray instead (``backend="ray"``: ``lqbench.experiments.ray_backend``),
-with the same task body, so the same store, hashes, locks and resumption.
+with the same task body, so the same store, hashes, locks and resumption. A store given as an
+fsspec URI (``s3://bucket/runs``) is worked on by staging each run in a local scratch store
+(``lqbench.experiments.uri_store``), with either backend.
 """
 
 from __future__ import annotations
@@ -61,6 +63,7 @@ from lqbench.experiments.store import (
     failure_marker,
     is_complete,
     is_trained,
+    is_uri,
     library_versions,
     read_json,
     run_dir,
@@ -92,7 +95,7 @@ class RunResult:
     was written). ``error`` is the exception of a failed run, ``Type: message``."""
 
     run: str
-    directory: Path
+    directory: Path | str  # a URI (str) for a run of a URI store
     action: str
     seconds: float = 0.0
     relative_regret: float | None = None
@@ -390,20 +393,25 @@ def _finished(run: RunSpec, directory: Path, stage: Stage) -> bool:
 
 def locked_run(
     run: RunSpec,
-    runs_root: Path,
+    runs_root: Path | str,
     stage: Stage = "all",
     progress: bool = False,
     wait: bool = False,
     retry_failed: bool = False,
 ) -> RunResult:
     """``execute_run`` holding the run's lock (``RunLock``); a finished run is skipped
-    without it.
+    without it. In a store given as a URI string, the run is staged in a local scratch store
+    instead (``lqbench.experiments.uri_store.staged_run``).
 
     Args:
         wait: Wait for a lock that another process holds; otherwise return at once, with
             action ``locked``, without touching the run.
         retry_failed: Rerun a run whose failure with this config is on record.
     """
+    if is_uri(runs_root):
+        from lqbench.experiments.uri_store import staged_run
+
+        return staged_run(run, str(runs_root), stage, progress, retry_failed)
     directory = run_directory(run, runs_root)
     if _finished(run, directory, stage):
         return RunResult(_key(directory, runs_root), directory, "skipped")
@@ -420,7 +428,11 @@ def locked_run(
 
 
 def _worker(
-    run: RunSpec, runs_root: Path, stage: Stage, wait: bool = False, retry_failed: bool = False
+    run: RunSpec,
+    runs_root: Path | str,
+    stage: Stage,
+    wait: bool = False,
+    retry_failed: bool = False,
 ) -> RunResult:
     """Top-level (spawn-safe) entry of a pool process."""
     return locked_run(run, runs_root, stage, progress=False, wait=wait, retry_failed=retry_failed)
@@ -428,7 +440,7 @@ def _worker(
 
 def run_sweep(
     cfg: ExperimentConfig,
-    runs_root: Path,
+    runs_root: Path | str,
     jobs: int = 1,
     stage: Stage = "all",
     runs: list[RunSpec] | None = None,
@@ -442,12 +454,15 @@ def run_sweep(
     one; results are the same as sequentially since every run seeds itself. With
     ``backend="ray"`` each run is one Ray task (one CPU; ``lqbench.experiments.ray_backend``)
     on the cluster at ``address``, or on a local cluster of ``jobs`` CPUs, with the same
-    results. Finished runs are skipped; so are failed runs whose config is unchanged, unless
-    ``retry_failed``. A run that raises is recorded as failed and the sweep goes on. A run
-    that another process has locked is left alone, then waited for after the other runs (and
-    skipped if that process finished it, run if it died).
+    results. A ``runs_root`` that is a URI string (``s3://bucket/runs``, ``file:///...``) is
+    opened with fsspec and each run staged (``lqbench.experiments.uri_store.staged_run``),
+    with either backend. Finished runs are skipped; so are failed runs whose config is
+    unchanged, unless ``retry_failed``. A run that raises is recorded as failed and the
+    sweep goes on. A run that another process has locked is left alone, then waited for
+    after the other runs (and skipped if that process finished it, run if it died).
 
     Args:
+        runs_root: The run store: a directory, or a URI string that fsspec can open.
         backend: ``"local"`` (this process, or a process pool) or ``"ray"``.
         address: The Ray cluster's address (``backend="ray"`` only); None starts a local one.
 
@@ -456,7 +471,8 @@ def run_sweep(
 
     Raises:
         ValueError: An unknown ``backend``, or an ``address`` without ``backend="ray"``.
-        StoreURIError: ``backend="ray"`` with a ``runs_root`` that is a URI.
+        StoreURIError: A URI ``runs_root`` that fsspec cannot open, a ``pathlib.Path`` made
+            from a URI, or a ``memory://`` store with other processes.
         RayNotInstalledError: ``backend="ray"`` without the ray extra.
     """
     from tqdm import tqdm
@@ -466,11 +482,19 @@ def run_sweep(
         raise ValueError(f"backend: expected one of {BACKENDS}; found {backend!r}")
     if address is not None and backend != "ray":
         raise ValueError(f"address: only used with backend 'ray'; found backend {backend!r}")
+    if is_uri(runs_root):
+        from lqbench.experiments.uri_store import StoreURIError, open_store
+
+        fs, _ = open_store(str(runs_root))  # its errors before any work
+        if "memory" in fs.protocol and (jobs > 1 or backend == "ray"):
+            raise StoreURIError(
+                f"runs_root: a memory:// store exists in this process only, so it needs "
+                f"jobs=1 and backend 'local'; found jobs={jobs}, backend {backend!r}"
+            )
     pool: Any = None
     if backend == "ray":
-        from lqbench.experiments.ray_backend import RayPool, check_store
+        from lqbench.experiments.ray_backend import RayPool
 
-        check_store(runs_root)
         pool = RayPool(jobs, address, log.getEffectiveLevel())
         completed = pool.as_completed
     elif jobs > 1:
@@ -540,7 +564,7 @@ def _report(result: RunResult, waited: bool = False) -> RunResult:
             "%s: failed: %s (see %s)",
             result.run,
             first_line(result.error),
-            result.directory / FAILED_FILE,
+            f"{result.directory}/{FAILED_FILE}",
         )
     elif result.action == "failed earlier":
         log.warning(

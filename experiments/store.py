@@ -14,6 +14,7 @@ import hashlib
 import json
 import os
 import platform
+import re
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -50,12 +51,39 @@ _VERSIONED = (
 )
 
 
-def atomic_write(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` atomically: temporary file, fsync, rename."""
+#: A URI: a scheme of two or more characters (so that a Windows drive is not one) and ``://``.
+_URI = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]+://")
+#: What ``pathlib.Path`` makes of a URI: it keeps one slash of the two.
+_PATH_OF_URI = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]+:/(?!/)")
+
+
+class StoreURIError(ValueError):
+    """A run store URI that cannot be opened (unknown scheme, fsspec or its protocol's
+    package not installed), or a URI given as a ``pathlib.Path``."""
+
+
+def is_uri(store: str | Path) -> bool:
+    """True when ``store`` is a URI string (``scheme://...``; ``lqbench.experiments.uri_store``
+    opens it with fsspec), not a file system path.
+
+    Raises:
+        StoreURIError: ``store`` is a ``pathlib.Path`` made from a URI (``Path("s3://b")``
+            reads ``s3:/b``): pass the URI as a string.
+    """
+    if isinstance(store, Path) and _PATH_OF_URI.match(str(store)):
+        raise StoreURIError(
+            f"runs_root: expected a URI as a string (a pathlib.Path keeps one slash of its "
+            f"'//'); found Path({str(store)!r})"
+        )
+    return isinstance(store, str) and bool(_URI.match(store))
+
+
+def atomic_write(path: Path, text: str | bytes) -> None:
+    """Write ``text`` (or bytes) to ``path`` atomically: temporary file, fsync, rename."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w") as f:
+        with os.fdopen(fd, "wb" if isinstance(text, bytes) else "w") as f:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())

@@ -9,6 +9,7 @@ Every wait is bounded, and every process a test starts is killed at its end if i
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import sys
@@ -20,11 +21,9 @@ import pytest
 from lqbench.experiments import cli, runner
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import load_config
-from lqbench.experiments.ray_backend import (
-    RayNotInstalledError,
-    StoreURIError,
-)
+from lqbench.experiments.ray_backend import RayNotInstalledError
 from lqbench.experiments.runner import run_sweep
+from lqbench.experiments.uri_store import StoreURIError
 from tests.experiments import test_processes
 from tests.experiments.test_config import write_config
 from tests.experiments.test_pipeline import _assert_same_tables
@@ -141,16 +140,26 @@ def test_an_address_needs_the_ray_backend(tmp_path, capsys):
         run_sweep(cfg, tmp_path / "runs", backend="dask")  # type: ignore[arg-type]
 
 
-@pytest.mark.parametrize("store", ["s3://bucket/runs", "gs://bucket/runs", "file:///tmp/runs"])
-def test_the_ray_backend_refuses_a_store_uri(tmp_path, capsys, store):
+def _uri_argv(root: Path, *extra: str) -> list[str]:
+    """``_argv`` with the store as a ``file://`` URI (fsspec's local file system)."""
+    argv = _argv(root, "rep", *extra)
+    argv[argv.index("--runs-dir") + 1] = f"file://{root / 'runs'}"
+    return argv
+
+
+@pytest.mark.parametrize("store", ["s3://bucket/runs", "foo://bucket/runs"])
+def test_the_ray_backend_refuses_a_store_uri_fsspec_cannot_open(tmp_path, capsys, store):
     write_config(tmp_path, _config(sleep=0.0))
     argv = ["run", str(tmp_path / "cfg.yaml"), "--runs-dir", store, "--no-report", *RAY]
+    if store.startswith("s3") and importlib.util.find_spec("s3fs") is not None:
+        pytest.skip("s3fs is installed: s3:// opens")
     assert main(argv) == 2
     err = capsys.readouterr().err
-    assert "--runs-dir: --backend ray supports only a run store on a shared file system" in err
-    assert f"found the URI {store!r}" in err and "not supported yet" in err
+    assert "lqbench: --runs-dir: expected a directory path or a URI whose scheme fsspec" in err
+    scheme = store.partition(":")[0]
+    assert f"found {store!r}, whose scheme {scheme!r}" in err and "Traceback" not in err
     # through the API, as a Path (which keeps one slash of the scheme's two)
-    with pytest.raises(StoreURIError, match=r"^runs_root: .* shared file system .*found the URI"):
+    with pytest.raises(StoreURIError, match=r"^runs_root: expected a URI as a string"):
         run_sweep(load_config(tmp_path / "cfg.yaml"), Path(store), backend="ray")
 
 
@@ -203,4 +212,44 @@ def test_a_worker_killed_mid_run_is_retried_and_nothing_is_lost(
     pid = int(marker.read_text())  # the worker that died in a run
     assert pid != os.getpid() and (_stat(pid) is None or _stat(pid)[0] in "ZX")
     # another learner class under the reference's label: other hashes, the same tables
+    _assert_all_finished(tmp_path, reference)
+
+
+@pytest.mark.slow
+def test_ray_on_a_uri_store_gives_the_tables_of_the_local_backend_and_resumes(
+    tmp_path, reference, cluster, capsys
+):
+    """Each task stages its run from a ``file://`` store and uploads it: the tables and
+    content hashes of the local backend on a directory store; a second sweep finds every run
+    finished (through fsspec) and rewrites nothing."""
+    write_config(tmp_path, _config(sleep=0.0))
+    assert main(_uri_argv(tmp_path, *RAY)) == 0
+    assert _work_log(capsys.readouterr().err) == Counter(ALL_RUNS)
+    _assert_all_finished(tmp_path, reference)
+    before = _markers(tmp_path)
+    assert main(_uri_argv(tmp_path, *RAY)) == 0
+    assert _work_log(capsys.readouterr().err) == Counter()
+    assert _markers(tmp_path) == before
+
+
+@pytest.mark.slow
+def test_a_worker_killed_mid_run_on_a_uri_store_is_retried_and_nothing_is_partial(
+    tmp_path, reference, cluster, capsys
+):
+    """The first learned run to start ``kill -9``s its Ray worker while staged: nothing of it
+    reaches the store (its files are in the dead worker's scratch store), Ray's retry stages
+    the run again, and the sweep ends with every run done once and the reference's tables."""
+    config = _config(sleep=0.0)
+    marker = tmp_path / "killed"
+    config["methods"][1] = {
+        "name": KILLED_ONCE,
+        "label": "PacedLeastSquaresLQR",
+        "total_timesteps": 200,
+        "hyperparams": {"marker": str(marker)},
+    }
+    write_config(tmp_path, config)
+    assert main(_uri_argv(tmp_path, *RAY)) == 0
+    assert _work_log(capsys.readouterr().err) == Counter(ALL_RUNS)
+    pid = int(marker.read_text())
+    assert pid != os.getpid() and (_stat(pid) is None or _stat(pid)[0] in "ZX")
     _assert_all_finished(tmp_path, reference)
