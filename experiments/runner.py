@@ -28,10 +28,11 @@ import multiprocessing
 import os
 import resource
 import shutil
+import tempfile
 import time
 import traceback
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -58,6 +59,7 @@ from lqbench.experiments.store import (
     EPISODES_FILE,
     FAILED_FILE,
     TRAINED_FILE,
+    StoreURIError,
     atomic_write,
     config_hash,
     failure_marker,
@@ -70,6 +72,7 @@ from lqbench.experiments.store import (
     write_json,
 )
 from lqbench.experiments.training import load_policy, train
+from lqbench.experiments.uri_store import download, open_store, store_join, upload
 from lqbench.experiments.workers import init_worker
 
 log = logging.getLogger("lqbench")
@@ -401,7 +404,7 @@ def locked_run(
 ) -> RunResult:
     """``execute_run`` holding the run's lock (``RunLock``); a finished run is skipped
     without it. In a store given as a URI string, the run is staged in a local scratch store
-    instead (``lqbench.experiments.uri_store.staged_run``).
+    instead (``staged_run``).
 
     Args:
         wait: Wait for a lock that another process holds; otherwise return at once, with
@@ -409,8 +412,6 @@ def locked_run(
         retry_failed: Rerun a run whose failure with this config is on record.
     """
     if is_uri(runs_root):
-        from lqbench.experiments.uri_store import staged_run
-
         return staged_run(run, str(runs_root), stage, progress, retry_failed)
     directory = run_directory(run, runs_root)
     if _finished(run, directory, stage):
@@ -425,6 +426,33 @@ def locked_run(
         return execute_run(run, runs_root, stage, progress, retry_failed)
     finally:
         lock.release()
+
+
+def staged_run(
+    run: RunSpec, store: str, stage: Stage, progress: bool, retry_failed: bool
+) -> RunResult:
+    """``locked_run`` of a run in the URI store ``store`` (which ``locked_run`` calls for a
+    URI): skipped when its markers (read through fsspec) say it is finished, else downloaded
+    into a scratch store, run there, and its changes uploaded (``upload``). The result's
+    ``directory`` is the run's URI."""
+    fs, root = open_store(store)
+    with tempfile.TemporaryDirectory(prefix="lqbench-stage-") as scratch:
+        local_root = Path(scratch) / "store"
+        directory = run_directory(run, local_root)
+        relative = directory.relative_to(local_root).as_posix()
+        remote = store_join(root, relative)
+        markers = Path(scratch) / "markers"  # the markers alone, to decide whether to skip
+        for marker in (TRAINED_FILE, COMPLETE_FILE):
+            if fs.exists(store_join(remote, marker)):
+                markers.mkdir(parents=True, exist_ok=True)
+                fs.get_file(store_join(remote, marker), str(markers / marker))
+        if not _finished(run, markers, stage):
+            before = download(fs, remote, directory)
+            result = locked_run(run, local_root, stage, progress, retry_failed=retry_failed)
+            upload(fs, directory, remote, before)
+        else:
+            result = RunResult(relative, directory, "skipped")
+    return replace(result, directory=store_join(store, relative))
 
 
 def _worker(
@@ -455,7 +483,7 @@ def run_sweep(
     ``backend="ray"`` each run is one Ray task (one CPU; ``lqbench.experiments.ray_backend``)
     on the cluster at ``address``, or on a local cluster of ``jobs`` CPUs, with the same
     results. A ``runs_root`` that is a URI string (``s3://bucket/runs``, ``file:///...``) is
-    opened with fsspec and each run staged (``lqbench.experiments.uri_store.staged_run``),
+    opened with fsspec and each run staged (``staged_run``),
     with either backend. Finished runs are skipped; so are failed runs whose config is
     unchanged, unless ``retry_failed``. A run that raises is recorded as failed and the
     sweep goes on. A run that another process has locked is left alone, then waited for
@@ -483,8 +511,6 @@ def run_sweep(
     if address is not None and backend != "ray":
         raise ValueError(f"address: only used with backend 'ray'; found backend {backend!r}")
     if is_uri(runs_root):
-        from lqbench.experiments.uri_store import StoreURIError, open_store
-
         fs, _ = open_store(str(runs_root))  # its errors before any work
         if "memory" in fs.protocol and (jobs > 1 or backend == "ray"):
             raise StoreURIError(

@@ -1,7 +1,8 @@
 """Run stores given as fsspec URIs: ``s3://bucket/runs``, ``gs://bucket/runs``, ``file:///...``.
 
 The run code works on local paths only. A sweep whose store is a URI (``--runs-dir`` with a
-scheme that fsspec knows) *stages* each run (``staged_run``): it reads the run's markers
+scheme that fsspec knows) *stages* each run (``lqbench.experiments.runner.staged_run``, with
+this module's transfers): it reads the run's markers
 through fsspec and skips the run when they say it is finished, as ``locked_run`` does;
 otherwise it downloads the run's directory into a private scratch store, runs
 ``locked_run`` there, and uploads what changed (``upload``), in this order:
@@ -48,12 +49,9 @@ import logging
 import tempfile
 import uuid
 from collections.abc import Iterable, Mapping
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from lqbench.experiments.runner import RunResult, Stage, _finished, locked_run, run_directory
-from lqbench.experiments.specs import RunSpec
 from lqbench.experiments.store import (
     COMPLETE_FILE,
     CONFIG_FILE,
@@ -108,7 +106,7 @@ def open_store(store: str, argument: str = "runs_root") -> tuple[Any, str]:
     return fs, path.rstrip("/")
 
 
-def join(store: str, *parts: str) -> str:
+def store_join(store: str, *parts: str) -> str:
     """``store/part/...`` for a URI or a path in a file system."""
     return "/".join([store.rstrip("/"), *parts])
 
@@ -174,7 +172,7 @@ def download(fs: Any, remote: str, directory: Path, skip: Iterable[str] = ()) ->
     for name in _remote_files(fs, remote):
         if name.split("/")[0] not in skipped and not _temporary(name):
             (directory / name).parent.mkdir(parents=True, exist_ok=True)
-            fs.get_file(join(remote, name), str(directory / name))
+            fs.get_file(store_join(remote, name), str(directory / name))
     files = manifest(directory)
     for marker in RUN_MARKERS:
         if marker in files and not _stands_for(read_json(directory / marker), files):
@@ -229,17 +227,17 @@ def upload(fs: Any, directory: Path, remote: str, before: Mapping[str, str]) -> 
     stale = [COMPLETE_FILE, FAILED_FILE]
     stale += [TRAINED_FILE] if _scope(TRAINED_FILE, touched) or TRAINED_FILE in touched else []
     for marker in stale:
-        if fs.exists(join(remote, marker)):
-            fs.rm_file(join(remote, marker))
+        if fs.exists(store_join(remote, marker)):
+            fs.rm_file(store_join(remote, marker))
     for name in sorted(changed - set(RUN_MARKERS)):
-        _put(fs, directory / name, join(remote, name))
+        _put(fs, directory / name, store_join(remote, name))
     for name in sorted(gone - set(RUN_MARKERS)):
-        if fs.exists(join(remote, name)):
-            fs.rm_file(join(remote, name))
+        if fs.exists(store_join(remote, name)):
+            fs.rm_file(store_join(remote, name))
     attempt = uuid.uuid4().hex
     for marker in RUN_MARKERS:
         if marker in after and (marker in changed or marker in stale):
-            _put(fs, None, join(remote, marker), _stamped(directory, marker, after, attempt))
+            _put(fs, None, store_join(remote, marker), _stamped(directory, marker, after, attempt))
     _read_back(fs, remote, attempt)
     return True
 
@@ -249,7 +247,7 @@ def _read_back(fs: Any, remote: str, attempt: str) -> None:
     overwritten since (sweeps that ran the run at once)."""
     for marker in RUN_MARKERS:
         try:
-            content = json.loads(fs.cat_file(join(remote, marker)))
+            content = json.loads(fs.cat_file(store_join(remote, marker)))
         except (OSError, ValueError):
             continue
         if not isinstance(content, dict) or content.get("attempt") != attempt:
@@ -257,40 +255,13 @@ def _read_back(fs: Any, remote: str, attempt: str) -> None:
         named = content.get("files", {})
         for name, digest in named.items():
             try:
-                same = hashlib.sha256(fs.cat_file(join(remote, name))).hexdigest() == digest
+                same = hashlib.sha256(fs.cat_file(store_join(remote, name))).hexdigest() == digest
             except OSError:
                 same = False
             if not same:
                 log.warning("%s: another attempt overwrote %s; %s removed", remote, name, marker)
-                fs.rm_file(join(remote, marker))
+                fs.rm_file(store_join(remote, marker))
                 break
-
-
-def staged_run(
-    run: RunSpec, store: str, stage: Stage, progress: bool, retry_failed: bool
-) -> RunResult:
-    """``locked_run`` of a run in the URI store ``store`` (which ``locked_run`` calls for a
-    URI): skipped when its markers (read through fsspec) say it is finished, else downloaded
-    into a scratch store, run there, and its changes uploaded (``upload``). The result's
-    ``directory`` is the run's URI."""
-    fs, root = open_store(store)
-    with tempfile.TemporaryDirectory(prefix="lqbench-stage-") as scratch:
-        local_root = Path(scratch) / "store"
-        directory = run_directory(run, local_root)
-        relative = directory.relative_to(local_root).as_posix()
-        remote = join(root, relative)
-        markers = Path(scratch) / "markers"  # the markers alone, to decide whether to skip
-        for marker in (TRAINED_FILE, COMPLETE_FILE):
-            if fs.exists(join(remote, marker)):
-                markers.mkdir(parents=True, exist_ok=True)
-                fs.get_file(join(remote, marker), str(markers / marker))
-        if not _finished(run, markers, stage):
-            before = download(fs, remote, directory)
-            result = locked_run(run, local_root, stage, progress, retry_failed=retry_failed)
-            upload(fs, directory, remote, before)
-        else:
-            result = RunResult(relative, directory, "skipped")
-    return replace(result, directory=join(store, relative))
 
 
 def sync_down(store: str, config_name: str, local_root: Path, argument: str = "runs_root") -> dict:
@@ -301,14 +272,14 @@ def sync_down(store: str, config_name: str, local_root: Path, argument: str = "r
         The ``manifest`` of the copy (what ``push`` compares against).
     """
     fs, root = open_store(store, argument)
-    remote = join(root, config_name)
+    remote = store_join(root, config_name)
     for name in _remote_files(fs, remote):
         parts = name.split("/")
         if parts[-1] in NOT_REPORTED or TENSORBOARD_DIR in parts[:-1] or _temporary(name):
             continue
         target = local_root / config_name / name
         target.parent.mkdir(parents=True, exist_ok=True)
-        fs.get_file(join(remote, name), str(target))
+        fs.get_file(store_join(remote, name), str(target))
     return manifest(local_root / config_name)
 
 
@@ -331,7 +302,7 @@ def push(
     inside = tuple(f"{folder}/" for folder in folders)
     changed = [n for n, h in after.items() if n.startswith(inside) and before.get(n) != h]
     for name in sorted(changed, key=lambda n: (n.endswith(".json"), n)):
-        _put(fs, local_root / config_name / name, join(root, config_name, name))
+        _put(fs, local_root / config_name / name, store_join(root, config_name, name))
 
 
 class LocalCopy:
