@@ -15,7 +15,9 @@ another sweep is left to it, and waited for once the other runs are done. Pool w
 with the sweep's process (``lqbench.experiments.workers``). Each stage records its wall-clock
 time and its CPU time (this process's threads and its terminated children) separately.
 On a cluster the runs go to Ray instead (``backend="ray"``: ``lqbench.experiments.ray_backend``),
-with the same task body, so the same store, hashes, locks and resumption.
+with the same task body, so the same store, hashes, locks and resumption. A store given as an
+fsspec URI (``s3://bucket/runs``) is worked on by staging each run in a local scratch store
+(``lqbench.experiments.uri_store``), with either backend.
 """
 
 from __future__ import annotations
@@ -26,11 +28,12 @@ import multiprocessing
 import os
 import resource
 import shutil
+import tempfile
 import time
 import traceback
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any, Literal
 
@@ -57,17 +60,20 @@ from lqbench.experiments.store import (
     EPISODES_FILE,
     FAILED_FILE,
     TRAINED_FILE,
+    StoreURIError,
     atomic_write,
     config_hash,
     failure_marker,
     is_complete,
     is_trained,
+    is_uri,
     library_versions,
     read_json,
     run_dir,
     write_json,
 )
 from lqbench.experiments.training import load_policy, train
+from lqbench.experiments.uri_store import download, open_store, store_join, upload
 from lqbench.experiments.workers import init_worker
 
 log = logging.getLogger("lqbench")
@@ -93,7 +99,7 @@ class RunResult:
     was written). ``error`` is the exception of a failed run, ``Type: message``."""
 
     run: str
-    directory: Path
+    directory: Path | str  # a URI (str) for a run of a URI store
     action: str
     seconds: float = 0.0
     relative_regret: float | None = None
@@ -391,20 +397,23 @@ def _finished(run: RunSpec, directory: Path, stage: Stage) -> bool:
 
 def locked_run(
     run: RunSpec,
-    runs_root: Path,
+    runs_root: Path | str,
     stage: Stage = "all",
     progress: bool = False,
     wait: bool = False,
     retry_failed: bool = False,
 ) -> RunResult:
     """``execute_run`` holding the run's lock (``RunLock``); a finished run is skipped
-    without it.
+    without it. In a store given as a URI string, the run is staged in a local scratch store
+    instead (``staged_run``).
 
     Args:
         wait: Wait for a lock that another process holds; otherwise return at once, with
             action ``locked``, without touching the run.
         retry_failed: Rerun a run whose failure with this config is on record.
     """
+    if is_uri(runs_root):
+        return staged_run(run, str(runs_root), stage, progress, retry_failed)
     directory = run_directory(run, runs_root)
     if _finished(run, directory, stage):
         return RunResult(_key(directory, runs_root), directory, "skipped")
@@ -420,8 +429,39 @@ def locked_run(
         lock.release()
 
 
+def staged_run(
+    run: RunSpec, store: str, stage: Stage, progress: bool, retry_failed: bool
+) -> RunResult:
+    """``locked_run`` of a run in the URI store ``store`` (which ``locked_run`` calls for a
+    URI): skipped when its markers (read through fsspec) say it is finished, else downloaded
+    into a scratch store, run there, and its changes uploaded (``upload``). The result's
+    ``directory`` is the run's URI."""
+    fs, root = open_store(store)
+    with tempfile.TemporaryDirectory(prefix="lqbench-stage-") as scratch:
+        local_root = Path(scratch) / "store"
+        directory = run_directory(run, local_root)
+        relative = directory.relative_to(local_root).as_posix()
+        remote = store_join(root, relative)
+        markers = Path(scratch) / "markers"  # the markers alone, to decide whether to skip
+        for marker in (TRAINED_FILE, COMPLETE_FILE):
+            if fs.exists(store_join(remote, marker)):
+                markers.mkdir(parents=True, exist_ok=True)
+                fs.get_file(store_join(remote, marker), str(markers / marker))
+        if not _finished(run, markers, stage):
+            before = download(fs, remote, directory)
+            result = locked_run(run, local_root, stage, progress, retry_failed=retry_failed)
+            upload(fs, directory, remote, before)
+        else:
+            result = RunResult(relative, directory, "skipped")
+    return replace(result, directory=store_join(store, relative))
+
+
 def _worker(
-    run: RunSpec, runs_root: Path, stage: Stage, wait: bool = False, retry_failed: bool = False
+    run: RunSpec,
+    runs_root: Path | str,
+    stage: Stage,
+    wait: bool = False,
+    retry_failed: bool = False,
 ) -> RunResult:
     """Top-level (spawn-safe) entry of a pool process."""
     return locked_run(run, runs_root, stage, progress=False, wait=wait, retry_failed=retry_failed)
@@ -467,7 +507,7 @@ def worker_pool(
 
 def run_sweep(
     cfg: ExperimentConfig,
-    runs_root: Path,
+    runs_root: Path | str,
     jobs: int = 1,
     stage: Stage = "all",
     runs: list[RunSpec] | None = None,
@@ -481,12 +521,15 @@ def run_sweep(
     one; results are the same as sequentially since every run seeds itself. With
     ``backend="ray"`` each run is one Ray task (one CPU; ``lqbench.experiments.ray_backend``)
     on the cluster at ``address``, or on a local cluster of ``jobs`` CPUs, with the same
-    results. Finished runs are skipped; so are failed runs whose config is unchanged, unless
-    ``retry_failed``. A run that raises is recorded as failed and the sweep goes on. A run
-    that another process has locked is left alone, then waited for after the other runs (and
-    skipped if that process finished it, run if it died).
+    results. A ``runs_root`` that is a URI string (``s3://bucket/runs``, ``file:///...``) is
+    opened with fsspec and each run staged (``staged_run``),
+    with either backend. Finished runs are skipped; so are failed runs whose config is
+    unchanged, unless ``retry_failed``. A run that raises is recorded as failed and the
+    sweep goes on. A run that another process has locked is left alone, then waited for
+    after the other runs (and skipped if that process finished it, run if it died).
 
     Args:
+        runs_root: The run store: a directory, or a URI string that fsspec can open.
         backend: ``"local"`` (this process, or a process pool) or ``"ray"``.
         address: The Ray cluster's address (``backend="ray"`` only); None starts a local one.
 
@@ -495,17 +538,21 @@ def run_sweep(
 
     Raises:
         ValueError: An unknown ``backend``, or an ``address`` without ``backend="ray"``.
-        StoreURIError: ``backend="ray"`` with a ``runs_root`` that is a URI.
+        StoreURIError: A URI ``runs_root`` that fsspec cannot open, a ``pathlib.Path`` made
+            from a URI, or a ``memory://`` store with other processes.
         RayNotInstalledError: ``backend="ray"`` without the ray extra.
     """
     from tqdm import tqdm
     from tqdm.contrib.logging import logging_redirect_tqdm
 
-    if backend == "ray":
-        from lqbench.experiments.ray_backend import check_store
-
-        check_store(runs_root)
-    pool, completed = worker_pool(jobs, backend, address)
+    pool, completed = worker_pool(jobs, backend, address)  # nothing starts before a submit
+    if is_uri(runs_root):
+        fs, _ = open_store(str(runs_root))  # its errors before any work
+        if "memory" in fs.protocol and (jobs > 1 or backend == "ray"):
+            raise StoreURIError(
+                f"runs_root: a memory:// store exists in this process only, so it needs "
+                f"jobs=1 and backend 'local'; found jobs={jobs}, backend {backend!r}"
+            )
     todo = expand_runs(cfg) if runs is None else runs
     results: list[RunResult | None] = [None] * len(todo)
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
@@ -565,7 +612,7 @@ def _report(result: RunResult, waited: bool = False) -> RunResult:
             "%s: failed: %s (see %s)",
             result.run,
             first_line(result.error),
-            result.directory / FAILED_FILE,
+            f"{result.directory}/{FAILED_FILE}",
         )
     elif result.action == "failed earlier":
         log.warning(
