@@ -1,10 +1,11 @@
-"""Random test problems (seeded), and episodes run one after another on one env."""
+"""Random test problems (seeded), env factories of a problem, and episodes run one after
+another on one env."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from lqbench.envs import LQProblem
+from lqbench.envs import LinearQuadraticEnv, LinearQuadraticVectorEnv, LQProblem
 
 
 def random_problem(seed: int, n: int = 4, m: int = 2, **kwargs) -> LQProblem:
@@ -26,6 +27,21 @@ def random_problem(seed: int, n: int = 4, m: int = 2, **kwargs) -> LQProblem:
         x0_cov=np.eye(n) * 0.5,
         **kwargs,
     )
+
+
+class ProblemEnvs:
+    """Envs of one problem for ``episode_costs``: a fresh single env when called, and the
+    natively batched vector env (bit-identical to the single env), in which the episodes
+    then step side by side."""
+
+    def __init__(self, problem: LQProblem):
+        self.problem = problem
+
+    def __call__(self) -> LinearQuadraticEnv:
+        return LinearQuadraticEnv(self.problem)
+
+    def native_vector_env(self, num_envs: int) -> LinearQuadraticVectorEnv:
+        return LinearQuadraticVectorEnv(self.problem, num_envs)
 
 
 def sequential_episode_costs(policy, env, seeds, *, reset_memory: bool = True) -> list[float]:

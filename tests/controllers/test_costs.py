@@ -11,7 +11,7 @@ from stable_baselines3.common.monitor import Monitor
 from lqbench.controllers import LQR, linear_policy_cost, optimal_cost
 from lqbench.envs import LinearQuadraticEnv
 from lqbench.experiments.evaluation import episode_costs
-from tests.problems import random_problem
+from tests.problems import ProblemEnvs, random_problem
 
 
 def _within_interval(samples, value, level=0.99):
@@ -49,7 +49,7 @@ def test_noise_free_lqr_episode_cost_equals_x0_P_x0(di, seed):
 
 
 def test_monte_carlo_optimal_cost_inside_its_99_interval(di):
-    J = episode_costs(LQR.from_problem(di), lambda: LinearQuadraticEnv(di), range(400))
+    J = episode_costs(LQR.from_problem(di), ProblemEnvs(di), range(400))
     ok, mean, half = _within_interval(J, optimal_cost(di))
     assert ok, f"MC mean {mean:.5g} +- {half:.3g} excludes E[J*] = {optimal_cost(di):.5g}"
 
@@ -61,7 +61,7 @@ def test_linear_policy_cost_matches_monte_carlo(finite):
         pb = pb.replace(Qf=2.0 * np.eye(pb.n))
     K = LQR.from_problem(pb).K * 0.8 + 0.05
     exact = linear_policy_cost(pb, K)
-    J = episode_costs(FixedGain(pb, K), lambda: LinearQuadraticEnv(pb), range(600))
+    J = episode_costs(FixedGain(pb, K), ProblemEnvs(pb), range(600))
     ok, mean, half = _within_interval(J, exact)
     assert ok, f"MC mean {mean:.5g} +- {half:.3g} excludes exact {exact:.5g}"
 
@@ -69,7 +69,7 @@ def test_linear_policy_cost_matches_monte_carlo(finite):
 def test_finite_horizon_optimum_matches_monte_carlo():
     pb = random_problem(2, horizon=25).replace(Qf=np.eye(4))
     policy = LQR.from_problem(pb)
-    J = episode_costs(policy, lambda: LinearQuadraticEnv(pb), range(600))
+    J = episode_costs(policy, ProblemEnvs(pb), range(600))
     ok, mean, half = _within_interval(J, optimal_cost(pb))
     assert ok, f"MC mean {mean:.5g} +- {half:.3g} excludes {optimal_cost(pb):.5g}"
     # the time-varying gains are optimal: their exact cost is E[J*]

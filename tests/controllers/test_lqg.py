@@ -23,7 +23,7 @@ from lqbench.controllers import (
 )
 from lqbench.envs import LinearQuadraticEnv, LQProblem, MatrixError
 from lqbench.experiments.evaluation import episode_costs
-from tests.problems import random_problem, sequential_episode_costs
+from tests.problems import ProblemEnvs, random_problem, sequential_episode_costs
 
 EPISODES = 400
 
@@ -99,7 +99,7 @@ def test_lqg_monte_carlo_cost_matches_optimal_cost(case, di):
         "finite": lambda: _po(1, Qf=2.0 * np.eye(4)),
         "double-integrator": lambda: _position_only_double_integrator(di),
     }[case]()
-    J = episode_costs(LQG.from_problem(pb), lambda: LinearQuadraticEnv(pb), range(EPISODES))
+    J = episode_costs(LQG.from_problem(pb), ProblemEnvs(pb), range(EPISODES))
     mean, half = _interval(J)
     exact = optimal_cost(pb)
     assert abs(mean - exact) <= half, f"MC {mean:.6g} +- {half:.3g} excludes E[J*] {exact:.6g}"

@@ -15,6 +15,8 @@ from lqbench.controllers import (
 )
 from lqbench.envs import graph_laplacian
 from lqbench.experiments.evaluation import episode_costs, exact_cost, mean_interval
+from lqbench.experiments.learners import EnvFactory
+from lqbench.experiments.specs import EnvSpec
 
 
 def test_discount_one_is_the_lqr(di):
@@ -66,7 +68,8 @@ def test_zero_input_costs_the_open_loop_covariance_sum(env_id):
     policy = ZeroInput.from_env(env)
     expected = _open_loop_cost(pb)
     assert exact_cost(policy, pb) == pytest.approx(expected, rel=1e-9)
-    J = episode_costs(policy, lambda: gym.make(env_id), range(7000, 7400))
+    # the episodes step side by side in the task's native vector env (bit-identical)
+    J = episode_costs(policy, EnvFactory(EnvSpec(env_id)), range(7000, 7400))
     mean, lo, hi = mean_interval(J, level=0.999)
     assert lo <= expected <= hi, (mean, expected)
     assert expected > optimal_cost(pb)
