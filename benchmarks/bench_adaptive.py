@@ -36,6 +36,7 @@ import numpy as np
 import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.controllers import LQR, CertaintyEquivalentLQR, SLSInfeasibleError, dlqr, sls_synthesis
 from lqbench.envs import LinearQuadraticVectorEnv
+from lqbench.experiments.bench_rows import record_time
 
 GL = "lqbench/GraphLaplacian-v0"
 LARGE = "lqbench/MassSpringDamper6-v1"
@@ -124,6 +125,10 @@ def online_table(steps: int, repeats: int) -> None:
         for n_envs in (1, BATCH):
             t_lqr = time_lqr(pb, n_envs, steps, repeats)
             ce = time_ce(pb, options, n_envs, steps, repeats)
+            record_time(
+                "adaptive", f"{task.removeprefix('lqbench/')} envs={n_envs}",
+                "CertaintyEquivalentLQR step", ce["step"], "LQR step", t_lqr,
+            )  # fmt: skip
             print(
                 f"| {task.removeprefix('lqbench/')} | {pb.n}, {pb.m} | {n_envs} | "
                 f"{t_lqr * 1e6:.3g} | {ce['step'] * 1e6:.3g} | **{ce['step'] / t_lqr:.2f}x** | "

@@ -18,6 +18,7 @@ import scipy.sparse
 
 from lqbench.controllers import ExplicitMPC
 from lqbench.envs import LQProblem
+from lqbench.experiments.bench_rows import record_time
 from lqbench.lq.polytope import Polytope
 
 
@@ -87,6 +88,8 @@ def row(N: int, box: Polytope, count: int, repeats: int) -> str:
     t_exp, u_exp = per_step(lambda x: mpc.evaluate(x)[0][0, 0], X, repeats)
     t_osqp, u_osqp = per_step(online, X, repeats)
     t_daqp, _ = per_step(lambda x: qp.solve(x, "daqp")[0], X, repeats)
+    for anchor, t in (("online OSQP", t_osqp), ("online DAQP", t_daqp)):
+        record_time("explicit_mpc", f"N={N}", "explicit law step", t_exp, anchor, t)
     return (
         f"| {N} | {mpc.n_regions} | {offline:.2f} | {1e6 * t_exp:.1f} | {1e6 * t_osqp:.1f} "
         f"| {1e6 * t_daqp:.1f} | {t_osqp / t_exp:.1f} | {t_daqp / t_exp:.1f} "

@@ -20,6 +20,8 @@ from pathlib import Path
 
 import yaml
 
+from lqbench.experiments.bench_rows import BenchRow, record
+
 
 def peak_rss_mb(budget: int, root: Path) -> tuple[float, float]:
     """``(peak RSS in MiB, wall seconds)`` of ``lqbench run`` on a one-run PPO config."""
@@ -75,6 +77,13 @@ def main() -> int:
     print("| steps | peak RSS [MiB] | wall [s] |\n|---|---|---|")
     for budget, rss, wall in rows:
         print(f"| {budget:,} | {rss:.0f} | {wall:.0f} |")
+    record(
+        BenchRow(
+            "memory", f"PPO {budgets[1]:,} steps", "peak RSS", rows[1][1],
+            f"the same run at {budgets[0]:,} steps", rows[0][1], "MiB",
+            rows[1][1] / rows[0][1], "lqbench / anchor (flat memory: near 1)",
+        )
+    )  # fmt: skip
     print(
         f"\nratio of peaks ({budgets[1]:,} / {budgets[0]:,} steps): "
         f"**{rows[1][1] / rows[0][1]:.2f}x**"

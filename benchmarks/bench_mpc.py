@@ -22,6 +22,7 @@ import numpy as np
 import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.controllers import MPC
 from lqbench.controllers.mpc_qp import OSQP_SETTINGS
+from lqbench.experiments.bench_rows import Target, record_time
 
 TASK = "lqbench/Quadrotor-Sat-v1"
 #: The issue's target: warm-started lqbench at least this many times faster than cvxpy.
@@ -122,6 +123,10 @@ def main() -> None:
         # lqbench's actions are float32: compare beyond that rounding
         du = float(np.max(np.abs(u_warm - u_cvx)))
         ratio = t_cvx / t_warm
+        record_time(
+            "mpc", f"{task.removeprefix('lqbench/')} N={N}", "MPC step, warm", t_warm,
+            "cvxpy + OSQP, warm", t_cvx, target=Target(">=", TARGET),
+        )  # fmt: skip
         worst = min(worst, ratio)
         print(
             f"| {N} | {t_warm * 1e3:.3g} | {t_cold * 1e3:.3g} | {t_cvx * 1e3:.3g} | "

@@ -36,6 +36,7 @@ from mujoco import rollout
 import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.controllers import LQR
 from lqbench.envs import MUJOCO_PLANTS, MuJoCoQuadraticEnv, MuJoCoQuadraticVectorEnv, spawn_seeds
+from lqbench.experiments.bench_rows import record_rate
 
 PLANTS = list(MUJOCO_PLANTS)
 
@@ -159,6 +160,10 @@ def single_table(repeats: int, seconds: float) -> list[str]:
             for key, call in contenders.items():
                 rates[key].append(_rate(call, seconds))
         ratio = [e / r for e, r in zip(rates["env"], rates["raw"], strict=True)]
+        med = {k: statistics.median(v) for k, v in rates.items()}
+        record_rate("mujoco", plant, "env.step", med["env"], "raw mj_step", med["raw"])
+        if "v5" in med:
+            record_rate("mujoco", plant, "env.step", med["env"], "InvertedPendulum-v5", med["v5"])
         v5_rate, v5_ratio = "—", "—"
         if "v5" in rates:
             v5_rate = _summary(rates["v5"], "{:,.0f}")
@@ -199,6 +204,13 @@ def batched_table(sizes: list[int], threads: int, repeats: int, seconds: float) 
             for _ in range(repeats):
                 for key, call in contenders.items():
                     rates[key].append(_rate(call, seconds))
+
+            med = {k: statistics.median(v) for k, v in rates.items()}
+            for key, how in (("threads", f"{threads} threads"), ("caller", "calling thread")):
+                record_rate(
+                    "mujoco", f"{plant} envs={E}", f"vector env, {how}", med[key],
+                    "single env", med["single"],
+                )  # fmt: skip
 
             def ratio(a: str, b: str, rates=rates) -> str:
                 return _summary([x / y for x, y in zip(rates[a], rates[b], strict=True)])

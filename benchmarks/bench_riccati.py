@@ -13,6 +13,7 @@ import numpy as np
 import scipy.linalg
 
 from lqbench.controllers import solve_care, solve_dare, solve_dare_batched
+from lqbench.experiments.bench_rows import record_time
 from lqbench.lq.equations import care_residual, dare_residual
 
 
@@ -37,7 +38,7 @@ def system(n: int, seed: int, *, discrete: bool):
 
 
 def repeats_for(n: int) -> int:
-    return 200 if n <= 4 else 30 if n <= 20 else 5 if n <= 100 else 2
+    return 200 if n <= 4 else 30 if n <= 20 else 5 if n <= 100 else 2 if n <= 200 else 1
 
 
 def dare_table(sizes: list[int]) -> None:
@@ -58,6 +59,8 @@ def dare_table(sizes: list[int]) -> None:
         t_dbl, _ = best_time(solve_dare, args, r, method="doubling")
         t_nw, P_nw = best_time(solve_dare, args, max(1, r // 2), method="newton")
         res = [dare_residual(P, A, B, Q, R, N) for P in (P_sp, P_auto, P_nw)]
+        record_time("riccati", f"DARE n={n}", "solve_dare", t_auto, "SciPy", t_sp)
+        record_time("riccati", f"DARE n={n}", "solve_dare", t_auto, "control.dlqr", t_ct)
         print(
             f"| {n} | {t_sp * 1e3:.3g} | {t_ct * 1e3:.3g} | {t_auto * 1e3:.3g} | "
             f"**{t_sp / t_auto:.1f}x** | {t_dbl * 1e3:.3g} | {t_nw * 1e3:.3g} | "
@@ -82,6 +85,8 @@ def care_table(sizes: list[int]) -> None:
         t_auto, P_auto = best_time(solve_care, args, r)
         t_nw, P_nw = best_time(solve_care, args, max(1, r // 2), method="newton")
         res = [care_residual(P, A, B, Q, R, N) for P in (P_sp, P_auto, P_nw)]
+        record_time("riccati", f"CARE n={n}", "solve_care", t_auto, "SciPy", t_sp)
+        record_time("riccati", f"CARE n={n}", "solve_care", t_auto, "control.lqr", t_ct)
         print(
             f"| {n} | {t_sp * 1e3:.3g} | {t_ct * 1e3:.3g} | {t_auto * 1e3:.3g} | "
             f"**{t_sp / t_auto:.1f}x** | {t_nw * 1e3:.3g} | "
@@ -105,6 +110,9 @@ def batched_table(batch: int) -> None:
     t_loop, P_loop = best_time(scipy_loop, (A, B, Q, R), 1)
     t_batch, P_batch = best_time(solve_dare_batched, (A, B, Q, R), 3)
     diff = np.max(np.abs(P_batch - P_loop) / np.maximum(1.0, np.abs(P_loop)))
+    record_time(
+        "riccati", f"{batch} 4x4 DAREs", "solve_dare_batched", t_batch, "SciPy loop", t_loop
+    )
     print(f"\n### {batch} batched 4x4 DAREs\n")
     print("| SciPy loop [s] | solve_dare_batched [s] | ratio | max relative difference |")
     print("|---|---|---|---|")
@@ -138,7 +146,7 @@ def main() -> None:
     sizes = [4, 20, 100] if args.quick else [4, 20, 100, 200, 500]
     dare_table(sizes)
     care_table(sizes)
-    batched_table(1000 if args.quick else 10_000)
+    batched_table(1000 if args.quick else 4000)
     small_spread_table(3 if args.quick else 10)
 
 

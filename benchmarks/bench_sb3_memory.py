@@ -15,6 +15,8 @@ import json
 import subprocess
 import sys
 
+from lqbench.experiments.bench_rows import BenchRow, record
+
 _MEASURE = """
 import json, resource, sys
 import torch
@@ -51,6 +53,13 @@ def main() -> int:
             check=True,
         ).stdout
         m = json.loads(out.splitlines()[-1])
+        record(
+            BenchRow(
+                "sb3_memory", f"{name} ({n_envs} x {n_steps})", "measured peak growth",
+                m["growth"] / 2**20, "estimate_memory", m["estimate"] / 2**20, "MiB",
+                m["growth"] / m["estimate"], "measured / estimate (>= 1: the estimate is low)",
+            )
+        )  # fmt: skip
         print(
             f"| {name} ({n_envs} x {n_steps}) | {m['estimate'] / 2**20:.0f} | "
             f"{m['growth'] / 2**20:.0f} | **{m['growth'] / m['estimate']:.2f}x** |"

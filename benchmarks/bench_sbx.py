@@ -19,6 +19,7 @@ import argparse
 import time
 
 from lqbench.experiments.agents import SB3Learner
+from lqbench.experiments.bench_rows import record_rate
 from lqbench.experiments.learners import EnvFactory
 from lqbench.experiments.protocol import DEFAULT_STATE_BOUND
 from lqbench.experiments.specs import ActionNoiseSpec, EnvSpec, MethodSpec
@@ -76,6 +77,9 @@ def main() -> None:
         for width in widths:
             w0, sb3_wall, sb3_cpu = _rates(base, base, width, args.warmup, steps)
             w1, sbx_wall, sbx_cpu = _rates(f"SBX-{base}", base, width, args.warmup, steps)
+            case = f"{base} {width}x{width}"
+            record_rate("sbx", case, "SBX steps/s wall", sbx_wall, f"SB3 {base}", sb3_wall)
+            record_rate("sbx", case, "SBX steps/s CPU", sbx_cpu, f"SB3 {base}", sb3_cpu)
             rows.append(
                 f"| {base} | {width}x{width} | {sb3_wall:,.0f} | {sbx_wall:,.0f} | "
                 f"{sbx_wall / sb3_wall:.2f}x | {sb3_cpu:,.0f} | {sbx_cpu:,.0f} | "

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from lqbench.experiments.bench_rows import record_time
 from lqbench.experiments.store import CURVE_EPISODES_FILE, EPISODES_FILE
 from lqbench.experiments.tables import collect
 
@@ -46,6 +47,10 @@ def main() -> int:
     episodes = per_file(args.runs_dir, EPISODES_FILE, keys)
     curves = per_file(args.runs_dir, CURVE_EPISODES_FILE, keys)
     t_anchor = time.perf_counter() - start
+    record_time(
+        "store", f"{args.runs_dir} ({len(store.runs)} runs)", "tables.collect", t_collect,
+        "per-file read_csv", t_anchor,
+    )  # fmt: skip
     same = store.episodes.equals(episodes) and store.curves.equals(curves)
     print(
         f"### Run store load: {args.runs_dir} ({len(store.runs)} runs, "

@@ -16,6 +16,7 @@ import numpy as np
 from gymnasium.vector import SyncVectorEnv
 
 from lqbench.envs import LinearQuadraticEnv, LinearQuadraticVectorEnv, random_system
+from lqbench.experiments.bench_rows import record_rate, record_time
 
 
 def _rate(env, actions) -> float:
@@ -47,6 +48,10 @@ def vector_table(sizes: list[int], dims: list[tuple[int, int]], quick: bool) -> 
             sync = SyncVectorEnv([lambda pb=pb: LinearQuadraticEnv(pb) for _ in range(E)])
             ref = _rate(sync, acts[:sync_steps])
             sync.close()
+            record_rate(
+                "vector_env", f"n={n} m={m} envs={E}", "LinearQuadraticVectorEnv step",
+                whole, "SyncVectorEnv", ref,
+            )  # fmt: skip
             rows.append(
                 f"| {n} | {m} | {E} | {whole:,.0f} | {within:,.0f} | {ref:,.0f} | "
                 f"{whole / ref:,.0f}x |"
@@ -76,6 +81,10 @@ def ppo_table(n_envs: int, timesteps: int) -> list[str]:
         model.learn(total_timesteps=timesteps)
         times[label] = time.perf_counter() - start
     base = times["DummyVecEnv"]
+    record_time(
+        "vector_env", f"PPO {n_envs} envs, {timesteps} steps", "learn, native SB3VecEnv",
+        times["SB3VecEnv (native)"], "DummyVecEnv", base,
+    )  # fmt: skip
     rows = ["| PPO, 8 envs | wall time [s] | vs DummyVecEnv |", "|---|---|---|"]
     rows += [f"| {k} | {v:.2f} | {base / v:.2f}x |" for k, v in times.items()]
     return rows

@@ -15,7 +15,6 @@ from __future__ import annotations
 import argparse
 import logging
 import os
-import subprocess
 import sys
 from pathlib import Path
 
@@ -262,27 +261,49 @@ def _list_envs(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
+    """``lqbench bench``: run the scripts, then write the benchmark page; the exit code is the
+    largest of the scripts'."""
+    import datetime
+    import time
+
+    from lqbench.experiments.bench_page import discover, machine, run_script, write_bench
     from lqbench.experiments.specs import ConfigError, closest
 
-    folder = Path(args.dir)
-    scripts = {p.stem.removeprefix("bench_"): p for p in sorted(folder.glob("bench_*.py"))}
+    scripts = discover(Path(args.dir))
     if not scripts:
-        print(f"no benchmarks: {folder}/bench_*.py not found")
+        print(f"no benchmarks: {args.dir}/bench_*.py not found")
         return 0
     if args.list:
         print("\n".join(scripts))
         return 0
-    for name in args.names:
-        if name not in scripts:
-            raise ConfigError(
-                f"bench: unknown benchmark {name!r}{closest(name, list(scripts))} "
-                f"(available: {sorted(scripts)})"
-            )
-    status = 0
+    quick = set(filter(None, args.quick_for.split(",")))
+    for option, names in (("", args.names), ("--quick-for: ", sorted(quick))):
+        for name in names:
+            if name not in scripts:
+                raise ConfigError(
+                    f"bench: {option}unknown benchmark {name!r}{closest(name, list(scripts))} "
+                    f"(available: {sorted(scripts)})"
+                )
+    host = machine()  # before the scripts load it
+    started, start = datetime.datetime.now(datetime.UTC), time.perf_counter()
+    results = []
     for name in args.names or scripts:
         print(f"== {scripts[name]}", flush=True)
-        status = max(status, subprocess.run([sys.executable, str(scripts[name])]).returncode)
-    return status
+        options = (["--quick"] if args.quick or name in quick else []) + (
+            ["--with-report"] if args.with_report else []
+        )
+        results.append(run_script(name, scripts[name], options, echo=not args.quiet))
+        print(f"== {name}: {results[-1].seconds:.0f} s, exit {results[-1].returncode}", flush=True)
+    command = " ".join(
+        ["lqbench bench", *args.names]
+        + (["--quick"] if args.quick else [])
+        + ([f"--quick-for {args.quick_for}"] if args.quick_for else [])
+        + (["--with-report"] if args.with_report else [])
+    )
+    seconds = time.perf_counter() - start
+    page = write_bench(results, Path(args.out), command, started, seconds, host)
+    print(f"bench page: {page}")
+    return max((r.returncode for r in results), default=0)
 
 
 def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
@@ -410,12 +431,31 @@ def build_parser() -> argparse.ArgumentParser:
 
     bench = sub.add_parser(
         "bench",
-        help="run the benchmark scripts benchmarks/bench_*.py",
-        description="Run benchmark scripts (all, or those named without the bench_ prefix).",
+        help="run the benchmark scripts benchmarks/bench_*.py and write the benchmark page",
+        description="Run benchmark scripts (all, or those named without the bench_ prefix), "
+        "then write OUT/bench.md (machine, versions, each benchmark's ratios against its "
+        "anchor, targets, wall times), OUT/bench.png and each script's log in OUT/logs/.",
     )
     bench.add_argument("names", nargs="*", help="benchmarks to run (default: all)")
     bench.add_argument("--list", action="store_true", help="list the benchmarks and exit")
     bench.add_argument("--dir", default="benchmarks", help="folder (default: benchmarks)")
+    bench.add_argument("--quick", action="store_true", help="every script at its --quick sizes")
+    bench.add_argument(
+        "--quick-for",
+        metavar="NAMES",
+        default="",
+        help="only these scripts at their --quick sizes (comma-separated, e.g. "
+        "memory,adaptive), the others at full size",
+    )
+    bench.add_argument(
+        "--out", default="reports/bench", help="page folder (default: reports/bench)"
+    )
+    bench.add_argument(
+        "--with-report",
+        action="store_true",
+        help="also time `make report` (a fresh quick.yaml run, about 10 minutes); without it "
+        "the page takes the quick store's recorded run times",
+    )
     bench.set_defaults(func=_bench)
     return parser
 

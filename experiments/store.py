@@ -15,7 +15,7 @@ import json
 import os
 import platform
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from importlib import metadata
 from pathlib import Path
@@ -147,10 +147,11 @@ def failure_marker(directory: Path, stage: str, digest: str) -> dict[str, Any] |
     return marker if marker.get("stage") == stage and marker.get("hash") == digest else None
 
 
-def library_versions() -> dict[str, str]:
-    """Versions of the libraries that determine a run's numbers."""
+def library_versions(names: Sequence[str] = _VERSIONED) -> dict[str, str]:
+    """Python's version and those of the distributions ``names`` (by default the libraries
+    that determine a run's numbers), "not installed" for those that are not."""
     versions = {"python": platform.python_version()}
-    for name in _VERSIONED:
+    for name in names:
         try:
             versions[name] = metadata.version(name)
         except metadata.PackageNotFoundError:

@@ -380,14 +380,17 @@ def test_list_envs(capsys):
 def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
     (tmp_path / "bench_speed.py").write_text("print('speed ratio 1.0')\n")
     (tmp_path / "bench_fails.py").write_text("raise SystemExit(3)\n")
+    out = ["--out", str(tmp_path / "page")]
     assert main(["bench", "--dir", str(tmp_path), "--list"]) == 0
     assert capfd.readouterr().out.split() == ["fails", "speed"]
-    assert main(["bench", "--dir", str(tmp_path), "speed"]) == 0
+    assert main(["bench", "--dir", str(tmp_path), "speed", *out]) == 0
     assert "speed ratio 1.0" in capfd.readouterr().out
-    assert main(["bench", "--dir", str(tmp_path)]) == 3
+    assert main(["bench", "--dir", str(tmp_path), *out]) == 3
     capfd.readouterr()
     assert main(["bench", "--dir", str(tmp_path), "sped"]) == 2
     assert "did you mean 'speed'?" in capfd.readouterr().err
+    assert main(["bench", "--dir", str(tmp_path), "--quick-for", "speed,sped"]) == 2
+    assert "--quick-for: unknown benchmark 'sped'" in capfd.readouterr().err
     assert main(["bench", "--dir", str(tmp_path / "none")]) == 0
 
 
