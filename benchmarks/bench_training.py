@@ -11,14 +11,18 @@ everywhere, one process, the contenders one after the other.
    hyperparameters three ways: the anchor, plain SB3 (``PPO("MlpPolicy",
    make_vec_env(ENV, n_envs))`` and ``model.learn``, no callback, no log); lqbench's learner
    alone (``SB3Learner.learn``: the training protocol's state-bound termination and reward
-   normalisation, the native vector env, no callback); and the run's whole training stage
-   (``lqbench.experiments.training.train``: the learner with its callbacks, the learning curve
-   of paired regret, TensorBoard logs and the saved model). The ratio is lqbench / plain SB3.
+   normalisation, so ``DummyVecEnv`` of wrapped single envs, no callback); and the run's
+   whole training stage (``lqbench.experiments.training.train``: the learner with its
+   callbacks, the learning curve of paired regret, TensorBoard logs and the saved model).
+   The ratio is lqbench / plain SB3.
 2. Profile: one PPO run through ``run_sweep`` (train, final evaluation, the run's files), in
    this process, with wall-clock timers wrapped around the pieces: the training VecEnv's
-   ``reset``/``step_wait`` (env stepping, ``SB3VecEnv``), the policy's ``forward`` and
-   ``predict_values`` (rollout forward passes), ``PPO.train`` (gradient steps), the learning
-   curve (``LearningCurve``: its reference costs and its points), the final evaluation's
+   ``reset``/``step_wait`` (env stepping: ``SB3VecEnv`` of a native vector env, or, under the
+   training protocol's state bound, SB3's ``DummyVecEnv`` of single envs with the bound and
+   ``Monitor`` wrappers, which is what ``EnvFactory.vector_env`` builds then), the policy's
+   ``forward`` and ``predict_values`` (rollout forward passes), ``PPO.train`` (gradient
+   steps), the learning curve (``LearningCurve``: its reference costs and its points), the
+   final evaluation's
    ``episode_costs`` and the run's I/O (``SB3Learner.save``, loading the model, SB3's logger
    dumps, the run's JSON and CSV writes). Timers are exclusive: a timed call inside another
    counts for the inner piece only. The rest ("other") is SB3's rollout bookkeeping (buffer,
@@ -42,6 +46,7 @@ from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.policies import ActorCriticPolicy
+from stable_baselines3.common.vec_env import DummyVecEnv
 
 import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.envs.sb3_adapter import SB3VecEnv
@@ -178,6 +183,8 @@ def profile_table(budget: int, root: Path) -> list[str]:
     for owner, attribute, piece in [
         (SB3VecEnv, "reset", "env stepping"),
         (SB3VecEnv, "step_wait", "env stepping"),
+        (DummyVecEnv, "reset", "env stepping"),
+        (DummyVecEnv, "step_wait", "env stepping"),
         (ActorCriticPolicy, "forward", "policy forward (rollouts)"),
         (ActorCriticPolicy, "predict_values", "policy forward (rollouts)"),
         (PPO, "train", "gradient steps"),
@@ -230,7 +237,9 @@ def profile_table(budget: int, root: Path) -> list[str]:
     rows.append(
         f"\nTarget: env stepping below {ENV_SHARE_TARGET:.0%} of the PPO training stage's "
         f"wall time: {env / stage:.1%}, {verdict}. (Other: SB3's rollout bookkeeping, "
-        "VecNormalize, the callbacks; I/O inside the training stage is counted in I/O.)"
+        "VecNormalize, the callbacks; I/O inside the training stage is counted in I/O.) "
+        "Under the state bound the training env is DummyVecEnv of single envs, each step "
+        "through its wrappers in Python, not the native vector env."
     )
     return rows
 

@@ -133,7 +133,7 @@ def _number(x: float | None, unit: str = "") -> str:
         return "not measured"
     if unit == "s" and abs(x) < 0.1:
         x, unit = 1e3 * x, "ms"
-    text = f"{x:,.0f}" if abs(x) >= 1e4 else f"{x:.3g}"
+    text = f"{x:,.0f}" if abs(x) >= 1000 else f"{x:.3g}"
     return f"{text} {unit}".strip()
 
 
@@ -216,7 +216,7 @@ def page(
             "|---|---|---|---|---|---|---|---|",
         ]
         for row in r.rows:
-            anchor_value = _number(row.anchor_value, row.unit) if row.unit != "share" else "—"
+            anchor_value = _number(row.anchor_value, row.unit if row.unit != "share" else "s")
             value = _number(row.value, row.unit if row.unit != "share" else "s")
             lines.append(
                 f"| {row.case} | {row.measured} | {value} | {row.anchor} | {anchor_value} | "
