@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import matplotlib.image
 import pytest
@@ -96,4 +97,5 @@ def test_bench_writes_the_page(tmp_path, capfd):
     text = (out / "bench.md").read_text()
     assert "| [commands](logs/commands.md) |" in text and "| quick |" in text
     assert "| lqbench --help | wall time |" in text and "value < 1: met" in text
-    assert "| make report | wall time |" in text
+    # not measured, or read from a quick store where the folder has one
+    assert re.search(r"\| make report( \(read from [^|]*\))? \| wall time \|", text)
