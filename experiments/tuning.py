@@ -502,10 +502,17 @@ def run_trial_task(task: TrialTask) -> None:
 
 def _storage(url: str) -> optuna.storages.RDBStorage:
     """The studies' storage; a writer waits up to ``STORAGE_TIMEOUT`` seconds for another
-    one's lock on the sqlite file (several workers tell their trials to one study)."""
-    return optuna.storages.RDBStorage(
-        url, engine_kwargs={"connect_args": {"timeout": STORAGE_TIMEOUT}}
-    )
+    one's lock on the sqlite file (several workers tell their trials to one study).
+
+    Opening a storage creates its tables if they are missing, and two processes opening a new
+    file at once both create them (one fails: "table studies already exists"); so the opening
+    holds a lock beside the file (``<file>.schema.lock``, waited for).
+    """
+    _, path = storage_location(url)
+    with RunLock(path.with_name(f"{path.name}.schema"), wait=True, poll=0.05):
+        return optuna.storages.RDBStorage(
+            url, engine_kwargs={"connect_args": {"timeout": STORAGE_TIMEOUT}}
+        )
 
 
 def _pruner(steps: int) -> optuna.pruners.MedianPruner:

@@ -4,8 +4,10 @@ and ``lqbench tune`` at the command line."""
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import math
+import multiprocessing
 
 import numpy as np
 import optuna
@@ -37,6 +39,7 @@ from lqbench.experiments.tuned import (
 from lqbench.experiments.tuning import (
     DIVERGED_VALUE,
     REGRET_FLOOR,
+    _storage,
     relative_regret,
     study_name,
     trial_method,
@@ -87,8 +90,21 @@ def _load(tmp_path, data, tuned=True):
 
 def _study(tmp_path, key="Tunable", env=DI) -> optuna.Study:
     return optuna.load_study(
-        study_name=study_name("t", key, env), storage=f"sqlite:///{tmp_path / 'studies.db'}"
+        study_name=study_name("t", key, env),
+        storage=_storage(f"sqlite:///{tmp_path / 'studies.db'}"),
     )
+
+
+def _open_storages(urls: list[str], barrier) -> int:
+    """Open each new storage of ``urls`` at the same moment as the other processes; the
+    number opened without an error."""
+    opened = 0
+    for url in urls:
+        barrier.wait()
+        with contextlib.suppress(Exception):
+            _storage(url)
+            opened += 1
+    return opened
 
 
 # the schema and its checks
@@ -463,6 +479,20 @@ def test_a_killed_tuning_driver_and_its_workers_resume_with_the_budget_exact(tmp
     assert len(trials) == 5 + len(interrupted)
     assert f"5 trials ({5 - len(before)} run now): 5 complete" in rerun.output
     assert read_tuned_file(tmp_path / "tuned" / "TunablePaced.yaml", "here").trials == 5
+
+
+@pytest.mark.slow
+def test_processes_opening_a_new_storage_at_once_all_open_it(tmp_path):
+    """Opening a storage creates its tables; without the schema lock, four processes opening a
+    new file together fail about one time in three ("table studies already exists")."""
+    urls = [f"sqlite:///{tmp_path / f'new{i}.db'}" for i in range(6)]
+    ctx = multiprocessing.get_context("spawn")
+    with ctx.Manager() as manager, ctx.Pool(4) as pool:
+        barrier = manager.Barrier(4)
+        opened = pool.starmap(_open_storages, [(urls, barrier)] * 4)
+    assert opened == [6] * 4
+    for url in urls:
+        assert optuna.get_all_study_names(_storage(url)) == []
 
 
 def test_tune_refuses_bad_worker_arguments(tmp_path, capsys):
