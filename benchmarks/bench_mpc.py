@@ -1,6 +1,7 @@
-"""MPC time per step: lqbench's sparse OSQP formulation, warm and cold, against the same QP
-written in cvxpy (``cp.Parameter`` initial state, solved by OSQP through cvxpy with the same
-tolerances and polishing, cvxpy's own warm start), side by side in one run.
+"""MPC time per step: lqbench's OSQP formulations (the default partially condensed QP, warm
+and cold, and the sparse one, warm) against the same QP written in cvxpy (``cp.Parameter``
+initial state, solved by OSQP through cvxpy with the same tolerances and polishing, cvxpy's
+own warm start), side by side in one run.
 
 Run: ``.venv/bin/python benchmarks/bench_mpc.py [--quick]`` (about a minute). Every variant
 acts on the same sequence of states: a closed-loop episode of the registered task recorded once
@@ -42,11 +43,13 @@ def record_states(env_id: str, horizon: int, steps: int, seed: int = 0) -> np.nd
     return np.array(states)
 
 
-def time_lqbench(pb, states: np.ndarray, horizon: int, warm: bool, repeats: int):
+def time_lqbench(
+    pb, states: np.ndarray, horizon: int, warm: bool, repeats: int, formulation: str = "auto"
+):
     """(seconds per step, mean iterations, first inputs) of MPC on the state sequence."""
     best, inputs, iters = np.inf, None, np.nan
     for _ in range(repeats):
-        policy = MPC.from_problem(pb, horizon=horizon, warm_start=warm)
+        policy = MPC.from_problem(pb, horizon=horizon, warm_start=warm, formulation=formulation)
         state, out = None, []
         start = time.perf_counter()
         for x in states:
@@ -110,18 +113,20 @@ def main() -> None:
     pb = gym.make(task).unwrapped.problem
     print(f"### MPC time per step on {task} (n = {pb.n}, m = {pb.m}), {steps} closed-loop states\n")
     print(
-        "| N | lqbench warm [ms] | lqbench cold [ms] | cvxpy+OSQP warm [ms] | "
-        "**cvxpy / lqbench warm** | cold / warm | iterations warm / cold / cvxpy | max abs du |"
+        "| N | lqbench warm [ms] | lqbench cold [ms] | sparse warm [ms] | cvxpy+OSQP warm [ms] | "
+        "**cvxpy / lqbench warm** | cvxpy / sparse warm | cold / warm | "
+        "iterations warm / cold / sparse / cvxpy | max abs du |"
     )
-    print("|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     worst = np.inf
     for N in (10, 30, 100):
         states = record_states(task, N, steps)
         t_warm, it_warm, u_warm = time_lqbench(pb, states, N, True, repeats)
         t_cold, it_cold, _ = time_lqbench(pb, states, N, False, repeats)
+        t_sparse, it_sparse, u_sparse = time_lqbench(pb, states, N, True, repeats, "sparse")
         t_cvx, it_cvx, u_cvx = time_cvxpy(pb, states, N, repeats)
         # lqbench's actions are float32: compare beyond that rounding
-        du = float(np.max(np.abs(u_warm - u_cvx)))
+        du = float(max(np.max(np.abs(u_warm - u_cvx)), np.max(np.abs(u_sparse - u_cvx))))
         ratio = t_cvx / t_warm
         record_time(
             "mpc", f"{task.removeprefix('lqbench/')} N={N}", "MPC step, warm", t_warm,
@@ -129,8 +134,9 @@ def main() -> None:
         )  # fmt: skip
         worst = min(worst, ratio)
         print(
-            f"| {N} | {t_warm * 1e3:.3g} | {t_cold * 1e3:.3g} | {t_cvx * 1e3:.3g} | "
-            f"**{ratio:.1f}x** | {t_cold / t_warm:.2f}x | {it_warm:.0f} / {it_cold:.0f} / "
+            f"| {N} | {t_warm * 1e3:.3g} | {t_cold * 1e3:.3g} | {t_sparse * 1e3:.3g} | "
+            f"{t_cvx * 1e3:.3g} | **{ratio:.1f}x** | {t_cvx / t_sparse:.1f}x | "
+            f"{t_cold / t_warm:.2f}x | {it_warm:.0f} / {it_cold:.0f} / {it_sparse:.0f} / "
             f"{it_cvx:.0f} | {du:.1e} |",
             flush=True,
         )

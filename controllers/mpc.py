@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 
 from lqbench.controllers.mpc_qp import (
     QPSOLVERS,
+    CondensedQP,
     HorizonQP,
     MPCError,
     Solution,
@@ -28,6 +29,9 @@ from lqbench.lq.polytope import Polytope
 SLACK_TOL = 1e-6
 #: The default L1 weight is this many times ``2 ||P_f|| d`` (see ``_QPController``).
 RHO_FACTOR = 10.0
+#: MPC's QP forms: ``"sparse"`` (``HorizonQP``), ``"condensed"`` (``CondensedQP``, inputs-only
+#: constraints) and ``"auto"``: condensed where it applies and OSQP solves it, else sparse.
+FORMULATIONS = ("auto", "sparse", "condensed")
 
 
 class SolveLog:
@@ -114,6 +118,9 @@ class _QPController(Controller):
     (``infeasible``).
     """
 
+    #: Whether the QPs are ``CondensedQP`` (MPC's ``formulation``); otherwise ``HorizonQP``.
+    _condensed = False
+
     def __init__(
         self,
         problem: LQProblem,
@@ -178,16 +185,23 @@ class _QPController(Controller):
         #: Floor of the L1 weight: the stated penalty, or 0 for "auto" (raised by the check).
         self.rho = float(soft) if isinstance(soft, int | float) else 0.0
         self._auto = not isinstance(soft, int | float)
-        self._qps: dict[Any, HorizonQP] = {}
+        self._qps: dict[Any, HorizonQP | CondensedQP] = {}
         self.log = SolveLog()
         self._qp(self._first_key())  # builds one QP: bad settings fail here, not mid-episode
 
     def _first_key(self) -> Any:
         raise NotImplementedError
 
-    def _build(self, length: int, Pf: NDArray, terminal_set: Polytope | None) -> HorizonQP:
+    def _build(
+        self, length: int, Pf: NDArray, terminal_set: Polytope | None
+    ) -> HorizonQP | CondensedQP:
         pb = self.problem
         try:
+            if self._condensed:
+                return CondensedQP(
+                    pb.A, pb.B, pb.Q, pb.R, pb.N, Pf, length, input_set=pb.input_set,
+                    solver=self.solver, settings=self._solver_settings(),
+                )  # fmt: skip
             return HorizonQP(
                 pb.A, pb.B, pb.Q, pb.R, pb.N, Pf, length, input_set=pb.input_set,
                 state_set=pb.state_set, terminal_set=terminal_set,
@@ -297,6 +311,10 @@ class MPC(_QPController):
             fresh solve each step, for cross-checks).
         settings: OSQP settings overriding ``OSQP_SETTINGS`` (``eps_abs = eps_rel = 1e-8``
             with polishing).
+        formulation: ``"auto"`` (default): the partially condensed QP (``CondensedQP``,
+            cheaper ADMM iterations) on a problem constrained on its inputs only and solved
+            by OSQP, the sparse QP (``HorizonQP``) otherwise; or ``"sparse"`` /
+            ``"condensed"`` to choose. Both have the same solution.
         observe: Must be ``"state"``.
         time_aware: Whether observations carry the time feature.
 
@@ -320,6 +338,7 @@ class MPC(_QPController):
         warm_start: bool = True,
         solver: str = "osqp",
         settings: dict | None = None,
+        formulation: str = "auto",
         observe: str = "state",
         time_aware: bool = False,
     ):
@@ -327,13 +346,30 @@ class MPC(_QPController):
         if not isinstance(warm_start, bool):
             raise MPCError(f"warm_start of MPC must be True or False; found {warm_start!r}")
         self.warm_start = warm_start and solver == "osqp"
+        inputs_only = problem.state_set is None and terminal_set is None
+        if formulation not in FORMULATIONS:
+            raise MPCError(
+                f"formulation of MPC must be one of {list(FORMULATIONS)}; found {formulation!r}"
+            )
+        if formulation == "condensed" and not inputs_only:
+            raise MPCError(
+                "formulation='condensed' of MPC needs constraints on the inputs only; found "
+                + ("a state set" if problem.state_set is not None else "a terminal set")
+            )
+        self.formulation = formulation
+        self._condensed = formulation == "condensed" or (
+            formulation == "auto" and inputs_only and solver == "osqp"
+        )
         super().__init__(
             problem, observe=observe, time_aware=time_aware, terminal_set=terminal_set,
             soft_state_penalty=soft_state_penalty, solver=solver, settings=settings,
         )  # fmt: skip
         qp = self._qps[self._first_key()]
-        self._nz = qp.nz  # the longest QP's sizes: the memory row is [z | y | started]
-        self.memory_dim = qp.nz + qp.Ac.shape[0] + 1 if self.warm_start else 0
+        # the memory row is [z | y | started], each part of the largest QP's size
+        lengths = {self._key(k)[0] for k in range(self.problem.horizon or 1)}
+        sizes = np.array([qp.size(length) for length in lengths])
+        self._nz = int(sizes[:, 0].max())
+        self.memory_dim = self._nz + int(sizes[:, 1].max()) + 1 if self.warm_start else 0
 
     def _solver_settings(self) -> dict:
         if self.solver != "osqp":
@@ -389,7 +425,7 @@ class MPC(_QPController):
         """The previous solution shifted one step (the LQR rollout at an episode start)."""
         if row[-1] == 0:
             return qp.primal(x0, np.zeros((0, self.problem.m)), self.K), None
-        return qp.shifted(row[: self._nz], row[self._nz : -1], self._key(k - 1)[0], self.K)
+        return qp.shifted(row[: self._nz], row[self._nz : -1], self._key(k - 1)[0], self.K, x0)
 
     def _exact_cost(self, problem: LQProblem) -> float | None:
         """``linear_policy_cost`` of the LQR gains on an unconstrained design and task without

@@ -16,6 +16,13 @@ bounds. Slacks are charged ``rho`` per unit: an exact L1 penalty, and since ever
 unit normal, ``s`` is a distance. Hard state constraints are the same QP with ``s_max = 0``;
 releasing them (``s_max = inf``) changes bounds only. Only ``q`` (through ``2 N' x_0``), ``l``
 and ``u`` depend on ``x_0`` or on the softness, so one factorisation serves every step.
+
+A problem whose only constraints are on the inputs (no state or terminal set) is also kept as
+a partially condensed QP (``CondensedQP``, Axehill 2015): the horizon is cut into blocks of
+``k`` steps, each block's states are eliminated in favour of its start state, and only the
+block start states and the inputs remain. ``k = 1`` is the sparse QP without slacks, ``k = L``
+the fully condensed one over the inputs alone; ``block_length`` picks the ``k`` with the
+smallest dense blocks of the KKT matrix, whose size sets the cost of every ADMM iteration.
 """
 
 from __future__ import annotations
@@ -43,10 +50,10 @@ OSQP_SETTINGS = {
     "max_iter": 4_000,
     "verbose": False,
 }
-#: Where OSQP stops unsolved (ADMM stalls on ill-conditioned horizons: a fast unstable plant,
-#: L1 state slacks on millimetre-scale states), the same QP is solved again by this exact
-#: dual active-set solver through qpsolvers (dense, fast at these sizes); the log says so
-#: (status ``"solved (fallback)"``). An interior-point solver (Clarabel) was tried and
+#: Where OSQP stops unsolved or inaccurate (ADMM stalls on ill-conditioned horizons: a fast
+#: unstable plant, L1 state slacks on millimetre-scale states), the same QP is solved by this
+#: exact dual active-set solver through qpsolvers (dense, fast at these sizes); the log says
+#: so (status ``"solved (fallback)"``). An interior-point solver (Clarabel) was tried and
 #: declared some of these soft, always feasible QPs infeasible.
 FALLBACK_SOLVER = "daqp"
 
@@ -75,7 +82,104 @@ class Solution:
         return self.status in ("solved", "solved inaccurate", "solved (fallback)")
 
 
-class HorizonQP:
+class _OSQPProblem:
+    """What the two forms of the horizon QP share: the OSQP solver set up once on
+    ``(P_upper, q, Ac, l, u)`` and solved for new ``q, l, u``, the fallback, and qpsolvers.
+
+    Subclasses set ``nz``, ``Ac``, ``P_upper``, ``slack_mask`` and call ``_setup``."""
+
+    nz: int
+    Ac: sp.csc_matrix
+    P_upper: sp.csc_matrix
+    slack_mask: NDArray[np.bool_]
+
+    def _setup(
+        self, solver: str, settings: dict | None, q: NDArray, lower: NDArray, upper: NDArray
+    ) -> None:
+        self.solver = solver
+        self.settings = dict(settings or {})
+        if solver == "osqp":
+            self.settings = {**OSQP_SETTINGS, **self.settings}
+        self._osqp: osqp.OSQP | None = None
+        if solver == "osqp":
+            self._osqp = osqp.OSQP()
+            self._osqp.setup(self.P_upper, q, self.Ac, lower, upper, **self.settings)
+
+    @property
+    def P(self) -> sp.csc_matrix:
+        """The full symmetric Hessian."""
+        U = self.P_upper
+        return (U + U.T - sp.diags(U.diagonal())).tocsc()
+
+    def _solve_data(
+        self,
+        q: NDArray[np.float64],
+        lower: NDArray[np.float64],
+        upper: NDArray[np.float64],
+        warm: tuple[NDArray, NDArray | None] | None,
+    ) -> Solution:
+        """Solve the QP with these data, from ``warm = (z, y)`` if given."""
+        if self._osqp is None:
+            return self._solve_qpsolvers(q, lower, upper)
+        solver = self._osqp
+        solver.update(q=q, l=lower, u=upper)
+        if warm is not None:
+            z, y = warm
+            solver.warm_start(x=z, y=np.zeros(self.Ac.shape[0]) if y is None else y)
+        result = solver.solve(raise_error=False)
+        status = result.info.status
+        ok = status in ("solved", "solved inaccurate")
+        infeasible = status in ("primal infeasible", "primal infeasible inaccurate")
+        if status != "solved" and not infeasible:
+            # stopped short (iteration limit, stalled): solved exactly by the fallback; an
+            # inaccurate plan is kept only if the fallback fails too
+            fallback = self._solve_qpsolvers(q, lower, upper, FALLBACK_SOLVER, {})
+            fallback.solve_time += float(result.info.run_time)
+            fallback.iterations += int(result.info.iter)
+            if fallback.solved:
+                fallback.status = "solved (fallback)"
+            if fallback.solved or not ok:
+                return fallback
+        z = result.x if ok else np.full(self.nz, np.nan)
+        y = result.y if ok else np.zeros(self.Ac.shape[0])
+        return Solution(
+            status, z, y, float(result.info.run_time), int(result.info.iter), self._slack(z)
+        )
+
+    def _slack(self, z: NDArray[np.float64]) -> float:
+        return float(np.max(z[self.slack_mask], initial=0.0)) if np.all(np.isfinite(z)) else 0.0
+
+    def _solve_qpsolvers(
+        self,
+        q: NDArray,
+        lower: NDArray,
+        upper: NDArray,
+        solver: str | None = None,
+        settings: dict | None = None,
+    ) -> Solution:
+        import qpsolvers
+
+        solver = self.solver if solver is None else solver
+        settings = self.settings if settings is None else settings
+        eq = lower == upper
+        up, lo = ~eq & np.isfinite(upper), ~eq & np.isfinite(lower)
+        Ac = self.Ac.tocsr()
+        G = sp.vstack([Ac[up], -Ac[lo]], format="csc")
+        h = np.concatenate([upper[up], -lower[lo]])
+        P, Aeq = self.P, Ac[eq].tocsc()
+        if solver == "daqp":
+            P, G, Aeq = P.toarray(), G.toarray(), Aeq.toarray()
+        start = time.perf_counter()
+        problem = qpsolvers.Problem(P, q, G, h, Aeq, upper[eq])
+        sol = qpsolvers.solve_problem(problem, solver=solver, **settings)
+        elapsed = time.perf_counter() - start
+        if not sol.found:
+            nan = np.full(self.nz, np.nan)
+            return Solution("infeasible", nan, np.zeros(self.Ac.shape[0]), elapsed, 0, 0.0)
+        return Solution("solved", sol.x, np.zeros(self.Ac.shape[0]), elapsed, 0, self._slack(sol.x))
+
+
+class HorizonQP(_OSQPProblem):
     """The ``L``-step QP of one problem, set up once and solved for many initial states.
 
     Args:
@@ -164,26 +268,15 @@ class HorizonQP:
         self.slack_mask = slack
         self._q_slack = slack.astype(np.float64)
         self.has_slack = bool(slack.any())
-        self.solver = solver
-        self.settings = dict(settings or {})
-        if solver == "osqp":
-            self.settings = {**OSQP_SETTINGS, **self.settings}
-        self._osqp: osqp.OSQP | None = None
-        if solver == "osqp":
-            self._osqp = osqp.OSQP()
-            self._osqp.setup(
-                self.P_upper, self.q(np.zeros(n)), self.Ac, self.l0, self.u_hard,
-                **self.settings,
-            )  # fmt: skip
+        self._setup(solver, settings, self.q(np.zeros(n)), self.l0, self.u_hard)
         self._maps: dict[int, tuple[NDArray[np.int64], NDArray[np.int64]]] = {}
         #: What the terminal weight stands for (set by the owner; ``set_terminal`` changes it).
         self.terminal_key: object = None
 
-    @property
-    def P(self) -> sp.csc_matrix:
-        """The full symmetric Hessian."""
-        U = self.P_upper
-        return (U + U.T - sp.diags(U.diagonal())).tocsc()
+    def size(self, length: int) -> tuple[int, int]:
+        """``(variables, rows)`` of this problem's QP of ``length`` steps."""
+        rows = length * (self.n + self.ru + 2 * self.rx) + 2 * self.rT
+        return length * self.block + self.rT, rows
 
     def set_terminal(self, Pf: NDArray[np.float64], key: object = None) -> None:
         """Replace the terminal weight (same sparsity: a numeric refactorisation only)."""
@@ -242,72 +335,24 @@ class HorizonQP:
         warm: tuple[NDArray, NDArray | None] | None = None,
     ) -> Solution:
         """Solve at ``x_0`` (hard or soft state constraints), optionally from ``warm = (z, y)``."""
-        q = self.q(x0, rho)
         lower, upper = self.bounds(x0, soft)
-        if self._osqp is None:
-            return self._solve_qpsolvers(q, lower, upper)
-        solver = self._osqp
-        solver.update(q=q, l=lower, u=upper)
-        if warm is not None:
-            z, y = warm
-            solver.warm_start(x=z, y=np.zeros(self.Ac.shape[0]) if y is None else y)
-        result = solver.solve(raise_error=False)
-        status = result.info.status
-        ok = status in ("solved", "solved inaccurate")
-        if not ok and status not in ("primal infeasible", "primal infeasible inaccurate"):
-            fallback = self._solve_qpsolvers(q, lower, upper, FALLBACK_SOLVER, {})
-            fallback.solve_time += float(result.info.run_time)
-            fallback.iterations += int(result.info.iter)
-            if fallback.solved:
-                fallback.status = "solved (fallback)"
-            return fallback
-        z = result.x if ok else np.full(self.nz, np.nan)
-        y = result.y if ok else np.zeros(self.Ac.shape[0])
-        return Solution(
-            status, z, y, float(result.info.run_time), int(result.info.iter), self._slack(z)
-        )
-
-    def _slack(self, z: NDArray[np.float64]) -> float:
-        return float(np.max(z[self.slack_mask], initial=0.0)) if np.all(np.isfinite(z)) else 0.0
-
-    def _solve_qpsolvers(
-        self,
-        q: NDArray,
-        lower: NDArray,
-        upper: NDArray,
-        solver: str | None = None,
-        settings: dict | None = None,
-    ) -> Solution:
-        import qpsolvers
-
-        solver = self.solver if solver is None else solver
-        settings = self.settings if settings is None else settings
-        eq = lower == upper
-        up, lo = ~eq & np.isfinite(upper), ~eq & np.isfinite(lower)
-        Ac = self.Ac.tocsr()
-        G = sp.vstack([Ac[up], -Ac[lo]], format="csc")
-        h = np.concatenate([upper[up], -lower[lo]])
-        P, Aeq = self.P, Ac[eq].tocsc()
-        if solver == "daqp":
-            P, G, Aeq = P.toarray(), G.toarray(), Aeq.toarray()
-        start = time.perf_counter()
-        problem = qpsolvers.Problem(P, q, G, h, Aeq, upper[eq])
-        sol = qpsolvers.solve_problem(problem, solver=solver, **settings)
-        elapsed = time.perf_counter() - start
-        if not sol.found:
-            nan = np.full(self.nz, np.nan)
-            return Solution("infeasible", nan, np.zeros(self.Ac.shape[0]), elapsed, 0, 0.0)
-        return Solution("solved", sol.x, np.zeros(self.Ac.shape[0]), elapsed, 0, self._slack(sol.x))
+        return self._solve_data(self.q(x0, rho), lower, upper, warm)
 
     # -- warm start --------------------------------------------------------------------------
 
     def shifted(
-        self, z: NDArray[np.float64], y: NDArray[np.float64], length: int, K: NDArray[np.float64]
+        self,
+        z: NDArray[np.float64],
+        y: NDArray[np.float64],
+        length: int,
+        K: NDArray[np.float64],
+        x0: NDArray[np.float64] | None = None,
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """A warm start from the solution ``(z, y)`` of the same problem's ``length``-step QP
         at the previous step (``length`` is ``L`` or ``L + 1``): every per-step block moved
         one step earlier; where the old plan ends, the step after its last state follows
-        the LQR law (``u = -K x``, its multipliers repeated)."""
+        the LQR law (``u = -K x``, its multipliers repeated). The shifted plan keeps its own
+        predicted states, so the measured state ``x0`` is not used."""
         z_src, y_src = self._shift_maps(length)
         z_new, y_new = z[z_src], y[y_src]
         if length == self.L:
@@ -335,6 +380,264 @@ class HorizonQP:
         y_src = np.concatenate([*parts, old[4] + np.arange(2 * self.rT)])
         self._maps[length] = (z_src, y_src)
         return z_src, y_src
+
+
+def block_length(length: int, n: int, m: int) -> int:
+    """The block length ``k`` of the ``length``-step ``CondensedQP`` of a plant with ``n``
+    states and ``m`` inputs: the one with the smallest sum of squared dense block sizes of the
+    KKT matrix, a block ``b`` being its ``k_b m`` inputs, its start state (``b > 0``) and the
+    link to the next block (``b < B - 1``); the largest ``k`` on ties. Roughly ``k = 2n/m``
+    on long horizons, ``k = L`` (fully condensed) on short ones."""
+
+    def cost(k: int) -> int:
+        sizes = _block_sizes(length, k)
+        last = len(sizes) - 1
+        return sum((kb * m + n * (b > 0) + n * (b < last)) ** 2 for b, kb in enumerate(sizes))
+
+    return min(range(length, 0, -1), key=cost)
+
+
+def _block_sizes(length: int, k: int) -> list[int]:
+    """Steps per block: ``k`` each, the remainder last."""
+    return [k] * (length // k) + ([length % k] if length % k else [])
+
+
+@dataclass(frozen=True)
+class _Layout:
+    """Where the variables of a ``CondensedQP`` of one length lie in ``z``: ``sizes`` (steps
+    per block), ``inputs`` (``(L, m)`` indices of each ``u_t``), ``starts`` (index of each
+    block's start state ``s_b``, ``b >= 1``), ``nz`` and ``links`` (rows of the link
+    constraints, ``n`` per block after the first)."""
+
+    sizes: list[int]
+    inputs: NDArray[np.int64]
+    starts: list[int]
+    nz: int
+    links: int
+
+
+class CondensedQP(_OSQPProblem):
+    """The ``L``-step QP of a problem constrained on its inputs only, partially condensed.
+
+    Variables ``z = [U_0, s_1, U_1, ..., s_{B-1}, U_{B-1}]``: the inputs of each block of
+    ``block_length(L, n, m)`` steps (or ``block``) and the start state ``s_b`` of each block
+    after the first (the first starts at ``x_0``). Within a block ``x_{j} = A^j s_b + F_j U_b``,
+    so its stage costs (and, in the last block, the terminal cost of ``x_L``) are one dense
+    quadratic in ``(s_b, U_b)``. Rows: the links ``s_{b+1} = A^{k_b} s_b + F_{k_b} U_b``
+    (``A^{k_0} x_0`` on the right of the first), then the input set at every step, as in
+    ``HorizonQP``. Only ``q`` and the first link's bounds depend on ``x_0``. The objective is
+    scaled so that the largest curvature in one input is 1 (same minimiser, multipliers
+    scaled alike): OSQP's absolute tolerances then mean the same on every plant (without it,
+    on ShearBuilding, ``R = 5e-9``, a 30-step plan stopped 40 % of the box from the optimum).
+
+    Args:
+        A, B, Q, R, N, Pf, length, input_set, solver, settings: As for ``HorizonQP``.
+        block: The block length (default ``block_length``); 1 is the sparse QP, ``L`` the
+            fully condensed one.
+    """
+
+    has_slack = False
+
+    def __init__(
+        self,
+        A: NDArray,
+        B: NDArray,
+        Q: NDArray,
+        R: NDArray,
+        N: NDArray,
+        Pf: NDArray,
+        length: int,
+        *,
+        input_set: Polytope | None,
+        solver: str = "osqp",
+        settings: dict | None = None,
+        block: int | None = None,
+    ):
+        n, m = B.shape
+        self.n, self.m, self.L, self.A, self.B = n, m, length, A, B
+        self._block = block
+        self._layouts: dict[int, _Layout] = {}
+        lay = self._layout(length)
+        self.layout, self.nz = lay, lay.nz
+        Hu, u_low, u_high = _two_sided(*_rows(input_set, m))
+        ru = self._ru = Hu.shape[0]
+        self.slack_mask = np.zeros(self.nz, dtype=bool)
+
+        Ac, P = _Triplets(), _Triplets()
+        # per block: M without terminal, x_j = X_j (s_b, U_b) for j < k_b, and X_{k_b}
+        self._blocks, self._states, self._map = [], [], []
+        for b, kb in enumerate(lay.sizes):
+            M, X = _block_cost(A, B, Q, R, N, kb)
+            self._blocks.append(M)
+            self._states.append(X[:-1])
+            self._map.append(end := X[-1])
+            first = int(lay.inputs[sum(lay.sizes[:b]), 0])
+            if b < len(lay.sizes) - 1:  # s_{b+1} - A^k s_b - F_k U_b = 0
+                row = b * n
+                Ac.add(row, lay.starts[b + 1], np.eye(n))
+                Ac.add(row, first, -end[:, n:])
+                if b > 0:
+                    Ac.add(row, lay.starts[b], -end[:, :n])
+        last = len(lay.sizes) - 1
+        self._cost = [self._with_terminal(b, Pf) for b in range(len(lay.sizes))]
+        # the objective times 2c, c the inverse of the largest curvature in one input
+        curvature = max(float(np.max(np.diag(M)[n:])) for M in self._cost)
+        self._c2 = 1.0 / curvature
+        for b, M in enumerate(self._cost):
+            lo = n if b == 0 else 0  # the first block's start state is x_0, not a variable
+            col = int(lay.inputs[0, 0]) if b == 0 else lay.starts[b]
+            keep = np.triu(np.ones_like(M[lo:, lo:])) > 0 if b == last else None
+            rows, cols = P.add(col, col, np.triu(self._c2 * M[lo:, lo:]), keep=keep)
+            if b == last:
+                terminal = (rows, cols)
+        for t in range(length):
+            Ac.add(lay.links + t * ru, int(lay.inputs[t, 0]), Hu)
+        self.Ac = Ac.csc((lay.links + length * ru, self.nz))
+        self.P_upper = P.csc((self.nz, self.nz))
+        self._terminal_idx = _positions(self.P_upper, *terminal)
+        self._qx = self._c2 * self._cost[0][n:, :n]  # q of U_0 per unit of x_0
+        self.l0 = np.concatenate([np.zeros(lay.links), np.tile(u_low, length)])
+        self.u0 = np.concatenate([np.zeros(lay.links), np.tile(u_high, length)])
+        self._setup(solver, settings, self.q(np.zeros(n)), self.l0, self.u0)
+        #: What the terminal weight stands for (set by the owner; ``set_terminal`` changes it).
+        self.terminal_key: object = None
+
+    def _layout(self, length: int) -> _Layout:
+        """The layout of this problem's QP of ``length`` steps (same block rule), cached."""
+        if length not in self._layouts:
+            self._layouts[length] = self._new_layout(length)
+        return self._layouts[length]
+
+    def _new_layout(self, length: int) -> _Layout:
+        n, m = self.n, self.m
+        k = block_length(length, n, m) if self._block is None else min(self._block, length)
+        sizes = _block_sizes(length, k)
+        inputs, starts, at = [], [0], 0
+        for b, kb in enumerate(sizes):
+            if b > 0:
+                starts.append(at)
+                at += n
+            inputs.append(at + np.arange(kb * m).reshape(kb, m))
+            at += kb * m
+        return _Layout(sizes, np.concatenate(inputs), starts, at, (len(sizes) - 1) * n)
+
+    def size(self, length: int) -> tuple[int, int]:
+        """``(variables, rows)`` of this problem's QP of ``length`` steps."""
+        lay = self._layout(length)
+        return lay.nz, lay.links + length * self._ru
+
+    def _with_terminal(self, b: int, Pf: NDArray) -> NDArray:
+        """The dense cost of block ``b`` over ``(s_b, U_b)``, with ``x_L' Pf x_L`` if last."""
+        M = self._blocks[b]
+        if b < len(self._blocks) - 1:
+            return M
+        T = self._map[b]
+        return M + T.T @ Pf @ T
+
+    def set_terminal(self, Pf: NDArray[np.float64], key: object = None) -> None:
+        """Replace the terminal weight (the last block's entries: a numeric refactorisation)."""
+        last = len(self._blocks) - 1
+        M = self._cost[last] = self._with_terminal(last, Pf)
+        lo = self.n if last == 0 else 0
+        values = self._c2 * M[lo:, lo:][np.triu_indices(M.shape[0] - lo)]
+        self.P_upper.data[self._terminal_idx] = values
+        if last == 0:
+            self._qx = self._c2 * M[self.n :, : self.n]
+        if self._osqp is not None:
+            self._osqp.update(Px=values, Px_idx=self._terminal_idx)
+        self.terminal_key = key
+
+    def q(self, x0: NDArray[np.float64], rho: float | None = None) -> NDArray[np.float64]:
+        """The linear term: ``2 c M_{U s} x_0`` on ``U_0`` (``rho`` is unused: no slacks)."""
+        q = np.zeros(self.nz)
+        q[: self._qx.shape[0]] = self._qx @ x0
+        return q
+
+    def bounds(self, x0: NDArray[np.float64], soft: bool = False) -> tuple[NDArray, NDArray]:
+        """``(l, u)`` at ``x_0``: ``A^{k_0} x_0`` on the first link."""
+        lower, upper = self.l0.copy(), self.u0.copy()
+        if self.layout.links:
+            lower[: self.n] = upper[: self.n] = self._map[0][:, : self.n] @ x0
+        return lower, upper
+
+    def inputs(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
+        """The planned inputs ``(L, m)``."""
+        return z[self.layout.inputs]
+
+    def primal(
+        self, x0: NDArray[np.float64], U: NDArray[np.float64], K: NDArray[np.float64]
+    ) -> NDArray[np.float64]:
+        """The primal point of an input plan ``U (j, m)``, extended by ``u = -K x`` to ``L``
+        steps, with the block start states rolled out from ``x_0``."""
+        z, lay, x = np.zeros(self.nz), self.layout, x0
+        starts = dict(zip(np.cumsum(lay.sizes[:-1]).tolist(), lay.starts[1:], strict=True))
+        for t in range(self.L):
+            if t in starts:
+                z[starts[t] : starts[t] + self.n] = x
+            u = U[t] if t < len(U) else -K @ x
+            z[lay.inputs[t]] = u
+            x = self.A @ x + self.B @ u
+        return z
+
+    def solve(
+        self,
+        x0: NDArray[np.float64],
+        *,
+        soft: bool = False,
+        rho: float | None = None,
+        warm: tuple[NDArray, NDArray | None] | None = None,
+    ) -> Solution:
+        """Solve at ``x_0``, optionally from ``warm = (z, y)`` (``soft``, ``rho``: unused)."""
+        lower, upper = self.bounds(x0)
+        return self._solve_data(self.q(x0), lower, upper, warm)
+
+    def shifted(
+        self,
+        z: NDArray[np.float64],
+        y: NDArray[np.float64],
+        length: int,
+        K: NDArray[np.float64],
+        x0: NDArray[np.float64] | None = None,
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """A warm start from the solution ``(z, y)`` of the ``length``-step QP at the previous
+        step: its inputs one step earlier, extended by the LQR law, the block start states
+        rolled out from the measured ``x0``; the input rows' multipliers one step earlier,
+        the links' zero."""
+        old, lay, ru, n = self._layout(length), self.layout, self._ru, self.n
+        steps = min(self.L, length - 1)
+        z_new = np.zeros(self.nz)
+        U = z_new[lay.inputs]
+        U[:steps] = z[old.inputs[1 : steps + 1]]
+        s, t = x0, 0
+        for b, kb in enumerate(lay.sizes):  # one block map per block, not one step per step
+            if b > 0:
+                z_new[lay.starts[b] : lay.starts[b] + n] = s
+            w = np.concatenate([s, U[t : t + kb].ravel()])
+            if t + kb > steps:  # the old plan ends in this block: u_{L-1} = -K x_{L-1}
+                U[steps] = -K @ (self._states[b][kb - 1] @ w)
+                w[n + (kb - 1) * self.m :] = U[steps]
+            s, t = self._map[b] @ w, t + kb
+        z_new[lay.inputs] = U
+        y_new = np.zeros(self.Ac.shape[0])
+        y_new[lay.links : lay.links + steps * ru] = y[old.links + ru : old.links + (steps + 1) * ru]
+        return z_new, y_new
+
+
+def _block_cost(
+    A: NDArray, B: NDArray, Q: NDArray, R: NDArray, N: NDArray, k: int
+) -> tuple[NDArray, NDArray]:
+    """The stage costs of ``k`` steps as one quadratic ``w' M w`` in ``w = (s, u_0..u_{k-1})``,
+    and the maps ``X_j`` with ``x_j = X_j w``, ``j = 0..k``."""
+    n, m = B.shape
+    X = [np.hstack([np.eye(n), np.zeros((n, k * m))])]
+    M = np.zeros((n + k * m, n + k * m))
+    for j in range(k):
+        V = np.zeros((m, n + k * m))
+        V[:, n + j * m : n + (j + 1) * m] = np.eye(m)  # u_j = V w
+        cross = X[j].T @ N @ V
+        M += X[j].T @ Q @ X[j] + V.T @ R @ V + cross + cross.T
+        X.append(A @ X[j] + B @ V)
+    return M, np.array(X)
 
 
 class _Triplets:

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from lqbench.controllers import LQR, MPC, ConstrainedLQR, MPCError
-from lqbench.controllers.mpc_qp import HorizonQP
+from lqbench.controllers.mpc_qp import CondensedQP, HorizonQP, block_length
 from lqbench.envs import Constraints, LinearQuadraticEnv, LQProblem, double_integrator, make_task
 from lqbench.experiments.evaluation import episode_costs
 from lqbench.lq.polytope import Polytope
@@ -197,12 +197,14 @@ def _strong_convexity(qp: HorizonQP) -> float:
 )
 def test_osqp_agrees_with_clarabel_and_daqp(env_id):
     """On random states (3 sigma, so boxes bind) OSQP's polished plan agrees with DAQP's
-    (both solve the active set's KKT system) and Clarabel's. Tolerance: a duality gap
+    (both solve the active set's KKT system), with Clarabel's, and with OSQP's on the
+    condensed QP (``formulation="auto"`` on these input-constrained tasks). Tolerance: a duality gap
     ``g`` bounds the suboptimality, so ``|u - u*| <= sqrt(2 g / mu)``, with ``g`` Clarabel's
     ``1e-12 (1 + |f*|)``; to DAQP the same bound is used."""
     pb = gym.make(env_id).unwrapped.problem
     mpcs = {
-        "osqp": MPC.from_problem(pb, horizon=10),
+        "osqp": MPC.from_problem(pb, horizon=10, formulation="sparse"),
+        "condensed": MPC.from_problem(pb, horizon=10),
         "clarabel": MPC.from_problem(pb, horizon=10, solver="clarabel", settings=CLARABEL_TIGHT),
         "daqp": MPC.from_problem(pb, horizon=10, solver="daqp"),
     }
@@ -216,12 +218,84 @@ def test_osqp_agrees_with_clarabel_and_daqp(env_id):
         f = 0.5 * ref.z @ qp.P @ ref.z + qp.q(x0) @ ref.z
         tol = np.sqrt(2 * 1e-12 * (1 + abs(f)) / mu)
         U = qp.inputs(ref.z)
-        for name in ("clarabel", "daqp"):
-            other = mpcs[name]._qps[(10, -1)].solve(x0, soft=False)
+        for name in ("condensed", "clarabel", "daqp"):
+            other_qp = mpcs[name]._qps[(10, -1)]
+            other = other_qp.solve(x0, soft=False)
             assert other.status == "solved"
-            np.testing.assert_allclose(qp.inputs(other.z), U, rtol=0, atol=tol, err_msg=name)
+            np.testing.assert_allclose(other_qp.inputs(other.z), U, rtol=0, atol=tol, err_msg=name)
         bound |= bool(np.any(np.isclose(np.abs(U), pb.u_scale, rtol=1e-9)))
     assert bound
+
+
+# -- the condensed QP ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "env_id",
+    [
+        "lqbench/DoubleIntegrator-Sat-v1",
+        "lqbench/Random-Sat-v0",
+        "lqbench/Quadrotor-Sat-v1",
+        "lqbench/CartPole-Sat-v1",
+    ],
+)
+@pytest.mark.parametrize("length", [1, 2, 7, 30])
+def test_condensed_and_sparse_qps_have_the_same_plan(env_id, length):
+    """Eliminating states changes the variables, not the problem: on random states (3 sigma,
+    boxes bind) the condensed QP's inputs, at the chosen block length and (short horizons)
+    one step per block and fully condensed, are those of the sparse QP solved exactly (DAQP,
+    active set). OSQP's plan is polished where a box binds (the same active set's KKT
+    system, refined: measured below 1e-10 of the box, tested at 1e-9; one step per block on
+    CartPole's 30 steps is ill-conditioned enough to leave 2e-9); where none binds OSQP
+    does not polish and stops at its 1e-8 residuals (measured up to 2e-8 of the box, tested
+    at 1e-7). (OSQP on the sparse QP runs out of iterations on one of these CartPole states
+    at 30 steps; on the condensed one it does not.)"""
+    pb = gym.make(env_id).unwrapped.problem
+    args = (pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, length)
+    sets = {"input_set": pb.input_set, "state_set": None, "terminal_set": None}
+    sparse = HorizonQP(*args, **sets, solver="daqp")
+    blocks = [None] + ([1, length] if length <= 7 else [])
+    X = 3 * np.random.default_rng(11).multivariate_normal(np.zeros(pb.n), pb.x0_cov, size=4)
+    bound = False
+    for block in blocks:
+        condensed = CondensedQP(*args, input_set=pb.input_set, block=block)
+        for x0 in X:
+            ref, sol = sparse.solve(x0, soft=False), condensed.solve(x0)
+            assert ref.status == sol.status == "solved"
+            U = sparse.inputs(ref.z)
+            binds = bool(np.any(np.isclose(np.abs(U), pb.u_scale, rtol=1e-9)))
+            np.testing.assert_allclose(
+                condensed.inputs(sol.z), U, rtol=0,
+                atol=(1e-9 if binds else 1e-7) * np.max(pb.u_scale), err_msg=f"block {block}",
+            )  # fmt: skip
+            bound |= binds
+    assert bound
+
+
+def test_block_length_spans_short_and_long_horizons():
+    """Short horizons are condensed fully (one dense block beats links); long ones are cut
+    into blocks of about ``2n/m`` steps, so the KKT matrix grows linearly in the horizon."""
+    assert block_length(5, n=4, m=2) == 5
+    assert block_length(1, n=12, m=4) == 1
+    for n, m in ((2, 1), (4, 2), (12, 4)):
+        assert abs(block_length(300, n, m) - 2 * n / m) <= 2, (n, m)
+
+
+@pytest.mark.parametrize("warm_start", [True, False])
+def test_condensed_mpc_equals_sparse_mpc_in_closed_loop(warm_start):
+    """Closed loop on a finite-horizon saturated task (terminal weight ``P_{k+N}`` moving
+    with time, horizons shrinking to 1 at the end, warm starts shifted across lengths):
+    the two formulations apply the same inputs, to float32 actions."""
+    pb = det_random(horizon=25).replace(Qf=3.0 * make_task("Random").terminal_weight)
+    condensed = MPC.from_problem(pb, horizon=10, warm_start=warm_start)
+    sparse = MPC.from_problem(pb, horizon=10, warm_start=warm_start, formulation="sparse")
+    assert isinstance(next(iter(condensed._qps.values())), CondensedQP)
+    for seed in (0, 1):
+        _, a_cond, a_sparse = rollout(condensed, pb, seed, other=sparse)
+        np.testing.assert_allclose(a_cond, a_sparse, rtol=F32, atol=1e-9)
+        assert np.any(np.isclose(np.abs(a_cond), 1.0, rtol=F32))  # actions are u / u_scale
+    assert condensed.statistics()["status"] == {"solved": 2 * pb.horizon}
+    assert len(condensed._qps) > 1  # shorter lengths near the end were solved
 
 
 # -- soft constraints and infeasibility ---------------------------------------------------------
@@ -342,11 +416,23 @@ def test_bad_terminal_set_is_named(di):
         ({"solver": "gurobi"}, r"solver of MPC must be 'osqp' or one of"),
         ({"settings": {"eps_absolute": 1e-6}}, r"settings of MPC: Unrecognized settings"),
         ({"warm_start": "yes"}, r"warm_start of MPC must be True or False"),
+        ({"formulation": "dense"}, r"formulation of MPC must be one of \['auto', 'sparse', "),
+        (
+            {"formulation": "condensed", "terminal_set": Polytope.box(-np.ones(2), np.ones(2))},
+            r"formulation='condensed' of MPC needs constraints on the inputs only; found a "
+            r"terminal set",
+        ),
     ],
 )
 def test_bad_options_are_named(di, options, match):
     with pytest.raises(MPCError, match=match):
         MPC.from_problem(di, **options)
+
+
+def test_condensed_formulation_with_a_state_set_is_named():
+    with pytest.raises(MPCError, match=r"needs constraints on the inputs only; found a state set"):
+        MPC.from_problem(speed_limited(), formulation="condensed")
+    assert isinstance(MPC.from_problem(speed_limited())._qps[(10, -1)], HorizonQP)
 
 
 def test_max_horizon_below_horizon_is_named(di):
