@@ -1,7 +1,9 @@
 """MPC time per step: lqbench's OSQP formulations (the default partially condensed QP, warm
 and cold, and the sparse one, warm) against the same QP written in cvxpy (``cp.Parameter``
 initial state, solved by OSQP through cvxpy with the same tolerances and polishing, cvxpy's
-own warm start), side by side in one run.
+own warm start), side by side in one run. The condensed QP stops ADMM at ``LOOSE_EPS`` and
+keeps the polished plan only where it meets the KKT conditions at the tight tolerances (else
+ADMM goes on to them): its plan is at least as accurate as the tight single-stage solve.
 
 Run: ``.venv/bin/python benchmarks/bench_mpc.py [--quick]`` (about a minute). Every variant
 acts on the same sequence of states: a closed-loop episode of the registered task recorded once

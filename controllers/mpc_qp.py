@@ -33,6 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 import osqp
 import scipy.sparse as sp
+import scipy.sparse.linalg
 from numpy.typing import NDArray
 
 from lqbench.lq.polytope import Polytope
@@ -56,6 +57,14 @@ OSQP_SETTINGS = {
 #: so (status ``"solved (fallback)"``). An interior-point solver (Clarabel) was tried and
 #: declared some of these soft, always feasible QPs infeasible.
 FALLBACK_SOLVER = "daqp"
+
+#: Where ``_OSQPProblem._two_stage`` is set (``CondensedQP``), ADMM stops at this looser
+#: tolerance and the polished plan is kept only if it passes the KKT check at the tight
+#: tolerances (``_exact``: residuals, and multipliers of the right sign on active rows
+#: only); otherwise ADMM goes on from where it stopped to the tight tolerances. Polishing
+#: needs only the active set, which ADMM finds long before its residuals reach 1e-8; the
+#: plan is then the same, in half the iterations.
+LOOSE_EPS = 1e-5
 
 #: Solvers reached through qpsolvers on the same QP (a fresh solve each step, no warm start).
 QPSOLVERS = ("clarabel", "daqp")
@@ -92,6 +101,9 @@ class _OSQPProblem:
     Ac: sp.csc_matrix
     P_upper: sp.csc_matrix
     slack_mask: NDArray[np.bool_]
+    has_slack: bool
+    #: Whether OSQP solves in two stages (``LOOSE_EPS``, then the tight tolerances if needed).
+    _two_stage = False
 
     def _setup(
         self, solver: str, settings: dict | None, q: NDArray, lower: NDArray, upper: NDArray
@@ -101,9 +113,19 @@ class _OSQPProblem:
         if solver == "osqp":
             self.settings = {**OSQP_SETTINGS, **self.settings}
         self._osqp: osqp.OSQP | None = None
-        if solver == "osqp":
-            self._osqp = osqp.OSQP()
-            self._osqp.setup(self.P_upper, q, self.Ac, lower, upper, **self.settings)
+        self._tight: dict[str, float] | None = None
+        if solver != "osqp":
+            return
+        setup = dict(self.settings)
+        tight = {key: float(setup[key]) for key in ("eps_abs", "eps_rel")}
+        if self._two_stage and setup["polishing"] and min(tight.values()) < LOOSE_EPS:
+            self._tight = tight
+            self._P_full = self.P.tocsc()
+            self._equal = lower == upper  # the links; an x_0 moves their value only
+            self._kkt: scipy.sparse.linalg.SuperLU | None = None
+            setup.update(eps_abs=LOOSE_EPS, eps_rel=LOOSE_EPS)
+        self._osqp = osqp.OSQP()
+        self._osqp.setup(self.P_upper, q, self.Ac, lower, upper, **setup)
 
     @property
     def P(self) -> sp.csc_matrix:
@@ -127,6 +149,19 @@ class _OSQPProblem:
             z, y = warm
             solver.warm_start(x=z, y=np.zeros(self.Ac.shape[0]) if y is None else y)
         result = solver.solve(raise_error=False)
+        run_time, iterations = float(result.info.run_time), int(result.info.iter)
+        if self._tight is not None and result.info.status == "solved":
+            start = time.perf_counter()
+            exact = self._exact(result, q, lower, upper)
+            run_time += time.perf_counter() - start
+            if exact is not None:
+                z, y = exact
+                return Solution("solved", z, y, run_time, iterations, self._slack(z))
+            solver.update_settings(**self._tight)
+            result = solver.solve(raise_error=False)
+            solver.update_settings(eps_abs=LOOSE_EPS, eps_rel=LOOSE_EPS)
+            run_time += float(result.info.run_time)
+            iterations += int(result.info.iter)
         status = result.info.status
         ok = status in ("solved", "solved inaccurate")
         infeasible = status in ("primal infeasible", "primal infeasible inaccurate")
@@ -134,20 +169,49 @@ class _OSQPProblem:
             # stopped short (iteration limit, stalled): solved exactly by the fallback; an
             # inaccurate plan is kept only if the fallback fails too
             fallback = self._solve_qpsolvers(q, lower, upper, FALLBACK_SOLVER, {})
-            fallback.solve_time += float(result.info.run_time)
-            fallback.iterations += int(result.info.iter)
+            fallback.solve_time += run_time
+            fallback.iterations += iterations
             if fallback.solved:
                 fallback.status = "solved (fallback)"
             if fallback.solved or not ok:
                 return fallback
         z = result.x if ok else np.full(self.nz, np.nan)
         y = result.y if ok else np.zeros(self.Ac.shape[0])
-        return Solution(
-            status, z, y, float(result.info.run_time), int(result.info.iter), self._slack(z)
-        )
+        return Solution(status, z, y, run_time, iterations, self._slack(z))
+
+    def _exact(
+        self, result: object, q: NDArray, lower: NDArray, upper: NDArray
+    ) -> tuple[NDArray, NDArray] | None:
+        """The plan of a loose solve where it is exact: polished, with the polished residuals
+        within the tight tolerances and nonzero multipliers only on rows at the bound their
+        sign names (``y > 0`` upper, ``y < 0`` lower): the KKT conditions. Where no
+        inequality row is active (OSQP does not polish then), the minimiser under the
+        equality rows alone (one solve with a factorisation kept per QP) if it meets the
+        other rows. None otherwise."""
+        assert self._tight is not None
+        eps = min(self._tight.values())  # absolute: stricter than OSQP's relative rule
+        z, y, info = result.x, result.y, result.info
+        inequality = y[~self._equal]
+        if info.status_polish == 1 and max(info.prim_res, info.dual_res) <= eps:
+            Az = self.Ac @ z
+            wrong = ((y > 0) & (upper - Az > eps)) | ((y < 0) & (Az - lower > eps))
+            return None if np.any(wrong) else (z, y)
+        if np.any(inequality != 0):
+            return None
+        if self._kkt is None:
+            E = self.Ac[self._equal]
+            K = sp.bmat([[self._P_full, E.T], [E, None]], format="csc")
+            self._kkt = scipy.sparse.linalg.splu(K)
+        sol = self._kkt.solve(np.concatenate([-q, upper[self._equal]]))
+        z, y = sol[: self.nz], np.zeros(self.Ac.shape[0])
+        y[self._equal] = sol[self.nz :]
+        Az = self.Ac @ z
+        return (z, y) if np.all((Az >= lower - eps) & (Az <= upper + eps)) else None
 
     def _slack(self, z: NDArray[np.float64]) -> float:
-        return float(np.max(z[self.slack_mask], initial=0.0)) if np.all(np.isfinite(z)) else 0.0
+        if not self.has_slack or not np.all(np.isfinite(z)):
+            return 0.0
+        return float(np.max(z[self.slack_mask], initial=0.0))
 
     def _solve_qpsolvers(
         self,
@@ -437,6 +501,7 @@ class CondensedQP(_OSQPProblem):
     """
 
     has_slack = False
+    _two_stage = True
 
     def __init__(
         self,
@@ -545,6 +610,8 @@ class CondensedQP(_OSQPProblem):
             self._qx = self._c2 * M[self.n :, : self.n]
         if self._osqp is not None:
             self._osqp.update(Px=values, Px_idx=self._terminal_idx)
+        if self._tight is not None:
+            self._P_full, self._kkt = self.P.tocsc(), None
         self.terminal_key = key
 
     def q(self, x0: NDArray[np.float64], rho: float | None = None) -> NDArray[np.float64]:

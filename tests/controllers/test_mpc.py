@@ -4,6 +4,8 @@ solvers, soft constraints, certification, and bad input."""
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -270,6 +272,41 @@ def test_condensed_and_sparse_qps_have_the_same_plan(env_id, length):
             )  # fmt: skip
             bound |= binds
     assert bound
+
+
+def test_the_loose_stage_keeps_only_plans_meeting_the_kkt_conditions():
+    """The exact plan (DAQP's, its multipliers from stationarity) passes the check; the same
+    plan with a bound multiplier of the wrong sign, or off by 1e-6, does not; with no box
+    active the equality-constrained minimiser is returned, and only if it meets the box."""
+    pb = gym.make("lqbench/Random-Sat-v0").unwrapped.problem
+    qp = CondensedQP(pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, 12, input_set=pb.input_set)
+    x0 = 3 * np.sqrt(np.diag(pb.x0_cov))
+    sol = qp.solve(x0)
+    lower, upper = qp.bounds(x0)
+    q, z, y = qp.q(x0), sol.z, sol.y
+    active = np.flatnonzero(~qp._equal & (y != 0))
+    assert active.size > 0
+
+    def result(z, y, polished=1):
+        residual = float(np.max(np.abs(qp.P @ z + q + qp.Ac.T @ y)))
+        info = SimpleNamespace(status_polish=polished, prim_res=0.0, dual_res=residual)
+        return SimpleNamespace(x=z, y=y, info=info)
+
+    assert qp._exact(result(z, y), q, lower, upper) is not None
+    flipped = y.copy()
+    flipped[active[0]] *= -1
+    assert qp._exact(result(z, flipped), q, lower, upper) is None
+    assert qp._exact(result(z + 1e-6, y), q, lower, upper) is None
+    # no active row: the minimiser under the links, here outside the box, is refused
+    free = y.copy()
+    free[~qp._equal] = 0.0
+    assert qp._exact(result(z, free, polished=0), q, lower, upper) is None
+    x_small = 1e-3 * x0
+    lower, upper = qp.bounds(x_small)
+    exact = qp._exact(result(z, free, polished=0), qp.q(x_small), lower, upper)
+    assert exact is not None
+    K = LQR.from_problem(pb.replace(saturate=False)).K
+    np.testing.assert_allclose(exact[0][: pb.m], -K @ x_small, rtol=1e-9)
 
 
 def test_block_length_spans_short_and_long_horizons():
