@@ -27,8 +27,10 @@ smallest dense blocks of the KKT matrix, whose size sets the cost of every ADMM 
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import osqp
@@ -63,11 +65,27 @@ FALLBACK_SOLVER = "daqp"
 #: tolerances (``_exact``: residuals, and multipliers of the right sign on active rows
 #: only); otherwise ADMM goes on from where it stopped to the tight tolerances. Polishing
 #: needs only the active set, which ADMM finds long before its residuals reach 1e-8; the
-#: plan is then the same, in half the iterations.
-LOOSE_EPS = 1e-5
+#: plan is then the same (to float32 on every registered -Sat task, N = 10, 30, 100), in a
+#: third to a half of the iterations. The loose stage checks termination every
+#: ``LOOSE_CHECK`` iterations (OSQP's default 25 would cap the saving).
+LOOSE_EPS = 1e-3
+LOOSE_CHECK = 10
 
 #: Solvers reached through qpsolvers on the same QP (a fresh solve each step, no warm start).
 QPSOLVERS = ("clarabel", "daqp")
+
+
+class _Discard:
+    """A text stream that drops what is written to it."""
+
+    def write(self, text: str) -> int:
+        return len(text)
+
+    def flush(self) -> None:
+        pass
+
+
+_DISCARD = _Discard()
 
 
 class MPCError(ValueError):
@@ -124,6 +142,8 @@ class _OSQPProblem:
             self._equal = lower == upper  # the links; an x_0 moves their value only
             self._kkt: scipy.sparse.linalg.SuperLU | None = None
             setup.update(eps_abs=LOOSE_EPS, eps_rel=LOOSE_EPS)
+            if "check_termination" not in (settings or {}):
+                setup["check_termination"] = LOOSE_CHECK
         self._osqp = osqp.OSQP()
         self._osqp.setup(self.P_upper, q, self.Ac, lower, upper, **setup)
 
@@ -148,7 +168,7 @@ class _OSQPProblem:
         if warm is not None:
             z, y = warm
             solver.warm_start(x=z, y=np.zeros(self.Ac.shape[0]) if y is None else y)
-        result = solver.solve(raise_error=False)
+        result = self._run()
         run_time, iterations = float(result.info.run_time), int(result.info.iter)
         if self._tight is not None and result.info.status == "solved":
             start = time.perf_counter()
@@ -158,7 +178,7 @@ class _OSQPProblem:
                 z, y = exact
                 return Solution("solved", z, y, run_time, iterations, self._slack(z))
             solver.update_settings(**self._tight)
-            result = solver.solve(raise_error=False)
+            result = self._run()
             solver.update_settings(eps_abs=LOOSE_EPS, eps_rel=LOOSE_EPS)
             run_time += float(result.info.run_time)
             iterations += int(result.info.iter)
@@ -179,8 +199,17 @@ class _OSQPProblem:
         y = result.y if ok else np.zeros(self.Ac.shape[0])
         return Solution(status, z, y, run_time, iterations, self._slack(z))
 
+    def _run(self) -> Any:
+        """One OSQP solve. OSQP writes "Polishing not needed" to ``sys.stdout`` whenever no
+        row is active, whatever ``verbose`` says: that is discarded unless ``verbose``."""
+        assert self._osqp is not None
+        if self.settings.get("verbose"):
+            return self._osqp.solve(raise_error=False)
+        with contextlib.redirect_stdout(_DISCARD):
+            return self._osqp.solve(raise_error=False)
+
     def _exact(
-        self, result: object, q: NDArray, lower: NDArray, upper: NDArray
+        self, result: Any, q: NDArray, lower: NDArray, upper: NDArray
     ) -> tuple[NDArray, NDArray] | None:
         """The plan of a loose solve where it is exact: polished, with the polished residuals
         within the tight tolerances and nonzero multipliers only on rows at the bound their
@@ -450,13 +479,15 @@ def block_length(length: int, n: int, m: int) -> int:
     """The block length ``k`` of the ``length``-step ``CondensedQP`` of a plant with ``n``
     states and ``m`` inputs: the one with the smallest sum of squared dense block sizes of the
     KKT matrix, a block ``b`` being its ``k_b m`` inputs, its start state (``b > 0``) and the
-    link to the next block (``b < B - 1``); the largest ``k`` on ties. Roughly ``k = 2n/m``
-    on long horizons, ``k = L`` (fully condensed) on short ones."""
+    link to the next block (``b < B - 1``); on ties, the smallest sum of cubed sizes (the
+    polishing factorises the KKT matrix of the active set at every solve), then the largest
+    ``k``. Roughly ``k = 2n/m`` on long horizons, ``k = L`` (fully condensed) on short ones."""
 
-    def cost(k: int) -> int:
+    def cost(k: int) -> tuple[int, int]:
         sizes = _block_sizes(length, k)
         last = len(sizes) - 1
-        return sum((kb * m + n * (b > 0) + n * (b < last)) ** 2 for b, kb in enumerate(sizes))
+        dims = [kb * m + n * (b > 0) + n * (b < last) for b, kb in enumerate(sizes)]
+        return sum(d**2 for d in dims), sum(d**3 for d in dims)
 
     return min(range(length, 0, -1), key=cost)
 

@@ -309,6 +309,25 @@ def test_the_loose_stage_keeps_only_plans_meeting_the_kkt_conditions():
     np.testing.assert_allclose(exact[0][: pb.m], -K @ x_small, rtol=1e-9)
 
 
+def test_a_loose_plan_that_fails_the_check_is_solved_on_to_the_tight_tolerances(monkeypatch):
+    """Where the check refuses the loose stage's plan, ADMM goes on from it to 1e-8: the
+    plan is DAQP's, after more iterations than the loose stage's."""
+    pb = gym.make("lqbench/Quadrotor-Sat-v1").unwrapped.problem
+    args = (pb.A, pb.B, pb.Q, pb.R, pb.N, pb.terminal_weight, 30)
+    qp = CondensedQP(*args, input_set=pb.input_set)
+    exact = HorizonQP(*args, input_set=pb.input_set, state_set=None, terminal_set=None,
+                      solver="daqp")  # fmt: skip
+    x0 = np.sqrt(np.diag(pb.x0_cov))  # one sigma: a few inputs bind, the loose plan passes
+    loose = qp.solve(x0)
+    monkeypatch.setattr(CondensedQP, "_exact", lambda self, *args: None)
+    tight = CondensedQP(*args, input_set=pb.input_set).solve(x0)
+    assert tight.status == "solved" and tight.iterations > loose.iterations
+    U = exact.inputs(exact.solve(x0, soft=False).z)
+    assert np.any(np.isclose(np.abs(U), pb.u_scale, rtol=1e-9))
+    for sol in (loose, tight):
+        np.testing.assert_allclose(qp.inputs(sol.z), U, rtol=0, atol=1e-9 * np.max(pb.u_scale))
+
+
 def test_block_length_spans_short_and_long_horizons():
     """Short horizons are condensed fully (one dense block beats links); long ones are cut
     into blocks of about ``2n/m`` steps, so the KKT matrix grows linearly in the horizon."""
