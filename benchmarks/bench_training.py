@@ -11,15 +11,15 @@ everywhere, one process, the contenders one after the other.
    hyperparameters three ways: the anchor, plain SB3 (``PPO("MlpPolicy",
    make_vec_env(ENV, n_envs))`` and ``model.learn``, no callback, no log); lqbench's learner
    alone (``SB3Learner.learn``: the training protocol's state-bound termination and reward
-   normalisation, so ``DummyVecEnv`` of wrapped single envs, no callback); and the run's
+   normalisation on the native vector env, no callback); and the run's
    whole training stage (``lqbench.experiments.training.train``: the learner with its
    callbacks, the learning curve of paired regret, TensorBoard logs and the saved model).
    The ratio is lqbench / plain SB3.
 2. Profile: one PPO run through ``run_sweep`` (train, final evaluation, the run's files), in
    this process, with wall-clock timers wrapped around the pieces: the training VecEnv's
-   ``reset``/``step_wait`` (env stepping: ``SB3VecEnv`` of a native vector env, or, under the
-   training protocol's state bound, SB3's ``DummyVecEnv`` of single envs with the bound and
-   ``Monitor`` wrappers, which is what ``EnvFactory.vector_env`` builds then), the policy's
+   ``reset``/``step_wait`` (env stepping: ``SB3VecEnv`` of the native vector env under the
+   training protocol's ``StateBoundVectorWrapper``, what ``EnvFactory.vector_env`` builds; a
+   plant without a native vector env would step ``DummyVecEnv``), the policy's
    ``forward`` and ``predict_values`` (rollout forward passes), ``PPO.train`` (gradient
    steps), the learning curve (``LearningCurve``: its reference costs and its points), the
    final evaluation's
@@ -238,8 +238,8 @@ def profile_table(budget: int, root: Path) -> list[str]:
         f"\nTarget: env stepping below {ENV_SHARE_TARGET:.0%} of the PPO training stage's "
         f"wall time: {env / stage:.1%}, {verdict}. (Other: SB3's rollout bookkeeping, "
         "VecNormalize, the callbacks; I/O inside the training stage is counted in I/O.) "
-        "Under the state bound the training env is DummyVecEnv of single envs, each step "
-        "through its wrappers in Python, not the native vector env."
+        "The training env is the native vector env under the state bound (SB3VecEnv of "
+        "StateBoundVectorWrapper)."
     )
     return rows
 

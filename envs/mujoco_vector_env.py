@@ -29,7 +29,7 @@ from lqbench.envs.mujoco_kernel import (
     tangent_states,
     terminal_costs,
 )
-from lqbench.envs.vector_env import check_batch_actions, spawn_seeds
+from lqbench.envs.vector_env import check_batch_actions, reset_rows, spawn_seeds, vector_info
 
 __all__ = ["MuJoCoQuadraticVectorEnv"]
 
@@ -161,6 +161,11 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         """The current state errors ``dx``, ``(num_envs, 2 nv)`` float64 (a copy)."""
         return self._dx.copy()
 
+    @property
+    def episode_steps(self) -> NDArray[np.int64]:
+        """The steps each env has taken in its current episode, ``(num_envs,)`` (a copy)."""
+        return self._k.copy()
+
     # -- reset -----------------------------------------------------------------------------
 
     def reset(
@@ -169,17 +174,24 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         seed: int | list[int] | None = None,
         options: dict[str, Any] | None = None,
     ) -> tuple[NDArray[np.float32], dict[str, Any]]:
-        """Reset every env.
+        """Reset every env, or the envs of ``options["reset_mask"]``.
 
         Args:
             seed: ``int`` s: env i is seeded with ``spawn_seeds(s, num_envs)[i]``; a list of
                 ``num_envs`` ints: env i is seeded with ``seed[i]``; None: the first call seeds
                 from OS entropy, later calls continue each env's generator.
-            options: Not supported (must be empty).
+            options: Empty, or ``{"reset_mask": mask}`` (Gymnasium's partial reset, in either
+                autoreset mode): a ``(num_envs,)`` bool array; only the envs it marks start a
+                new episode, each from its own generator (as the single env's ``reset()``),
+                the others go on with theirs. It takes no ``seed``.
         """
-        if options:
-            raise ValueError(f"{self.name}: reset takes no options; found {sorted(options)}")
         E = self.num_envs
+        rows = reset_rows(options, seed, E, bool(self._rngs), self.name)
+        if rows is not None:
+            for i in rows:
+                self._start_episode(i)
+            self._autoreset[rows] = False
+            return self._observation(rows), {}
         if isinstance(seed, int | np.integer) and not isinstance(seed, bool):
             super().reset(seed=int(seed))
             seeds: list[int | None] = list(spawn_seeds(int(seed), E))
@@ -239,8 +251,8 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         if self.autoreset_mode == AutoresetMode.NEXT_STEP:
             self._autoreset = ended
             everyone = np.ones(E, dtype=np.bool_)
-            return obs, rewards, terminated, truncated, _vector_info(entries, everyone)
-        info = _vector_info(entries, ~ended)
+            return obs, rewards, terminated, truncated, vector_info(entries, everyone)
+        info = vector_info(entries, ~ended)
         if ended.any():
             rows = np.flatnonzero(ended)
             final_obs = np.full(E, None, dtype=object)
@@ -251,7 +263,7 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
             info |= {
                 "final_obs": final_obs,
                 "_final_obs": ended,
-                "final_info": _vector_info(entries, ended),
+                "final_info": vector_info(entries, ended),
                 "_final_info": ended.copy(),
             }
         return obs, rewards, terminated, truncated, info
@@ -388,17 +400,3 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
     def close_extras(self, **kwargs: Any) -> None:
         if self._pool.rollout_ is not None:
             self._pool.close()
-
-
-def _vector_info(
-    entries: dict[str, tuple[NDArray, NDArray[np.bool_]]], keep: NDArray[np.bool_]
-) -> dict[str, Any]:
-    """Gymnasium's vector info of the envs ``keep``: for each key that one of them reports,
-    its values (0 where not reported) and the mask ``_key`` of the envs that report it."""
-    info: dict[str, Any] = {}
-    for key, (values, reported) in entries.items():
-        mask = reported & keep
-        if mask.any():
-            info[key] = np.where(mask, values, np.zeros_like(values))
-            info[f"_{key}"] = mask
-    return info

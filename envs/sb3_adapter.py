@@ -4,7 +4,7 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import gymnasium as gym
@@ -40,20 +40,33 @@ class SB3VecEnv(VecEnv):
     (``get_attr("problem")``, ``"observe"``, ``"time_aware"`` return one value per env);
     ``get_attr("state")`` returns each env's plant state.
 
+    A vector wrapper of a native env (the training protocol's ``StateBoundVectorWrapper``)
+    is stepped through; its attributes are the native env's.
+
     Args:
-        venv: The vector env; it is switched to ``SAME_STEP`` autoreset, SB3's convention.
+        venv: The vector env, switched to ``SAME_STEP`` autoreset (SB3's convention); or a
+            vector wrapper of one already in that mode (``set_same_step``).
     """
 
-    def __init__(self, venv: LinearQuadraticVectorEnv | MuJoCoQuadraticVectorEnv) -> None:
-        if not isinstance(venv, NATIVE_VECTOR_ENVS):
+    def __init__(self, venv: gym.vector.VectorEnv) -> None:
+        native = getattr(venv, "unwrapped", venv)
+        if not isinstance(native, NATIVE_VECTOR_ENVS):
             raise TypeError(
-                "venv must be a LinearQuadraticVectorEnv or a MuJoCoQuadraticVectorEnv; found "
-                f"{type(venv).__name__}"
+                "venv must be a LinearQuadraticVectorEnv or a MuJoCoQuadraticVectorEnv, or a "
+                f"vector wrapper of one; found {type(native).__name__}"
             )
-        venv.autoreset_mode = AutoresetMode.SAME_STEP
-        venv.metadata = {**venv.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
+        if venv is native:
+            set_same_step(native)
+        elif native.autoreset_mode != AutoresetMode.SAME_STEP:
+            raise ValueError(
+                f"{native.name}: a wrapped vector env must autoreset SAME_STEP (SB3's "
+                f"convention; set_same_step before wrapping it); found {native.autoreset_mode}"
+            )
         self.venv = venv
-        super().__init__(venv.num_envs, venv.single_observation_space, venv.single_action_space)
+        self.native = native
+        super().__init__(
+            native.num_envs, native.single_observation_space, native.single_action_space
+        )
         self._actions: NDArray[np.float32] | None = None
         self._returns = np.zeros(venv.num_envs)
         self._lengths = np.zeros(venv.num_envs, dtype=np.int64)
@@ -63,10 +76,10 @@ class SB3VecEnv(VecEnv):
 
     def reset(self) -> NDArray[np.float32]:
         if any(self._options):
-            raise ValueError(f"{self.venv.name}: reset takes no options; found {self._options}")
+            raise ValueError(f"{self.native.name}: reset takes no options; found {self._options}")
         given = [s for s in self._seeds if s is not None]
         if given and len(given) != self.num_envs:
-            raise ValueError(f"{self.venv.name}: seed all envs or none; found {self._seeds}")
+            raise ValueError(f"{self.native.name}: seed all envs or none; found {self._seeds}")
         obs, _ = self.venv.reset(seed=[int(s) for s in given] if given else None)
         self._reset_seeds()
         self._reset_options()
@@ -79,18 +92,18 @@ class SB3VecEnv(VecEnv):
 
     def step_wait(self) -> VecEnvStepReturn:
         if self._actions is None:
-            raise RuntimeError(f"{self.venv.name}: step_async() must come before step_wait()")
+            raise RuntimeError(f"{self.native.name}: step_async() must come before step_wait()")
         actions = self._actions
-        if actions.ndim == 1 and self.venv.problem.m == 1:  # SB3 may squeeze a 1-d action
+        if actions.ndim == 1 and self.native.problem.m == 1:  # SB3 may squeeze a 1-d action
             actions = actions[:, None]
         obs, rewards, terminated, truncated, info = self.venv.step(actions)
         self._actions = None
         done = terminated | truncated
         self._returns += rewards
         self._lengths += 1
-        infos = [{} for _ in range(self.num_envs)]
+        infos: list[dict[str, Any]] = [{"TimeLimit.truncated": False} for _ in range(self.num_envs)]
         _unbatch(info, infos)
-        if done.any():
+        if "final_info" in info:  # SAME_STEP: some episode ended
             _unbatch(info["final_info"], infos)
             t = round(time.time() - self._t_start, 6)
             for i in np.flatnonzero(done):
@@ -102,8 +115,8 @@ class SB3VecEnv(VecEnv):
                 }
             self._returns[done] = 0.0
             self._lengths[done] = 0
-        for i, entry in enumerate(infos):
-            entry["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+            for i in np.flatnonzero(truncated & ~terminated):
+                infos[i]["TimeLimit.truncated"] = True
         return obs, rewards.astype(np.float32), done, infos
 
     def close(self) -> None:
@@ -126,9 +139,9 @@ class SB3VecEnv(VecEnv):
     def get_attr(self, attr_name: str, indices: int | Iterable[int] | None = None) -> list[Any]:
         idx = self._indices(indices)
         if attr_name == "state":
-            states = self.venv.states
+            states = self.native.states
             return [states[i] for i in idx]
-        value = getattr(self.venv, attr_name)
+        value = getattr(self.native, attr_name)
         return [value for _ in idx]
 
     def set_attr(
@@ -136,10 +149,10 @@ class SB3VecEnv(VecEnv):
     ) -> None:
         if sorted(self._indices(indices)) != list(range(self.num_envs)):
             raise ValueError(
-                f"{self.venv.name}: set_attr sets {attr_name!r} for all envs at once (they share "
+                f"{self.native.name}: set_attr sets {attr_name!r} for all envs at once (they share "
                 f"one vector env); found indices {indices}"
             )
-        setattr(self.venv, attr_name, value)
+        setattr(self.native, attr_name, value)
 
     def env_method(
         self,
@@ -149,7 +162,7 @@ class SB3VecEnv(VecEnv):
         **method_kwargs: Any,
     ) -> list[Any]:
         """Call a method of the shared vector env once; its result is returned for each index."""
-        result = getattr(self.venv, method_name)(*method_args, **method_kwargs)
+        result = getattr(self.native, method_name)(*method_args, **method_kwargs)
         return [result for _ in self._indices(indices)]
 
     def env_is_wrapped(
@@ -159,8 +172,18 @@ class SB3VecEnv(VecEnv):
         return [issubclass(Monitor, wrapper_class) for _ in self._indices(indices)]
 
 
+def set_same_step(venv: LinearQuadraticVectorEnv | MuJoCoQuadraticVectorEnv) -> None:
+    """Switch a native vector env to ``SAME_STEP`` autoreset (SB3's convention)."""
+    venv.autoreset_mode = AutoresetMode.SAME_STEP
+    venv.metadata = {**venv.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
+
+
 def make_sb3_vec_env(
-    env_id: str, n_envs: int = 1, seed: int | None = None, **kwargs: Any
+    env_id: str,
+    n_envs: int = 1,
+    seed: int | None = None,
+    wrapper: Callable[[gym.vector.VectorEnv], gym.vector.VectorEnv] | None = None,
+    **kwargs: Any,
 ) -> SB3VecEnv:
     """The SB3 ``VecEnv`` of a registered id on the native vector env (``make_vec_env`` analogue).
 
@@ -168,12 +191,15 @@ def make_sb3_vec_env(
         env_id: A registered lqbench id.
         n_envs: Number of envs.
         seed: Env i is seeded with ``seed + i`` at the first reset (None: OS entropy).
+        wrapper: Applied to the native vector env (already ``SAME_STEP``), e.g. the training
+            protocol's ``StateBoundVectorWrapper``; None: none.
         **kwargs: Env keyword arguments (``observe``, ``time_aware``, plant arguments).
     """
     venv = gym.make_vec(
         env_id, num_envs=n_envs, vectorization_mode="vector_entry_point", **kwargs
     ).unwrapped
-    env = SB3VecEnv(venv)  # type: ignore[arg-type]
+    set_same_step(venv)  # type: ignore[arg-type]
+    env = SB3VecEnv(venv if wrapper is None else wrapper(venv))
     if seed is not None:
         env.seed(seed)
     return env
@@ -186,5 +212,7 @@ def _unbatch(info: dict[str, Any], infos: list[dict[str, Any]]) -> None:
     for key, values in info.items():
         if key.startswith("_") or key in ("final_obs", "final_info"):
             continue
-        for i in np.flatnonzero(info[f"_{key}"]):
-            infos[i][key] = values[i].item()
+        mask, entries = info[f"_{key}"].tolist(), values.tolist()  # Python scalars, as .item()
+        for entry, reported, value in zip(infos, mask, entries, strict=True):
+            if reported:
+                entry[key] = value

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -29,7 +30,7 @@ from lqbench.envs.problem import LQProblem
 from lqbench.envs.seeding import batched_streams, batched_streams_match
 from lqbench.lq.validation import psd_factor, real_array
 
-__all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "spawn_seeds"]
+__all__ = ["AutoresetMode", "LinearQuadraticVectorEnv", "reset_rows", "spawn_seeds", "vector_info"]
 
 _MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
 
@@ -151,8 +152,23 @@ class LinearQuadraticVectorEnv(VectorEnv):
         self._box = None if box is None else (box[0][:, None], box[1][:, None])
         self._reject = pb.constraints is not None and pb.constraints.reject_inputs
         self._rngs: list[np.random.Generator] = []
-        self._k = -1
-        self._done = False
+        self._w_rngs: list[np.random.Generator | None] = [None] * E
+        self._v_rngs: list[np.random.Generator | None] = [None] * E
+        # A clock counts the vector env's steps: the step of env i in its episode is the clock
+        # less its episode's start, and each env's noise block sits in a ring indexed by the
+        # clock (row i, column clock % NOISE_BLOCK), so the current noise of every env is one
+        # column, however far apart the envs' episodes are. Scalars say when the next block
+        # draw or episode end is due, so a step needs no per-env bookkeeping.
+        self._t = -1  # the clock: the index of the next step (the current observation's)
+        self._start = np.zeros(E, dtype=np.int64)  # each episode's first step
+        self._w_due = np.zeros(E, dtype=np.int64)  # the step at which env i draws its w block
+        self._v_due = np.zeros(E, dtype=np.int64)  # the observation at which it draws its v block
+        self._w_next = self._v_next = self._end_next = 0  # the earliest of each over the envs
+        self._autoreset = np.zeros(E, dtype=np.bool_)  # NEXT_STEP: reset at the next step
+        self._pending = False  # any of them
+        self._everyone = np.arange(E)
+        self._all = np.ones(E, dtype=np.bool_)
+        self._action_shape = (E, pb.m)
 
     @property
     def name(self) -> str:
@@ -166,6 +182,11 @@ class LinearQuadraticVectorEnv(VectorEnv):
         """The current plant states, ``(num_envs, n)`` float64 (a copy)."""
         return self._kernel.x.T.copy()
 
+    @property
+    def episode_steps(self) -> NDArray[np.int64]:
+        """The steps each env has taken in its current episode, ``(num_envs,)``."""
+        return self._t - self._start
+
     # -- reset -----------------------------------------------------------------------------
 
     def reset(
@@ -174,16 +195,21 @@ class LinearQuadraticVectorEnv(VectorEnv):
         seed: int | list[int] | None = None,
         options: dict[str, Any] | None = None,
     ) -> tuple[NDArray[np.float32], dict[str, Any]]:
-        """Reset every env.
+        """Reset every env, or the envs of ``options["reset_mask"]``.
 
         Args:
             seed: ``int`` s: env i is seeded with ``spawn_seeds(s, num_envs)[i]``; a list of
                 ``num_envs`` ints: env i is seeded with ``seed[i]`` directly; ``None``: the
                 first call seeds from OS entropy, later calls continue each env's generator.
-            options: Not supported (must be empty).
+            options: Empty, or ``{"reset_mask": mask}`` (Gymnasium's partial reset, in either
+                autoreset mode): a ``(num_envs,)`` bool array; only the envs it marks start a
+                new episode, each from its own generator (as the single env's ``reset()``),
+                the others go on with theirs. It takes no ``seed``.
         """
-        if options:
-            raise ValueError(f"{self.name}: reset takes no options; found {sorted(options)}")
+        rows = reset_rows(options, seed, self.num_envs, bool(self._rngs), self.name)
+        if rows is not None:
+            self._start_episodes(rows)
+            return self._observation(rows), {}
         if isinstance(seed, int | np.integer) and not isinstance(seed, bool):
             super().reset(seed=int(seed))
             seeds: list[int | None] = list(spawn_seeds(int(seed), self.num_envs))
@@ -201,39 +227,71 @@ class LinearQuadraticVectorEnv(VectorEnv):
                 )
         if seeds:
             self._rngs = [seeding.np_random(s)[0] for s in seeds]
-        self._start_episodes()
-        return self._observation(), {}
+        self._t = 0
+        self._start_episodes(self._everyone)
+        return self._observation(self._everyone), {}
 
-    def _start_episodes(self) -> None:
+    def _start_episodes(self, rows: NDArray[np.intp]) -> None:
+        """The next episode of the envs ``rows``, each from its own generator (the single
+        env's ``reset``)."""
         pb, kernel = self.problem, self._kernel
-        entropy = [episode_entropy(rng) for rng in self._rngs]
+        entropy = [episode_entropy(self._rngs[i]) for i in rows]
         factors = (self._x0_factor, self._w_factor, self._v_factor)
         wanted = tuple(c for c, f in enumerate(factors) if f is not None)
-        if batched_streams_match():
+        # batched seeding pays from about 2 envs per stream on (a few restarted envs, as the
+        # training protocol's bound restarts them, build theirs one by one: the same streams)
+        if rows.size > 2 * len(wanted) and batched_streams_match():
             built = dict(zip(wanted, batched_streams(entropy, wanted), strict=True))
-        else:  # a NumPy whose SeedSequence differs: build each env's streams one by one
+        else:  # few envs, or a NumPy whose SeedSequence differs: each env's streams in turn
             streams = [episode_streams(e) for e in entropy]
             built = {c: [s[c] for s in streams] for c in wanted}
+        whole = rows.size == self.num_envs
         if self._x0_columns is None:
-            kernel.x[:] = self._x0_mean
+            if whole:
+                kernel.x[:] = self._x0_mean
+            else:
+                kernel.x[:, rows] = self._x0_mean
         else:
-            z = np.empty((self.num_envs, pb.n))
-            for i, rng in enumerate(built[0]):
-                rng.standard_normal(out=z[i])
-            kernel.x[:] = affine_columns(self._x0_mean, self._x0_columns, z.T)
-        self._w_rngs, self._v_rngs = built.get(1, []), built.get(2, [])
-        self._k = 0
-        self._done = False
+            z = np.empty((rows.size, pb.n))
+            for j, rng in enumerate(built[0]):
+                rng.standard_normal(out=z[j])
+            x0 = affine_columns(self._x0_mean, self._x0_columns, z.T)
+            if whole:
+                kernel.x[:] = x0
+            else:
+                kernel.x[:, rows] = x0
+        for c, streams in ((1, self._w_rngs), (2, self._v_rngs)):
+            for i, rng in zip(rows, built.get(c, ()), strict=False):
+                streams[i] = rng
+        t = self._t
+        if whole:
+            self._start[:] = self._w_due[:] = self._v_due[:] = t
+            self._autoreset[:] = False
+        else:
+            self._start[rows] = self._w_due[rows] = self._v_due[rows] = t
+            self._autoreset[rows] = False
+        self._pending = bool(self._autoreset.any())
+        self._schedule()
 
-    def _draw(self, buf: NDArray | None, rngs: list, steps: int, factor: NDArray | None) -> None:
-        """Each env's next ``steps`` noise vectors into ``buf[i, :steps]``: ``noise_block``'s
-        draws and BLAS call, written in place (``factor`` is ``L'`` from ``noise_factor``)."""
-        if buf is None or factor is None:
-            return
-        z = np.empty((steps, factor.shape[0]))
-        for i, rng in enumerate(rngs):
-            rng.standard_normal(out=z)
-            np.matmul(z, factor, out=buf[i, :steps])
+    def _schedule(self) -> None:
+        """The earliest noise draws and episode end over the envs (after a change to them)."""
+        self._w_next, self._v_next = int(self._w_due.min()), int(self._v_due.min())
+        ends = self._start + self.problem.horizon
+        self._end_next = int(ends[~self._autoreset].min()) if not self._autoreset.all() else -1
+
+    def _draw(
+        self, ring: NDArray, rngs: list, due: NDArray, left: NDArray, factor: Any, at: int
+    ) -> None:
+        """The next noise block of each env ``i`` of ``due`` (``min(NOISE_BLOCK, left[i])``
+        vectors, ``noise_block``'s draws and BLAS call) into its ring row from column
+        ``at % NOISE_BLOCK`` on, wrapping around (``factor`` is ``L'`` from ``noise_factor``)."""
+        col = at % NOISE_BLOCK
+        for i in due:
+            steps = min(NOISE_BLOCK, int(left[i]))
+            block = rngs[i].standard_normal((steps, factor.shape[0])) @ factor
+            first = min(steps, NOISE_BLOCK - col)
+            ring[i, col : col + first] = block[:first]
+            ring[i, : steps - first] = block[first:]
 
     # -- step ------------------------------------------------------------------------------
 
@@ -242,83 +300,205 @@ class LinearQuadraticVectorEnv(VectorEnv):
     ) -> tuple[
         NDArray[np.float32], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_], dict
     ]:
-        pb, E = self.problem, self.num_envs
-        if self._k < 0:
+        pb, E, T, t = self.problem, self.num_envs, self.problem.horizon, self._t
+        if t < 0:
             raise RuntimeError(f"{self.name}: call reset() before step()")
-        a = self._check_actions(actions)
-        zeros = np.zeros(E, dtype=np.bool_)
-        if self._done:  # NEXT_STEP: this step only resets
-            self._start_episodes()
-            return self._observation(), np.zeros(E), zeros, zeros.copy(), {}
-        kernel, k = self._kernel, self._k
+        a, peak = self._check_actions(actions)
+        restart = self._autoreset.copy() if self._pending else None  # NEXT_STEP: only reset
+        stepping = None if restart is None else ~restart  # None: every env steps
+        if stepping is not None and not stepping.any():  # every episode over
+            self._t = t + 1
+            self._start_episodes(self._everyone)
+            zeros = np.zeros(E, dtype=np.bool_)
+            return self._observation(self._everyone), np.zeros(E), zeros, zeros.copy(), {}
+        entries: dict[str, tuple[NDArray, NDArray[np.bool_] | None]] = {}
+        penalty = self._inputs(a, entries, stepping)
+        w = None
+        if self._w is not None:
+            if t == self._w_next:
+                due_now = self._w_due == t
+                due = np.flatnonzero(due_now if stepping is None else due_now & stepping)
+                self._draw(self._w, self._w_rngs, due, T - (t - self._start), self._w_factor, t)
+                self._w_due[due] += NOISE_BLOCK
+                self._w_next = int(self._w_due.min())
+            w = self._w[:, t % NOISE_BLOCK].T
+        cost = self._kernel.step(w).copy()
+        if penalty is not None:
+            cost += penalty
+        rewards = -cost
+        if restart is not None:
+            rewards[restart] = 0.0
+        self._t = t = t + 1
+        entries["cost"] = (cost, stepping)
+        bound = self.large_action
+        if bound is not None and peak > bound:
+            largest = np.abs(a).max(axis=1)
+            large = largest > bound
+            entries["large_action"] = (largest, large if stepping is None else stepping & large)
+        terminated = np.zeros(E, dtype=np.bool_)
+        truncated = np.zeros(E, dtype=np.bool_)
+        done = None
+        if t == self._end_next:
+            done = self._start == t - T
+            if stepping is not None:
+                done &= stepping
+            entries["terminal_cost"] = (terminal := self._kernel.terminal_cost(), done)
+            if pb.infinite_horizon:
+                truncated |= done
+            else:
+                rewards[done] -= terminal[done]
+                terminated |= done
+        if restart is not None:
+            self._start_episodes(np.flatnonzero(restart))
+        obs = self._observation(self._everyone)
+        if done is None:
+            return obs, rewards, terminated, truncated, vector_info(entries)
+        if self.autoreset_mode == AutoresetMode.NEXT_STEP:
+            self._autoreset |= done
+            self._pending = True
+            self._schedule()
+            return obs, rewards, terminated, truncated, vector_info(entries)
+        rows = np.flatnonzero(done)
+        final_obs = np.full(E, None, dtype=object)
+        for i in rows:
+            final_obs[i] = obs[i].copy()
+        info = vector_info(entries, ~done)
+        info |= {
+            "final_obs": final_obs,
+            "_final_obs": done,
+            "final_info": vector_info(entries, done),
+            "_final_info": done.copy(),
+        }
+        self._start_episodes(rows)
+        obs[rows] = self._observation(rows)[rows]
+        return obs, rewards, terminated, truncated, info
+
+    def _inputs(
+        self,
+        a: NDArray[np.float64],
+        entries: dict[str, tuple[NDArray, NDArray[np.bool_] | None]],
+        stepping: NDArray[np.bool_] | None,
+    ) -> NDArray | None:
+        """Write every env's admissible input ``u = u_scale a`` into the kernel; on a task with
+        a state set, the entry ``state_violation`` of the envs ``stepping`` (None: all) and the
+        penalty, both on the pre-step states."""
+        pb, kernel = self.problem, self._kernel
         u = kernel.z[pb.n :]
         np.multiply(a.T, self._u_scale, out=u)
         if self._box is not None and not self._reject:  # one clip for all envs
             np.clip(u, self._box[0], self._box[1], out=u)
         elif pb.input_set is not None:
             u[:] = admissible_input(pb, u.T, action=a, owner=self.name)[0].T
-        info: dict[str, Any] = {}
-        penalty = None
-        if pb.state_set is not None:  # on the pre-step states, before the kernel advances them
-            violation, penalty = state_terms(pb, kernel.x)
-            info["state_violation"] = violation
-            info["_state_violation"] = np.ones(E, dtype=np.bool_)
-        if k % NOISE_BLOCK == 0:
-            self._draw(self._w, self._w_rngs, min(NOISE_BLOCK, pb.horizon - k), self._w_factor)
-        w = None if self._w is None else self._w[:, k % NOISE_BLOCK].T
-        cost = kernel.step(w).copy()
-        if penalty is not None:
-            cost += penalty
-        self._k += 1
-        rewards = -cost
-        info["cost"], info["_cost"] = cost, np.ones(E, dtype=np.bool_)
-        bound = self.large_action
-        if bound is not None and (a.max() > bound or a.min() < -bound):  # two cheap reductions
-            largest = np.abs(a).max(axis=1)
-            info["large_action"] = largest
-            info["_large_action"] = largest > bound
-        done = self._k == pb.horizon
-        terminated, truncated = zeros, zeros.copy()
-        if done:
-            terminal = kernel.terminal_cost()
-            info["terminal_cost"] = terminal
-            info["_terminal_cost"] = np.ones(E, dtype=np.bool_)
-            if pb.infinite_horizon:
-                truncated[:] = True
-            else:
-                rewards -= terminal
-                terminated[:] = True
-        obs = self._observation()
-        if done and self.autoreset_mode == AutoresetMode.SAME_STEP:
-            final_obs = np.empty(E, dtype=object)
-            final_obs[:] = list(obs)
-            mask = np.ones(E, dtype=np.bool_)
-            info = {"final_obs": final_obs, "_final_obs": mask, "final_info": info}
-            info["_final_info"] = mask.copy()
-            self._start_episodes()
-            obs = self._observation()
-        elif done:
-            self._done = True
-        return obs, rewards, terminated, truncated, info
+        if pb.state_set is None:
+            return None
+        violation, penalty = state_terms(pb, kernel.x)
+        entries["state_violation"] = (violation, stepping)
+        return penalty
 
-    def _check_actions(self, actions: Any) -> NDArray[np.float64]:
-        return check_batch_actions(actions, self.num_envs, self.problem.m, "m", self.name)
+    def _check_actions(self, actions: Any) -> tuple[NDArray[np.float64], float]:
+        """The actions as float64 ``(num_envs, m)`` and their largest magnitude; bad actions
+        are refused (``check_batch_actions``)."""
+        if (
+            type(actions) is np.ndarray
+            and actions.shape == self._action_shape
+            and actions.dtype.kind == "f"
+        ):  # the common case, checked by one reduction
+            a = actions.astype(np.float64)
+            peak = float(np.abs(a).max())  # NaN and inf propagate
+            if math.isfinite(peak):
+                return a, peak
+        a = check_batch_actions(actions, self.num_envs, self.problem.m, "m", self.name)
+        return a, float(np.abs(a).max())
 
-    def _observation(self) -> NDArray[np.float32]:
-        pb, k, E = self.problem, self._k, self.num_envs
+    def _observation(self, rows: NDArray[np.intp]) -> NDArray[np.float32]:
+        """The observations of every env; ``rows``, the envs just stepped or reset, draw their
+        sensor noise block where due (the single env's ``_observation``)."""
+        pb, t, E = self.problem, self._t, self.num_envs
         if self.observe == "state":
+            if not self.time_aware:
+                return np.ascontiguousarray(self._kernel.z[: pb.n].T, dtype=np.float32)
             values = self._kernel.x
         else:
-            if k % NOISE_BLOCK == 0:
-                steps = min(NOISE_BLOCK, pb.horizon + 1 - k)
-                self._draw(self._v, self._v_rngs, steps, self._v_factor)
-            v = None if self._v is None else self._v[:, k % NOISE_BLOCK].T
+            v = None
+            if self._v is not None:
+                if t == self._v_next:
+                    due = rows[self._v_due[rows] == t]
+                    left = pb.horizon + 1 - (t - self._start)
+                    self._draw(self._v, self._v_rngs, due, left, self._v_factor, t)
+                    self._v_due[due] += NOISE_BLOCK
+                    self._v_next = int(self._v_due.min())
+                v = self._v[:, t % NOISE_BLOCK].T
             values = self._kernel.output(v)
         obs = np.empty((E, self.single_observation_space.shape[0]), dtype=np.float32)
         obs[:, : values.shape[0]] = values.T
         if self.time_aware:
-            obs[:, -1] = k / pb.horizon
+            obs[:, -1] = (t - self._start) / pb.horizon
         return obs
+
+
+def reset_rows(
+    options: dict[str, Any] | None, seed: Any, num_envs: int, started: bool, name: str
+) -> NDArray[np.intp] | None:
+    """The envs a partial reset restarts (``options["reset_mask"]``), or None for a full reset.
+
+    Refused by a clear error: other options; a mask that is not a ``(num_envs,)`` bool array
+    with some True; a seed with it; a partial reset before the first full one.
+
+    Args:
+        options: ``reset``'s options.
+        seed: The ``seed`` given with them (None with a mask: the envs continue their own
+            generators).
+        num_envs: Envs of the batch.
+        started: Whether a full reset came before.
+        name: The env's name in the messages.
+    """
+    others = sorted(set(options or {}) - {"reset_mask"})
+    if others:
+        raise ValueError(f"{name}: reset takes no options but reset_mask; found {others}")
+    mask = (options or {}).get("reset_mask")
+    if mask is None:
+        return None
+    if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_ or mask.shape != (num_envs,):
+        found = (
+            f"{type(mask).__name__} of dtype {mask.dtype} and shape {mask.shape}"
+            if isinstance(mask, np.ndarray)
+            else type(mask).__name__
+        )
+        raise ValueError(
+            f"{name}: options['reset_mask'] must be a bool numpy array of shape "
+            f"(num_envs,) = ({num_envs},); found {found}"
+        )
+    if not mask.any():
+        raise ValueError(f"{name}: options['reset_mask'] must mark at least one env; found none")
+    if seed is not None:
+        raise ValueError(
+            f"{name}: a reset with options['reset_mask'] takes no seed (the envs it marks "
+            f"continue their own generators); found seed={seed!r}"
+        )
+    if not started:
+        raise RuntimeError(f"{name}: call reset() without reset_mask before a partial reset")
+    return np.flatnonzero(mask)
+
+
+def vector_info(
+    entries: dict[str, tuple[NDArray, NDArray[np.bool_] | None]],
+    keep: NDArray[np.bool_] | None = None,
+) -> dict[str, Any]:
+    """Gymnasium's vector info of the envs ``keep`` (None: every env): for each key that one of
+    them reports, its values (0 where not reported) and the mask ``_key`` of the envs that
+    report it. An entry is ``(values, reported)``, ``reported`` None when every env reports."""
+    info: dict[str, Any] = {}
+    for key, (values, reported) in entries.items():
+        if reported is None and keep is None:  # the common case
+            info[key], info[f"_{key}"] = values, np.ones(values.shape[0], dtype=np.bool_)
+            continue
+        mask = keep if reported is None else reported if keep is None else reported & keep
+        if mask.all():
+            info[key], info[f"_{key}"] = values, mask.copy()
+        elif mask.any():
+            info[key] = np.where(mask, values, np.zeros_like(values))
+            info[f"_{key}"] = mask.copy()
+    return info
 
 
 def check_batch_actions(
@@ -340,7 +520,7 @@ def check_batch_actions(
             f"{name}: actions must have shape (num_envs, {width_name}) = ({num_envs}, {width}); "
             f"found shape {a.shape}"
         )
-    if not np.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
+    if not math.isfinite(a.sum()):  # one reduction in the common case; NaN and inf propagate
         bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
         if bad.size:  # else the sum overflowed on finite actions
             raise ValueError(

@@ -139,15 +139,16 @@ class EnvFactory:
     def vector_env(self, n_envs: int, seed: int) -> Any:
         """An SB3 ``VecEnv`` of ``n_envs`` envs, env ``i`` seeded ``seed + i``: the native
         batched vector env (``lqbench.envs.sb3_adapter``) where the task's ``PlantRecord`` has
-        one and no state bound ends episodes (the protocol's bound is a wrapper of the single
-        env), else SB3's ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding).
+        one, under the protocol's ``StateBoundVectorWrapper`` in a training factory, else
+        SB3's ``DummyVecEnv`` of single envs (``make_vec_env``, the same seeding). Either way
+        env ``i`` follows bit for bit the single env ``self()`` reset with ``seed + i``.
 
         This is the only place that builds batched training envs, so the vector env
         implementation is chosen here alone.
         """
         from lqbench.envs.registration import plant_record
 
-        if self.state_bound is not None or plant_record(self.spec.id).make_vector_env is None:
+        if plant_record(self.spec.id).make_vector_env is None:
             from stable_baselines3.common.env_util import make_vec_env
 
             if self.state_bound is not None:  # each env ends its own episode at the bound
@@ -157,7 +158,16 @@ class EnvFactory:
             return make_vec_env(make, n_envs, seed=seed, env_kwargs=self.spec.kwargs)
         from lqbench.envs.sb3_adapter import make_sb3_vec_env  # imports torch: only when used
 
-        return make_sb3_vec_env(self.spec.id, n_envs, seed, **self.spec.kwargs)
+        wrapper = None
+        if self.state_bound is not None:
+            from lqbench.experiments.protocol import StateBoundVectorWrapper, state_bound
+
+            def wrapper(venv: gym.vector.VectorEnv) -> gym.vector.VectorEnv:
+                if self._bound is None:
+                    self._bound = state_bound(venv.unwrapped.problem, self.state_bound)
+                return StateBoundVectorWrapper(venv, self._bound)
+
+        return make_sb3_vec_env(self.spec.id, n_envs, seed, wrapper=wrapper, **self.spec.kwargs)
 
 
 class Policy(Protocol):

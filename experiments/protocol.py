@@ -184,6 +184,111 @@ class StateBoundWrapper(gym.Wrapper):
         return obs, reward, terminated, truncated, info
 
 
+class StateBoundVectorWrapper(gym.vector.VectorWrapper):
+    """``StateBoundWrapper`` for a natively batched vector env: each env's episode ends at the
+    bound on its own, with the same penalty, and restarts at once.
+
+    The wrapped env must autoreset ``SAME_STEP`` (SB3's convention), have ``states`` (each
+    env's plant state) and ``episode_steps`` (the steps of each env's episode), and restart
+    single envs with ``reset(options={"reset_mask": m})``, as
+    ``LinearQuadraticVectorEnv`` and ``MuJoCoQuadraticVectorEnv`` do. An env that crosses the
+    bound before its episode's last step *terminates*: its reward is charged
+    ``bound.penalty(k)``, its last observation and info go to ``info["final_obs"]`` and
+    ``info["final_info"]`` (with ``"state_bound"``, the penalty), and it restarts from its own
+    generator. Env ``i`` thus follows bit for bit ``StateBoundWrapper`` of the single env it
+    reproduces.
+
+    Args:
+        env: The vector env of a task.
+        bound: Its ``StateBound``.
+
+    Raises:
+        ValueError: The env does not autoreset ``SAME_STEP`` or lacks those attributes.
+    """
+
+    def __init__(self, env: gym.vector.VectorEnv, bound: StateBound):
+        super().__init__(env)
+        native = env.unwrapped
+        name = getattr(native, "name", type(native).__name__)
+        mode = env.metadata.get("autoreset_mode")
+        if mode != gym.vector.AutoresetMode.SAME_STEP:
+            raise ValueError(
+                f"{name}: the state bound of a vector env needs autoreset mode SAME_STEP; "
+                f"found {mode}"
+            )
+        missing = [a for a in ("states", "episode_steps") if not hasattr(native, a)]
+        if missing:
+            raise ValueError(
+                f"{name}: the state bound of a vector env needs the plant states and the steps "
+                f"of each episode (attributes 'states', 'episode_steps'); found no {missing}"
+            )
+        self.bound = bound
+
+    def step(self, actions: Any) -> tuple[Any, NDArray, NDArray, NDArray, dict[str, Any]]:
+        obs, rewards, terminated, truncated, info = self.env.step(actions)
+        native = self.env.unwrapped
+        inside = np.abs(native.states) <= self.bound.bound  # NaN counts as outside
+        if inside.all():
+            return obs, rewards, terminated, truncated, info
+        crossed = ~inside.all(axis=1) & ~(terminated | truncated)
+        if not crossed.any():
+            return obs, rewards, terminated, truncated, info
+        rows = np.flatnonzero(crossed)
+        penalty = np.zeros(self.num_envs)
+        penalty[rows] = (self.bound.horizon - native.episode_steps[rows]) * self.bound.penalty_rate
+        rewards = rewards - penalty
+        terminated = terminated | crossed
+        info = _end_in_info(info, obs, crossed, {"state_bound": (penalty, crossed)})
+        new_obs, _ = self.env.reset(options={"reset_mask": crossed})
+        obs = obs.copy()
+        obs[rows] = new_obs[rows]
+        return obs, rewards, terminated, truncated, info
+
+
+def _end_in_info(
+    info: dict[str, Any],
+    obs: NDArray,
+    ending: NDArray[np.bool_],
+    extra: dict[str, tuple[NDArray, NDArray[np.bool_]]],
+) -> dict[str, Any]:
+    """A SAME_STEP vector info in which the envs ``ending`` also end their episodes: their
+    entries move from the top level to ``final_info`` (with ``extra``), their observations
+    to ``final_obs``."""
+    E = ending.shape[0]
+    top = {key: value for key, value in info.items() if key not in _FINAL}
+    final = dict(info.get("final_info", {}))
+    final_obs = info.get("final_obs", np.full(E, None, dtype=object)).copy()
+    final_mask = info.get("_final_obs", np.zeros(E, dtype=np.bool_)) | ending
+    for i in np.flatnonzero(ending):
+        final_obs[i] = obs[i].copy()
+    moving = {k: (top[k], top[f"_{k}"]) for k in top if not k.startswith("_")}
+    for key, (values, mask) in {**moving, **extra}.items():
+        take = mask & ending
+        if key in moving:
+            keep = mask & ~ending
+            if keep.any():
+                top[key], top[f"_{key}"] = np.where(keep, values, np.zeros_like(values)), keep
+            else:
+                del top[key], top[f"_{key}"]
+        if not take.any():
+            continue
+        if key in final:
+            final[key] = np.where(take, values, final[key])
+            final[f"_{key}"] = final[f"_{key}"] | take
+        else:
+            final[key] = np.where(take, values, np.zeros_like(values))
+            final[f"_{key}"] = take
+    return top | {
+        "final_obs": final_obs,
+        "_final_obs": final_mask,
+        "final_info": final,
+        "_final_info": final_mask.copy(),
+    }
+
+
+_FINAL = ("final_obs", "_final_obs", "final_info", "_final_info")
+
+
 def discount_floor(problem: LQProblem, gamma: float) -> float:
     """The exact relative regret of ``DiscountedLQR(gamma)``: what discounting alone costs.
 

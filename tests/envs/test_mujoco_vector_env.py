@@ -76,6 +76,41 @@ def test_vector_env_equals_sync_vector_env_of_single_envs_bitwise(plant, options
     vec.close()
 
 
+@pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
+def test_partial_resets_equal_sync_vector_env_bitwise(mode):
+    """``reset(options={"reset_mask": m})`` restarts only the marked envs from their own
+    generators (sensor noise blocks included), also right beside envs that just autoreset."""
+    spec, opts, E = _short("MuJoCoCartPole", 12), OPTIONS["po-finite"], 4
+    vec = MuJoCoQuadraticVectorEnv(spec, E, autoreset_mode=mode, **opts)
+    single = MuJoCoQuadraticEnv(spec, **opts)
+    sync = SyncVectorEnv([lambda: copy.deepcopy(single) for _ in range(E)], autoreset_mode=mode)
+    np.testing.assert_array_equal(vec.reset(seed=3)[0], sync.reset(seed=spawn_seeds(3, E))[0])
+    rng = np.random.default_rng(4)
+    ended, partial = np.zeros(E, dtype=bool), 0
+    for t in range(60):
+        mask = None
+        if t % 5 == 2 and t < 30:
+            mask = rng.random(E) < 0.4
+            mask[t % E] = True
+        elif ended.any() and not ended.all():
+            mask = ~ended
+        if mask is not None:
+            partial += 1
+            out_v, out_s = (
+                vec.reset(options={"reset_mask": mask}),
+                sync.reset(options={"reset_mask": mask}),
+            )
+            np.testing.assert_array_equal(out_v[0], out_s[0])
+        a = rng.uniform(-0.3, 0.3, (E, vec.model.nu)).astype(np.float32)
+        out_v, out_s = vec.step(a), sync.step(a)
+        for x, y in zip(out_v[:4], out_s[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
+        _assert_same_info(out_v[4], out_s[4])
+        ended = out_v[2] | out_v[3]
+    assert partial > 6
+    vec.close()
+
+
 @pytest.mark.parametrize("plant", PLANT_NAMES)
 def test_env_i_follows_the_single_env_across_noise_blocks_and_an_autoreset(plant):
     """Partially observed task (process and sensor noise) under the twin's LQR on the true
@@ -213,4 +248,7 @@ def test_step_before_reset_and_bad_reset_arguments():
     with pytest.raises(ValueError, match=r"list of num_envs=2 ints; found a list of 3"):
         venv.reset(seed=[1, 2, 3])
     with pytest.raises(ValueError, match=r"reset takes no options"):
-        venv.reset(options={"reset_mask": np.ones(2, bool)})
+        venv.reset(options={"other": np.ones(2, bool)})
+    venv.reset(seed=1)
+    with pytest.raises(ValueError, match=r"MuJoCoCartPole: options\['reset_mask'\] must be a bool"):
+        venv.reset(options={"reset_mask": np.ones(3, bool)})

@@ -64,6 +64,48 @@ def test_vector_env_equals_sync_vector_env_of_single_envs_bitwise(plant, variant
         _assert_same_info(out_v[4], out_s[4])
 
 
+@pytest.mark.parametrize("mode", [AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP])
+@pytest.mark.parametrize(("plant", "variant"), [*VARIANT_ENVS, ("CartPole", "po")])
+def test_partial_resets_equal_sync_vector_env_bitwise_as_episodes_drift_apart(plant, variant, mode):
+    """``reset(options={"reset_mask": m})`` restarts only the marked envs, each from its own
+    generator: the envs' episodes then end at different steps, across noise blocks, and every
+    step is still SyncVectorEnv's of single envs (observations, rewards, flags, infos)."""
+    horizon = NOISE_BLOCK + 7 if variant == "po" else 9
+    pb = make_task(plant, variant, horizon=horizon)
+    kwargs = {"time_aware": variant == "finite"}
+    E = 4
+    vec = LinearQuadraticVectorEnv(pb, E, autoreset_mode=mode, **kwargs)
+    sync = SyncVectorEnv(
+        [lambda: LinearQuadraticEnv(pb, **kwargs) for _ in range(E)], autoreset_mode=mode
+    )
+    np.testing.assert_array_equal(vec.reset(seed=3)[0], sync.reset(seed=spawn_seeds(3, E))[0])
+    rng = np.random.default_rng(2)
+    apart, ended = 0, np.zeros(E, dtype=bool)
+    for step in range(3 * horizon):
+        mask = None
+        if step % 4 == 1 and step < horizon:  # then the episodes run to their ends apart
+            mask = rng.random(E) < 0.4
+            mask[step % E] = True
+        elif ended.any() and not ended.all():  # the others, beside envs that just autoreset
+            mask = ~ended
+        if mask is not None:
+            out_v, out_s = (
+                vec.reset(options={"reset_mask": mask}),
+                sync.reset(options={"reset_mask": mask}),
+            )
+            np.testing.assert_array_equal(out_v[0], out_s[0])
+            assert out_v[1] == out_s[1] == {}
+        a = rng.uniform(-1, 1, (E, pb.m)).astype(np.float32)
+        out_v, out_s = vec.step(a), sync.step(a)
+        for x, y in zip(out_v[:4], out_s[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
+            assert x.dtype == y.dtype
+        _assert_same_info(out_v[4], out_s[4])
+        ended = out_v[2] | out_v[3]
+        apart += int(ended.any() and not ended.all())
+    assert apart > 0  # some steps end some episodes and not the others
+
+
 def test_env_i_follows_the_single_env_with_the_ith_spawned_seed_over_noise_blocks():
     """Bitwise states and costs over an episode longer than one noise block, then a reset."""
     pb = make_task("Random", horizon=NOISE_BLOCK + 5)
@@ -175,5 +217,20 @@ def test_step_before_reset_and_bad_reset_arguments(di):
         venv.step(np.zeros((2, 1), np.float32))
     with pytest.raises(ValueError, match=r"list of num_envs=2 ints; found a list of 3"):
         venv.reset(seed=[1, 2, 3])
-    with pytest.raises(ValueError, match=r"reset takes no options"):
+    with pytest.raises(RuntimeError, match=r"call reset\(\) without reset_mask"):
         venv.reset(options={"reset_mask": np.ones(2, bool)})
+    with pytest.raises(
+        ValueError, match=r"reset takes no options but reset_mask; found \['other'\]"
+    ):
+        venv.reset(options={"other": 1})
+    venv.reset(seed=0)
+    for mask, match in [
+        ([True, False], r"bool numpy array of shape \(num_envs,\) = \(2,\); found list"),
+        (np.ones(3, bool), r"found ndarray of dtype bool and shape \(3,\)"),
+        (np.ones(2), r"found ndarray of dtype float64 and shape \(2,\)"),
+        (np.zeros(2, bool), r"must mark at least one env; found none"),
+    ]:
+        with pytest.raises(ValueError, match=match):
+            venv.reset(options={"reset_mask": mask})
+    with pytest.raises(ValueError, match=r"takes no seed .* found seed=4"):
+        venv.reset(seed=4, options={"reset_mask": np.ones(2, bool)})

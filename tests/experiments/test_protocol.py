@@ -17,6 +17,7 @@ from lqbench.experiments.protocol import (
     FLOOR_TARGET,
     GAMMA_LADDER,
     MAX_BOUND_PROBABILITY,
+    StateBoundVectorWrapper,
     StateBoundWrapper,
     default_gamma,
     discount_floor,
@@ -115,6 +116,101 @@ def test_batched_training_envs_end_their_episodes_one_by_one():
         assert all(("state_bound" in i) == d for i, d in zip(infos, dones, strict=True))
     assert np.all(ended >= 1)  # random inputs lose the pole in every env
     venv.close()
+
+
+@pytest.mark.parametrize(
+    ("env_id", "multiple"),
+    [
+        (CARTPOLE, DEFAULT_STATE_BOUND),  # unstable: random inputs lose the pole
+        ("lqbench/CartPole-PO-v1", DEFAULT_STATE_BOUND),  # output noise, true-state bound
+        ("lqbench/DoubleIntegrator-Finite-v1", 1.5),  # terminal cost beside the bound
+        ("lqbench/ShearBuilding-Box-v1", 2.0),  # a state penalty and state_violation
+        ("lqbench/MuJoCoInvertedPendulum-v0", 1.0),  # lost (the region) beside the bound
+    ],
+)
+def test_batched_training_envs_are_dummy_vec_env_of_bounded_single_envs_bitwise(env_id, multiple):
+    """A training factory's batched env is the native vector env under
+    ``StateBoundVectorWrapper``, and env i is exactly ``DummyVecEnv``'s of bounded single
+    envs: observations, rewards (penalties included), dones and each info entry, as the
+    episodes end at the bound and at their ends apart and restart."""
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from lqbench.envs.sb3_adapter import SB3VecEnv
+
+    kwargs = {} if "MuJoCo" in env_id else {"horizon": 30}
+    factory = EnvFactory(EnvSpec(env_id, kwargs), state_bound=multiple)
+    E = 4
+    ours, ref = factory.vector_env(E, 11), make_vec_env(factory, E, seed=11)
+    assert isinstance(ours, SB3VecEnv) and isinstance(ours.venv, StateBoundVectorWrapper)
+    np.testing.assert_array_equal(ours.reset(), ref.reset())
+    rng = np.random.default_rng(3)
+    bounded, apart = 0, 0
+    for _ in range(120):
+        act = rng.uniform(-1, 1, (E, *ours.action_space.shape)).astype(np.float32)
+        (o1, r1, d1, i1), (o2, r2, d2, i2) = ours.step(act), ref.step(act)
+        for x, y in [(o1, o2), (r1, r2), (d1, d2)]:
+            np.testing.assert_array_equal(x, y)
+            assert x.dtype == y.dtype
+        apart += int(0 < d1.sum() < E)
+        for a, b in zip(i1, i2, strict=True):
+            plain = ("episode", "terminal_observation")
+            assert {k: v for k, v in a.items() if k not in plain} == {
+                k: v for k, v in b.items() if k not in plain
+            }
+            bounded += "state_bound" in a
+            assert ("episode" in a) == ("episode" in b)
+            if "episode" in b:
+                assert (a["episode"]["r"], a["episode"]["l"]) == (
+                    b["episode"]["r"],
+                    b["episode"]["l"],
+                )
+                np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
+    assert bounded > 0 and apart > 0
+    ours.close()
+
+
+def test_the_vector_state_bound_equals_sync_vector_env_of_bounded_single_envs_bitwise():
+    """At Gymnasium's level: ``StateBoundVectorWrapper`` of the native env returns what
+    ``SyncVectorEnv`` (SAME_STEP) of ``StateBoundWrapper`` single envs returns, infos whole
+    (``final_obs``, ``final_info`` with ``state_bound`` and the stage cost, masks, dtypes)."""
+    from gymnasium.vector import AutoresetMode, SyncVectorEnv
+
+    from lqbench.envs import LinearQuadraticEnv, LinearQuadraticVectorEnv, spawn_seeds
+    from tests.envs.test_vector_env import _assert_same_info
+
+    problem = task_problem("lqbench/Quadrotor-Finite-v1").replace(horizon=25)
+    bound = state_bound(problem, 1.5)
+    E, mode = 4, AutoresetMode.SAME_STEP
+    native = LinearQuadraticVectorEnv(problem, E, autoreset_mode=mode, time_aware=True)
+    ours = StateBoundVectorWrapper(native, bound)
+    sync = SyncVectorEnv(
+        [
+            lambda: StateBoundWrapper(LinearQuadraticEnv(problem, time_aware=True), bound)
+            for _ in range(E)
+        ],
+        autoreset_mode=mode,
+    )
+    np.testing.assert_array_equal(ours.reset(seed=2)[0], sync.reset(seed=spawn_seeds(2, E))[0])
+    rng = np.random.default_rng(0)
+    crossed = 0
+    for _ in range(80):
+        a = rng.uniform(-1, 1, (E, problem.m)).astype(np.float32)
+        out_v, out_s = ours.step(a), sync.step(a)
+        for x, y in zip(out_v[:4], out_s[:4], strict=True):
+            np.testing.assert_array_equal(x, y)
+            assert x.dtype == y.dtype
+        _assert_same_info(out_v[4], out_s[4])
+        crossed += int(out_v[4].get("final_info", {}).get("_state_bound", np.zeros(E)).sum())
+    assert crossed > 5
+
+
+def test_the_vector_state_bound_refuses_an_env_it_cannot_bound():
+    from lqbench.envs import LinearQuadraticVectorEnv
+
+    problem = task_problem(CARTPOLE)
+    bound = state_bound(problem, DEFAULT_STATE_BOUND)
+    with pytest.raises(ValueError, match=r"CartPole.*needs autoreset mode SAME_STEP; found"):
+        StateBoundVectorWrapper(LinearQuadraticVectorEnv(problem, 2), bound)
 
 
 def test_cartpole_discount_floors_are_the_published_ones():
