@@ -15,10 +15,10 @@ The ceiling column is ``evaluate_policy``'s time over the time the batched run s
 vector env's ``step`` alone (timed inside the same runs): the ratio batching could reach if
 the policy cost nothing. On the MuJoCo task the physics (``frame_skip`` ``mj_step`` calls per
 env step, on the machine's cores) sets that ceiling; where it is below the target of 20x,
-batching the policy's forward passes cannot meet it. There an untrained policy also loses
-the pole within about 50 of the 250 steps, and the batch steps until its longest episode
-ends (the envs whose episode ended step on, their results ignored), which the ceiling
-includes.
+batching the policy's forward passes cannot meet it. There an untrained policy loses the
+pole within about 50 of the 250 steps; the vector env (autoreset ``DISABLED``) leaves an
+ended episode alone, so the batch pays the physics of the episodes still running only, as
+``evaluate_policy`` does.
 """
 
 from __future__ import annotations

@@ -33,7 +33,7 @@ from lqbench.envs.vector_env import check_batch_actions, reset_rows, spawn_seeds
 
 __all__ = ["MuJoCoQuadraticVectorEnv"]
 
-_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP)
+_MODES = (AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP, AutoresetMode.DISABLED)
 
 
 def _count(name: str, value: Any, owner: str, least: int) -> int:
@@ -78,9 +78,13 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
 
     ``metadata["autoreset_mode"]`` is the instance's mode: ``NEXT_STEP`` (default: the step
     after an env's episode ended resets that env, returning its first observation, reward 0
-    and no info) or ``SAME_STEP`` (the step that ends it resets it at once; its last
+    and no info), ``SAME_STEP`` (the step that ends it resets it at once; its last
     observation and info are in ``info["final_obs"]`` and ``info["final_info"]``, masked by
-    ``info["_final_obs"]`` and ``info["_final_info"]``).
+    ``info["_final_obs"]`` and ``info["_final_info"]``) or ``DISABLED`` (an env whose episode
+    ended is left alone until ``reset`` restarts it, all envs or those of
+    ``options["reset_mask"]``: its physics is not stepped, its action is ignored, and each
+    step returns its last observation, reward 0, no flags and no info, so evaluation pays
+    the physics of the episodes still running only).
 
     ## Arguments
 
@@ -237,21 +241,23 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         a = self._check_actions(actions)
         rewards = np.zeros(E)
         terminated, truncated = np.zeros(E, dtype=np.bool_), np.zeros(E, dtype=np.bool_)
-        stepping = np.arange(E)
-        if self.autoreset_mode == AutoresetMode.NEXT_STEP and self._autoreset.any():
+        stepping, fresh = np.arange(E), np.arange(E)
+        mode = self.autoreset_mode
+        if mode == AutoresetMode.NEXT_STEP and self._autoreset.any():
             for i in np.flatnonzero(self._autoreset):
                 self._start_episode(i)
             stepping = np.flatnonzero(~self._autoreset)
+        elif mode == AutoresetMode.DISABLED and self._autoreset.any():  # over: left alone
+            stepping = fresh = np.flatnonzero(~self._autoreset)
         entries: dict[str, tuple[NDArray, NDArray[np.bool_]]] = {}
         ended = np.zeros(E, dtype=np.bool_)
         if stepping.size:
             entries = self._advance(a, stepping, rewards, terminated, truncated)
             ended = terminated | truncated
-        obs = self._observation(np.arange(E))
-        if self.autoreset_mode == AutoresetMode.NEXT_STEP:
-            self._autoreset = ended
-            everyone = np.ones(E, dtype=np.bool_)
-            return obs, rewards, terminated, truncated, vector_info(entries, everyone)
+        obs = self._observation(fresh)
+        if mode != AutoresetMode.SAME_STEP:
+            self._autoreset = ended | self._autoreset if mode == AutoresetMode.DISABLED else ended
+            return obs, rewards, terminated, truncated, vector_info(entries)
         info = vector_info(entries, ~ended)
         if ended.any():
             rows = np.flatnonzero(ended)

@@ -59,7 +59,9 @@ class LinearQuadraticVectorEnv(VectorEnv):
     ``NOISE_BLOCK`` steps at a time, so a step costs no per-env Python call. Env ``i`` after
     ``reset(seed=s)`` reproduces exactly (bitwise states, observations and costs) the single env
     reset with ``seed=spawn_seeds(s, num_envs)[i]``, including across autoresets (the envs'
-    episodes all have ``horizon`` steps, so they end and restart together).
+    episodes all have ``horizon`` steps, so they end and restart together) and partial resets
+    (``reset(options={"reset_mask": mask})`` restarts the marked envs alone; from then on the
+    envs' episodes end at different steps, each env autoresetting on its own).
 
     ## Spaces
 

@@ -13,6 +13,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import scipy.stats
+from gymnasium.vector import AutoresetMode
 from numpy.typing import NDArray
 
 #: A state is counted as violating its task's state set when ``info["state_violation"]`` (the
@@ -123,8 +124,14 @@ def _run_single(policy: Any, envs: list, seeds: Sequence[int], ep: _Episodes) ->
 
 
 def _run_batched(policy: Any, venv: Any, seeds: Sequence[int], ep: _Episodes) -> None:
-    """The episodes in one native vector env (autoreset NEXT_STEP: an env that ended is reset
-    by its next step, whose output is ignored, as are its later ones)."""
+    """The episodes in one native vector env. Where it can autoreset ``DISABLED`` (the MuJoCo
+    one), an env whose episode ended is left alone, so the physics runs for the episodes still
+    running only; else (``NEXT_STEP``) an env that ended is reset by its next step, whose
+    output is ignored, as are its later ones."""
+    native = venv.unwrapped
+    if AutoresetMode.DISABLED in native.metadata.get("autoreset_modes", ()):
+        native.autoreset_mode = AutoresetMode.DISABLED
+        native.metadata = {**native.metadata, "autoreset_mode": AutoresetMode.DISABLED}
     obs, _ = venv.reset(seed=[int(s) for s in seeds])
     state, episode_start = None, np.ones(len(seeds), dtype=bool)
     while not ep.done.all():

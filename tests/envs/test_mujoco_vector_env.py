@@ -111,6 +111,48 @@ def test_partial_resets_equal_sync_vector_env_bitwise(mode):
     vec.close()
 
 
+def test_disabled_autoreset_leaves_ended_envs_alone_until_reset():
+    """Autoreset ``DISABLED``: each env follows its single env until its episode ends; then it
+    is not stepped (its physics state stays, reward 0, no flags, no info, the same
+    observation) until a partial reset restarts it as the single env's ``reset()`` does."""
+    spec, opts, E = _short("MuJoCoCartPole", 30), OPTIONS["po-finite"], 4
+    vec = MuJoCoQuadraticVectorEnv(spec, E, autoreset_mode=AutoresetMode.DISABLED, **opts)
+    singles = [MuJoCoQuadraticEnv(spec, **opts) for _ in range(E)]
+    obs, _ = vec.reset(seed=5)
+    last = [env.reset(seed=s)[0] for env, s in zip(singles, spawn_seeds(5, E), strict=True)]
+    np.testing.assert_array_equal(obs, np.stack(last))
+    rng = np.random.default_rng(2)
+    over = np.zeros(E, dtype=bool)
+    alone = restarted = 0
+    for t in range(70):
+        if t == 45 and over.any():  # restart the envs that ended
+            obs, _ = vec.reset(options={"reset_mask": over.copy()})
+            for i in np.flatnonzero(over):
+                last[i] = singles[i].reset()[0]
+                restarted += 1
+            over[:] = False
+            np.testing.assert_array_equal(obs, np.stack(last))
+        a = rng.uniform(-1, 1, (E, vec.model.nu)).astype(np.float32)
+        a[0] = 20.0  # env 0 loses the pole early
+        physics = vec._physics.copy()
+        obs, rewards, terminated, truncated, info = vec.step(a)
+        for i, env in enumerate(singles):
+            if over[i]:
+                alone += 1
+                np.testing.assert_array_equal(vec._physics[i], physics[i])
+                np.testing.assert_array_equal(obs[i], last[i])
+                assert rewards[i] == 0 and not terminated[i] and not truncated[i]
+                assert not any(info[k][i] for k in info if k.startswith("_"))
+                continue
+            o, r, term, trunc, inf = env.step(a[i])
+            np.testing.assert_array_equal(obs[i], o)
+            assert (rewards[i], terminated[i], truncated[i]) == (r, term, trunc)
+            assert info["cost"][i] == inf["cost"] and info["_cost"][i]
+            last[i], over[i] = o, term or trunc
+    assert alone > 10 and restarted > 0
+    vec.close()
+
+
 @pytest.mark.parametrize("plant", PLANT_NAMES)
 def test_env_i_follows_the_single_env_across_noise_blocks_and_an_autoreset(plant):
     """Partially observed task (process and sensor noise) under the twin's LQR on the true
@@ -230,8 +272,8 @@ def test_bad_actions_raise_value_error_naming_the_env(actions, match):
     [
         ({"num_envs": 0}, r"num_envs of MuJoCoCartPole must be an integer >= 1; found 0"),
         ({"nthread": -1}, r"nthread of MuJoCoCartPole must be an integer >= 0; found -1"),
-        ({"autoreset_mode": "Disabled"}, r"autoreset_mode of MuJoCoCartPole must be one of "
-         r"\['NextStep', 'SameStep'\]; found 'Disabled'"),
+        ({"autoreset_mode": "Sometimes"}, r"autoreset_mode of MuJoCoCartPole must be one of "
+         r"\['NextStep', 'SameStep', 'Disabled'\]; found 'Sometimes'"),
         ({"spread": -1.0}, r"spread of MuJoCoCartPole must be a finite number > 0; found -1.0"),
     ],
 )  # fmt: skip

@@ -146,7 +146,9 @@ def test_make_vec_uses_the_native_vector_env_for_every_id():
         assert isinstance(venv, native)
         assert venv.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
         modes = set(venv.metadata["autoreset_modes"])
-        assert modes == {AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP}
+        both = {AutoresetMode.NEXT_STEP, AutoresetMode.SAME_STEP}
+        # the MuJoCo envs also leave an ended episode alone until reset (their episodes end apart)
+        assert modes == (both | {AutoresetMode.DISABLED} if is_mujoco(env_id) else both)
         single = gym.make(env_id).unwrapped
         assert venv.single_observation_space == single.observation_space
         assert venv.single_action_space == single.action_space
