@@ -22,6 +22,7 @@ fsspec URI (``s3://bucket/runs``) is worked on by staging each run in a local sc
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import multiprocessing
@@ -505,6 +506,26 @@ def worker_pool(
     return pool, as_completed
 
 
+@contextlib.contextmanager
+def entered(pool: Any) -> Iterator[Any]:
+    """``with pool``, except that an interrupt (Ctrl-C) or an error ends a process pool's work
+    at once: leaving a ``ProcessPoolExecutor`` would wait for every task submitted to run,
+    and cancelling them leaves those already handed to its call queue. The tasks not started
+    are cancelled and the workers terminated; what they were running is left as a crashed run
+    or an interrupted trial, which the next sweep or study reruns (breaking their locks)."""
+    with pool:
+        try:
+            yield pool
+        except BaseException:
+            if isinstance(pool, ProcessPoolExecutor):
+                # its workers, read before shutdown forgets them
+                workers = list((getattr(pool, "_processes", None) or {}).values())
+                pool.shutdown(wait=False, cancel_futures=True)
+                for process in workers:
+                    process.terminate()
+            raise
+
+
 def run_sweep(
     cfg: ExperimentConfig,
     runs_root: Path | str,
@@ -576,7 +597,7 @@ def run_sweep(
                 results[i] = _report(result, True)
                 bar.update()
         else:
-            with pool:
+            with entered(pool):
                 futures = {
                     pool.submit(_worker, run, runs_root, stage, False, retry_failed): i
                     for i, run in enumerate(todo)

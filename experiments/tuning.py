@@ -88,7 +88,7 @@ from lqbench.envs import env_ids, plant_family
 from lqbench.experiments.config import resolve_method
 from lqbench.experiments.learners import EnvFactory, learner_class, make_env
 from lqbench.experiments.locks import RunLock
-from lqbench.experiments.runner import Backend, cpu_seconds, first_line, worker_pool
+from lqbench.experiments.runner import Backend, cpu_seconds, entered, first_line, worker_pool
 from lqbench.experiments.search_spaces import TUNABLE, SearchSpace, search_space_for
 from lqbench.experiments.specs import (
     MIN_EVAL_SEED,
@@ -688,7 +688,7 @@ def tune_config(
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     pool, completed = worker_pool(jobs, backend, address)
     results = []
-    with pool if pool is not None else contextlib.nullcontext():
+    with entered(pool) if pool is not None else contextlib.nullcontext():
         for method, envs in chosen:
             outcomes = [
                 tune_study(cfg, method, env, trials, storage, pool, completed) for env in envs

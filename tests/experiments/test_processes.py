@@ -70,9 +70,11 @@ class Child:
     Args:
         args: Arguments of the interpreter.
         stdin: Give it a pipe as stdin (``close_stdin`` closes it).
+        session: Start it in a session (and process group) of its own, as a terminal runs a
+            command: ``ctrl_c`` then signals it and every process it started.
     """
 
-    def __init__(self, *args: str, stdin: bool = False):
+    def __init__(self, *args: str, stdin: bool = False, session: bool = False):
         self.popen = subprocess.Popen(
             [sys.executable, *args],
             env={**os.environ, "PYTHONPATH": str(ROOT)},
@@ -80,6 +82,7 @@ class Child:
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,
+            start_new_session=session,
         )
         self.pid = self.popen.pid
         self.lines: list[str] = []
@@ -108,6 +111,10 @@ class Child:
     def close_stdin(self) -> None:
         """Close its stdin (a ``sys.stdin.read()`` there returns)."""
         self.popen.stdin.close()
+
+    def ctrl_c(self) -> None:
+        """What a terminal's Ctrl-C does: SIGINT to its process group (``session=True``)."""
+        os.killpg(self.pid, signal.SIGINT)
 
     def kill(self) -> None:
         """``kill -9`` it if it still runs."""
@@ -318,6 +325,38 @@ def test_killing_the_parent_kills_its_workers_and_a_rerun_completes_the_sweep(tm
     assert "broke the lock left by pid" in rerun.output
     assert not list((tmp_path / "runs").glob("**/*.lock"))
     _assert_same_tables(tmp_path, reference)
+
+
+@linux_only
+def test_ctrl_c_ends_a_sweep_at_once_and_leaves_its_queued_runs_to_the_next(tmp_path):
+    """Ctrl-C of ``lqbench run --jobs 2`` while its two workers train: the running runs are
+    interrupted, the queued ones never start (leaving a process pool would run them all
+    first), every process ends, and a rerun completes the sweep."""
+    cfg = {**_config(sleep=3.0), "seeds": list(range(6))}
+    write_config(tmp_path, cfg)
+    paced = tmp_path / "runs" / RUNS / "PacedLeastSquaresLQR"
+    argv = _argv(tmp_path, "rep", "--jobs", "2")
+    parent, rerun, sweep = Child("-m", "lqbench.experiments.cli", *argv, session=True), None, {}
+    try:
+        _wait_until(
+            lambda: len(list(paced.glob("seed*/config.json"))) >= 2, 60, "two learned runs", parent
+        )
+        sweep = _descendants(parent.pid)
+        parent.ctrl_c()
+        assert parent.wait(timeout=30) != 0
+        _wait_until(lambda: not _alive(sweep), 10, f"the end of the sweep's processes {sweep}")
+        started = sorted(p.parent.name for p in paced.glob("seed*/config.json"))
+        rerun = _lqbench(*argv)
+        assert rerun.wait(timeout=120) == 0, rerun.output
+    finally:
+        parent.kill()
+        if rerun is not None:
+            rerun.kill()
+        _kill(sweep)
+    assert len(started) <= 3, (started, parent.output)  # of 6; the two running, or one more
+    done = _work_log(rerun.output)
+    assert sum(n for run, n in done.items() if "PacedLeastSquaresLQR" in run) >= 3
+    assert len(list(paced.glob("seed*/complete.json"))) == 6
 
 
 @pytest.mark.slow

@@ -434,6 +434,59 @@ def test_two_worker_processes_tune_one_study(tmp_path, capsys):
     assert len(assert_one_study_of_workers(tmp_path, results, 6, 2)) == 6
 
 
+def _paced_trials(tmp_path, state: str | None = None) -> list:
+    """The trials of the paced learner's study so far (those in ``state``), none before the
+    study exists."""
+    if not (tmp_path / "studies.db").exists():
+        return []
+    try:
+        trials = _study(tmp_path, "TunablePaced").trials
+    except KeyError:  # the study is not created yet
+        return []
+    return [t for t in trials if state is None or t.state.name == state]
+
+
+@pytest.mark.slow
+def test_ctrl_c_ends_a_tuning_run_at_once_and_a_rerun_completes_the_budget(tmp_path):
+    """Ctrl-C of ``lqbench tune --jobs 2`` once a trial has finished: no queued trial starts
+    (leaving a process pool would run every one first), the processes end within seconds,
+    and a rerun marks the interrupted trials and runs the missing ones, the budget exact."""
+    from tests.experiments.test_processes import (
+        Child,
+        _alive,
+        _descendants,
+        _kill,
+        _lqbench,
+        _wait_until,
+    )
+
+    slow = {**PACED, "hyperparams": {"sleep": 2.0}}
+    path = write_config(tmp_path, _config(tmp_path, methods=[slow], tuning={"trials": 8}))
+    argv = ["tune", str(path), "--out", str(tmp_path / "tuned"), "--jobs", "2"]
+
+    driver = Child("-m", "lqbench.experiments.cli", *argv, session=True)
+    rerun, workers = None, {}
+    try:
+        _wait_until(lambda: _paced_trials(tmp_path, "COMPLETE"), 120, "a finished trial", driver)
+        workers = _descendants(driver.pid)
+        driver.ctrl_c()
+        assert driver.wait(timeout=30) != 0
+        _wait_until(lambda: not _alive(workers), 10, f"the end of the workers {workers}")
+        after = _paced_trials(tmp_path)
+        rerun = _lqbench(*argv)
+        assert rerun.wait(timeout=180) == 0, rerun.output
+    finally:
+        driver.kill()
+        if rerun is not None:
+            rerun.kill()
+        _kill(workers)
+    assert len(after) <= 4, [(t.number, t.state.name) for t in after]  # of 8
+    final = _study(tmp_path, "TunablePaced").trials
+    counted = [t for t in final if not t.user_attrs.get("interrupted")]
+    assert len(counted) == 8 and {t.state.name for t in counted} <= {"COMPLETE", "PRUNED"}
+    assert read_tuned_file(tmp_path / "tuned" / "TunablePaced.yaml", "here").trials == 8
+
+
 @pytest.mark.slow
 def test_a_killed_tuning_driver_and_its_workers_resume_with_the_budget_exact(tmp_path):
     """``kill -9`` of ``lqbench tune --jobs 2`` once a trial has finished: its workers die
@@ -446,13 +499,7 @@ def test_a_killed_tuning_driver_and_its_workers_resume_with_the_budget_exact(tmp
     argv = ["tune", str(path), "--out", str(tmp_path / "tuned"), "--jobs", "2"]
 
     def finished() -> list:
-        if not (tmp_path / "studies.db").exists():
-            return []
-        try:
-            trials = _study(tmp_path, "TunablePaced").trials
-        except KeyError:  # the study is not created yet
-            return []
-        return [t.number for t in trials if t.state.name == "COMPLETE"]
+        return [t.number for t in _paced_trials(tmp_path, "COMPLETE")]
 
     driver, rerun, workers = _lqbench(*argv), None, {}
     try:
