@@ -75,15 +75,23 @@ class Child:
     """
 
     def __init__(self, *args: str, stdin: bool = False, session: bool = False):
-        self.popen = subprocess.Popen(
-            [sys.executable, *args],
-            env={**os.environ, "PYTHONPATH": str(ROOT)},
-            stdin=subprocess.PIPE if stdin else subprocess.DEVNULL,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-            text=True,
-            start_new_session=session,
-        )
+        # A shell's background job ignores SIGINT, and an ignored signal stays ignored across
+        # exec; a handled one is reset to the default. So that ``ctrl_c`` acts on the child as
+        # on a terminal's foreground job, handle SIGINT here while it starts.
+        previous = signal.signal(signal.SIGINT, signal.default_int_handler) if session else None
+        try:
+            self.popen = subprocess.Popen(
+                [sys.executable, *args],
+                env={**os.environ, "PYTHONPATH": str(ROOT)},
+                stdin=subprocess.PIPE if stdin else subprocess.DEVNULL,
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+                text=True,
+                start_new_session=session,
+            )
+        finally:
+            if session:
+                signal.signal(signal.SIGINT, previous)
         self.pid = self.popen.pid
         self.lines: list[str] = []
         self._reader = threading.Thread(target=self._read, daemon=True)
