@@ -37,6 +37,10 @@ def affine_columns(
     return out
 
 
+#: The attributes of ``StepKernel._views``.
+_VIEWS = ("_z_rows", "_prod_rows", "_x", "_next", "_weighted")
+
+
 class StepKernel:
     r"""``x+ = A x + B u + w`` and ``c = [x; u]' [[Q, N], [N', R]] [x; u]`` for a batch.
 
@@ -61,6 +65,21 @@ class StepKernel:
         self._tmp = np.empty_like(self._acc)
         self._prod = np.empty((self.K, batch))
         self._cost = np.empty(batch)
+        self._views()
+
+    def _views(self) -> None:
+        """Views of the buffers made once: slicing them at every step costs more than the
+        arithmetic. A copy (``copy.deepcopy``, pickling) rebuilds them on its own buffers."""
+        self._z_rows, self._prod_rows = list(self.z), list(self._prod)
+        self._x, self._next = self.z[: self.n], self._acc[: self.n]
+        self._weighted = self._acc[self.n :]
+
+    def __getstate__(self) -> dict:
+        return {k: v for k, v in self.__dict__.items() if k not in _VIEWS}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._views()
 
     @property
     def x(self) -> NDArray[np.float64]:
@@ -73,20 +92,21 @@ class StepKernel:
         Returns:
             (batch,) stage costs on the pre-step state (a buffer, overwritten next call).
         """
-        z, acc, tmp, n = self.z, self._acc, self._tmp, self.n
-        np.multiply(self._G[0], z[0], out=acc)
+        acc, tmp, G, z = self._acc, self._tmp, self._G, self._z_rows
+        np.multiply(G[0], z[0], out=acc)
         for j in range(1, self.K):
-            np.multiply(self._G[j], z[j], out=tmp)
+            np.multiply(G[j], z[j], out=tmp)
             np.add(acc, tmp, out=acc)
-        np.multiply(z, acc[n:], out=self._prod)
+        prod = self._prod_rows
+        np.multiply(self.z, self._weighted, out=self._prod)
         cost = self._cost
-        np.copyto(cost, self._prod[0])
+        np.copyto(cost, prod[0])
         for i in range(1, self.K):
-            np.add(cost, self._prod[i], out=cost)
+            np.add(cost, prod[i], out=cost)
         if w is None:
-            np.copyto(z[:n], acc[:n])
+            np.copyto(self._x, self._next)
         else:
-            np.add(acc[:n], w, out=z[:n])
+            np.add(self._next, w, out=self._x)
         return cost
 
     def terminal_cost(self) -> NDArray[np.float64]:

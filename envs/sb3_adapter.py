@@ -210,9 +210,14 @@ def _unbatch(info: dict[str, Any], infos: list[dict[str, Any]]) -> None:
     ``infos[i]``, as Python scalars (the single env's types); ``final_obs``/``final_info``
     are left to the caller."""
     for key, values in info.items():
-        if key.startswith("_") or key in ("final_obs", "final_info"):
+        if key[0] == "_" or key == "final_obs" or key == "final_info":
             continue
-        mask, entries = info[f"_{key}"].tolist(), values.tolist()  # Python scalars, as .item()
-        for entry, reported, value in zip(infos, mask, entries, strict=True):
+        entries = values.tolist()  # Python scalars, as .item()
+        mask = info[f"_{key}"]
+        if np.logical_and.reduce(mask):  # every env reports it (the common case)
+            for entry, value in zip(infos, entries, strict=True):
+                entry[key] = value
+            continue
+        for entry, reported, value in zip(infos, mask.tolist(), entries, strict=True):
             if reported:
                 entry[key] = value

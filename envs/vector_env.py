@@ -406,7 +406,7 @@ class LinearQuadraticVectorEnv(VectorEnv):
             and actions.dtype.kind == "f"
         ):  # the common case, checked by one reduction
             a = actions.astype(np.float64)
-            peak = float(np.abs(a).max())  # NaN and inf propagate
+            peak = float(np.maximum.reduce(np.abs(a), axis=None))  # NaN and inf propagate
             if math.isfinite(peak):
                 return a, peak
         a = check_batch_actions(actions, self.num_envs, self.problem.m, "m", self.name)
@@ -482,6 +482,18 @@ def reset_rows(
     return np.flatnonzero(mask)
 
 
+#: An all-True mask per batch size, copied for each info (``np.ones`` costs several times more).
+_ALL_TRUE: dict[int, NDArray[np.bool_]] = {}
+
+
+def _every_env(num_envs: int) -> NDArray[np.bool_]:
+    """A new all-True mask of ``num_envs`` envs."""
+    mask = _ALL_TRUE.get(num_envs)
+    if mask is None:
+        mask = _ALL_TRUE[num_envs] = np.ones(num_envs, dtype=np.bool_)
+    return mask.copy()
+
+
 def vector_info(
     entries: dict[str, tuple[NDArray, NDArray[np.bool_] | None]],
     keep: NDArray[np.bool_] | None = None,
@@ -492,7 +504,7 @@ def vector_info(
     info: dict[str, Any] = {}
     for key, (values, reported) in entries.items():
         if reported is None and keep is None:  # the common case
-            info[key], info[f"_{key}"] = values, np.ones(values.shape[0], dtype=np.bool_)
+            info[key], info[f"_{key}"] = values, _every_env(values.shape[0])
             continue
         mask = keep if reported is None else reported if keep is None else reported & keep
         if mask.all():

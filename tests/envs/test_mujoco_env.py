@@ -3,7 +3,6 @@ linearisation against ``mjd_transitionFD``, LQR on the twin, and the env convent
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import math
 
@@ -337,27 +336,6 @@ def test_the_same_seed_gives_the_same_episode(env_id):
         runs.append(([obs] + [s[0] for s in steps], [s[1] for s in steps], [s[4] for s in steps]))
     np.testing.assert_array_equal(np.array(runs[0][0]), np.array(runs[1][0]))
     assert runs[0][1] == runs[1][1] and runs[0][2] == runs[1][2]
-
-
-@pytest.mark.parametrize("plant", PLANT_NAMES)
-def test_a_deep_copy_continues_exactly_and_independently(plant):
-    """Training and evaluation factories copy a prototype env (``copy.deepcopy``): a copy taken
-    mid-episode steps bit for bit as the original does, and stepping it leaves the original
-    where it was."""
-    env = _env(plant)
-    env.reset(seed=5)
-    rng = np.random.default_rng(2)
-    actions = rng.uniform(-0.1, 0.1, (6, env.model.nu)).astype(np.float32)
-    env.step(actions[0])
-    twin = copy.deepcopy(env)
-    before = env.state
-    for a in actions[1:]:
-        out_copy = twin.step(a)
-        np.testing.assert_array_equal(env.state, before)  # the original did not move
-        out = env.step(a)
-        np.testing.assert_array_equal(out[0], out_copy[0])
-        assert out[1:4] == out_copy[1:4] and out[4] == out_copy[4]
-        before = env.state
 
 
 @pytest.mark.parametrize(

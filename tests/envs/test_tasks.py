@@ -3,6 +3,9 @@ cost against theory."""
 
 from __future__ import annotations
 
+import copy
+import pickle
+
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -226,3 +229,34 @@ def test_lqg_is_the_exact_optimum_of_every_partially_observed_task(env_id_):
     half = scipy.stats.t.ppf(0.5 + level / 2, len(J) - 1) * J.std(ddof=1) / np.sqrt(len(J))
     exact = optimal_cost(problem)
     assert abs(J.mean() - exact) <= half, (J.mean(), exact, half)
+
+
+#: Copies of linear tasks (state, output, finite horizon) and of every MuJoCo plant.
+COPIED_IDS = [
+    "lqbench/DoubleIntegrator-v1",
+    "lqbench/CartPole-PO-v1",
+    "lqbench/Quadrotor-Finite-v1",
+    *(mujoco_id(p) for p in sorted(MUJOCO_VARIANTS)),
+]
+
+
+@pytest.mark.parametrize("env_id", COPIED_IDS)
+@pytest.mark.parametrize("how", ["deepcopy", "pickle"])
+def test_a_copy_continues_exactly_and_independently(env_id, how):
+    """Factories copy a prototype env (``copy.deepcopy``) and process pools pickle one: a copy
+    taken mid-episode steps bit for bit as the original does, and stepping it leaves the
+    original where it was (the copy's step buffers are its own)."""
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=5)
+    rng = np.random.default_rng(2)
+    actions = rng.uniform(-0.1, 0.1, (6, *env.action_space.shape)).astype(np.float32)
+    env.step(actions[0])
+    twin = copy.deepcopy(env) if how == "deepcopy" else pickle.loads(pickle.dumps(env))
+    before = env.state
+    for a in actions[1:]:
+        out_copy = twin.step(a)
+        np.testing.assert_array_equal(env.state, before)  # the original did not move
+        out = env.step(a)
+        np.testing.assert_array_equal(out[0], out_copy[0])
+        assert out[1:] == out_copy[1:]
+        before = env.state
