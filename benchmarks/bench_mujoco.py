@@ -8,15 +8,17 @@ for the same wall time, and the table gives the median over repeats with the ran
 
 * Single env: ``env.step`` replaying the actions of a closed-loop run of the twin's LQR
   (recorded before the clock starts, so the episodes are those of the LQR, none lost, with a
-  reset every ``horizon`` steps), against ``frame_skip`` calls of ``mj_step`` on the same model
-  from Python from the same equilibrium (the physics alone, with the episodes' contacts: the
-  floor of any env step) and, for InvertedPendulum,
-  against ``gym.make("InvertedPendulum-v5")`` (the same model and frame_skip) replaying its
-  own LQR run the same way. The vector envs replay the same recorded runs per env.
+  reset every ``horizon`` steps), against raw ``mj_step``: the physics alone of the same
+  episodes from Python (each env step writes the ``ctrl`` and ``qfrc_applied`` the env
+  applied there and calls ``mj_step`` ``frame_skip`` times, each episode from the env's start
+  state, so the contacts and the solver's work are the episodes' own: the floor of any env
+  step) and, for InvertedPendulum, against ``gym.make("InvertedPendulum-v5")`` (the same
+  model and frame_skip) replaying its own LQR run the same way. The vector envs replay the
+  same recorded runs per env. Target: the env at least 0.9x raw ``mj_step``.
 * Batched: env-steps/s of ``MuJoCoQuadraticVectorEnv`` on ``--threads`` rollout threads and on
-  the calling thread alone, against the single env. The last column is what the machine gives
-  a pure-C ``mujoco.rollout`` of the same model on ``--threads`` threads against one: the
-  ceiling of any threaded speed-up here.
+  the calling thread alone, against the single env (target: at least 1.8x on 2 threads). The
+  last column is what the machine gives a pure-C ``mujoco.rollout`` of the same model on
+  ``--threads`` threads against one: the ceiling of any threaded speed-up here.
 * Linearisation: wall time of ``env.linearize()`` (centred differences of the whole env step)
   and of building the env (equilibrium, linearisation, the twin's Riccati solution).
 """
@@ -36,9 +38,13 @@ from mujoco import rollout
 import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.controllers import LQR
 from lqbench.envs import MUJOCO_PLANTS, MuJoCoQuadraticEnv, MuJoCoQuadraticVectorEnv, spawn_seeds
-from lqbench.experiments.bench_rows import record_rate
+from lqbench.experiments.bench_rows import LiveTable, Target, record_rate
 
 PLANTS = list(MUJOCO_PLANTS)
+PHYSICS = mujoco.mjtState.mjSTATE_FULLPHYSICS
+#: Targets: the single env at least this share of raw ``mj_step``'s rate per env step, and the
+#: batched vector env on ``--threads`` threads at least this many times the single env.
+SINGLE_TARGET, BATCHED_TARGET = 0.9, 1.8
 
 
 def _rate(call: Callable[[], int], seconds: float) -> float:
@@ -97,20 +103,56 @@ def _stepper(env: gym.Env, actions: np.ndarray, seed: int, batch: int = 100):
     return run
 
 
-def _raw(env: MuJoCoQuadraticEnv, batch: int = 100) -> Callable[[], int]:
-    """``batch`` env steps of ``frame_skip`` ``mj_step`` calls on the env's model from its
-    equilibrium with its control held (the contacts the env's episodes have), restarted there
-    after each batch."""
-    model, frame_skip, eq = env.model, env.frame_skip, env.equilibrium
+def _episode_inputs(env: MuJoCoQuadraticEnv, actions: np.ndarray, seed: int):
+    """What one cycle of ``_stepper(env, actions, seed)`` hands to MuJoCo: per env step, the
+    physics state (``mjSTATE_FULLPHYSICS``) where the step begins an episode (else None),
+    and the ``ctrl`` and ``qfrc_applied`` it applies."""
+    model, data = env.model, env._stepper.data
+    size = mujoco.mj_stateSize(model, PHYSICS)
+
+    def snapshot() -> np.ndarray:
+        state = np.empty(size)
+        mujoco.mj_getState(model, data, state, PHYSICS)
+        return state
+
+    env.reset(seed=seed)
+    starts, ctrl, force, i = [snapshot()], [], [], 0
+    while i < len(actions):
+        _, _, terminated, truncated, _ = env.step(actions[i])
+        ctrl.append(data.ctrl.copy())
+        force.append(data.qfrc_applied.copy())
+        i += 1
+        if terminated or truncated:  # as _stepper: reset, skipping the vector env's reset step
+            env.reset()
+            i += 1
+        starts.append(snapshot() if terminated or truncated else None)
+    return starts[: len(ctrl)], ctrl, force
+
+
+def _raw(env: MuJoCoQuadraticEnv, actions: np.ndarray, seed: int, batch: int = 100):
+    """``batch`` env steps per call of the physics alone of the episodes that
+    ``_stepper(env, actions, seed)`` runs: each step writes the ``ctrl`` and ``qfrc_applied``
+    the env applied there (recorded before the clock starts) and calls ``mj_step``
+    ``frame_skip`` times, each episode from the env's own start state, so the contacts and the
+    constraint solver's work are those of the env's episodes: the floor of any env step."""
+    starts, ctrl, force = _episode_inputs(env, actions, seed)
+    model, frame_skip = env.model, env.frame_skip
     data = mujoco.MjData(model)
+    state = {"i": 0}
 
     def run() -> int:
-        mujoco.mj_resetData(model, data)
-        data.qpos[:] = eq.qpos
-        data.ctrl[:] = eq.ctrl
+        i = state["i"]
         for _ in range(batch):
+            if i == len(ctrl):
+                i = 0
+            if starts[i] is not None:
+                mujoco.mj_setState(model, data, starts[i], PHYSICS)
+            data.ctrl[:] = ctrl[i]
+            data.qfrc_applied[:] = force[i]
             for _ in range(frame_skip):
                 mujoco.mj_step(model, data)
+            i += 1
+        state["i"] = i
         return batch
 
     return run
@@ -140,16 +182,17 @@ def _summary(values: list[float], fmt: str = "{:.2f}") -> str:
 
 
 def single_table(repeats: int, seconds: float) -> list[str]:
-    rows = [
+    rows = LiveTable(
         "| plant | frame_skip | env [steps/s] | raw mj_step [steps/s] | env / raw "
         "| Gymnasium v5 [steps/s] | env / v5 |",
         "|---|---|---|---|---|---|---|",
-    ]
+    )
     for plant in PLANTS:
         env = MuJoCoQuadraticEnv(MUJOCO_PLANTS[plant]())
         K, zero = _lqr(env), np.zeros(env.problem.n)
         actions = _closed_loop(env, K, zero, 1000, 0)
-        contenders = {"env": _stepper(env, actions, 0), "raw": _raw(env)}
+        raw = _raw(env, actions, 0)  # records the env's episodes first: it steps the env
+        contenders = {"env": _stepper(env, actions, 0), "raw": raw}
         if plant == "InvertedPendulum":
             v5 = gym.make("InvertedPendulum-v5").unwrapped  # no time limit: one long episode
             assert v5.frame_skip == env.frame_skip
@@ -161,28 +204,30 @@ def single_table(repeats: int, seconds: float) -> list[str]:
                 rates[key].append(_rate(call, seconds))
         ratio = [e / r for e, r in zip(rates["env"], rates["raw"], strict=True)]
         med = {k: statistics.median(v) for k, v in rates.items()}
-        record_rate("mujoco", plant, "env.step", med["env"], "raw mj_step", med["raw"])
+        record_rate(
+            "mujoco", plant, "env.step", med["env"], "raw mj_step", med["raw"],
+            target=Target(">=", SINGLE_TARGET),
+        )  # fmt: skip
         if "v5" in med:
             record_rate("mujoco", plant, "env.step", med["env"], "InvertedPendulum-v5", med["v5"])
         v5_rate, v5_ratio = "—", "—"
         if "v5" in rates:
             v5_rate = _summary(rates["v5"], "{:,.0f}")
             v5_ratio = _summary([e / g for e, g in zip(rates["env"], rates["v5"], strict=True)])
-        rows.append(
+        rows.add(
             f"| {plant} | {env.frame_skip} | {_summary(rates['env'], '{:,.0f}')} | "
             f"{_summary(rates['raw'], '{:,.0f}')} | {_summary(ratio)} | {v5_rate} | {v5_ratio} |"
         )
-        print(rows[-1], flush=True)
     return rows
 
 
 def batched_table(sizes: list[int], threads: int, repeats: int, seconds: float) -> list[str]:
-    rows = [
+    rows = LiveTable(
         f"| plant | envs | batched, {threads} threads [steps/s] | batched, calling thread "
         f"[steps/s] | single [steps/s] | {threads} threads / single | calling thread / single "
         f"| C rollout {threads} threads / 1 |",
         "|---|---|---|---|---|---|---|---|",
-    ]
+    )
     for plant in PLANTS:
         spec = MUJOCO_PLANTS[plant]()
         single = MuJoCoQuadraticEnv(spec)
@@ -210,26 +255,26 @@ def batched_table(sizes: list[int], threads: int, repeats: int, seconds: float) 
                 record_rate(
                     "mujoco", f"{plant} envs={E}", f"vector env, {how}", med[key],
                     "single env", med["single"],
+                    target=Target(">=", BATCHED_TARGET) if key == "threads" else None,
                 )  # fmt: skip
 
             def ratio(a: str, b: str, rates=rates) -> str:
                 return _summary([x / y for x, y in zip(rates[a], rates[b], strict=True)])
 
-            rows.append(
+            rows.add(
                 f"| {plant} | {E} | {_summary(rates['threads'], '{:,.0f}')} | "
                 f"{_summary(rates['caller'], '{:,.0f}')} | {_summary(rates['single'], '{:,.0f}')} "
                 f"| {ratio('threads', 'single')} | {ratio('caller', 'single')} "
                 f"| {ratio('c_threads', 'c_one')} |"
             )
-            print(rows[-1], flush=True)
     return rows
 
 
 def linearisation_table(repeats: int) -> list[str]:
-    rows = [
+    rows = LiveTable(
         "| plant | states | inputs | linearize() [ms] | build the env [ms] |",
         "|---|---|---|---|---|",
-    ]
+    )
     for plant in PLANTS:
         spec = MUJOCO_PLANTS[plant]()
         build, lin = [], []
@@ -240,11 +285,10 @@ def linearisation_table(repeats: int) -> list[str]:
             start = time.perf_counter()
             pb = env.linearize()
             lin.append(1e3 * (time.perf_counter() - start))
-        rows.append(
+        rows.add(
             f"| {plant} | {pb.n} | {pb.m} | {_summary(lin, '{:.1f}')} | "
             f"{_summary(build, '{:.1f}')} |"
         )
-        print(rows[-1], flush=True)
     return rows
 
 
@@ -255,14 +299,9 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=5, help="repeats of every row")
     args = parser.parse_args()
     repeats, seconds = (1, 0.05) if args.quick else (args.repeats, 0.4)
-    tables = [
-        single_table(repeats, seconds),
-        batched_table([16, 64] if not args.quick else [8], args.threads, repeats, seconds),
-        linearisation_table(repeats),
-    ]
-    for rows in tables:
-        print()
-        print("\n".join(rows))
+    single_table(repeats, seconds)
+    batched_table([16, 64] if not args.quick else [8], args.threads, repeats, seconds)
+    linearisation_table(repeats)
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ import argparse
 import time
 
 from lqbench.experiments.agents import SB3Learner
-from lqbench.experiments.bench_rows import record_rate
+from lqbench.experiments.bench_rows import LiveTable, record_rate
 from lqbench.experiments.learners import EnvFactory
 from lqbench.experiments.protocol import DEFAULT_STATE_BOUND
 from lqbench.experiments.specs import ActionNoiseSpec, EnvSpec, MethodSpec
@@ -64,15 +64,14 @@ def main() -> None:
     args = parser.parse_args()
     steps = args.steps or (1000 if args.quick else 4000)
     widths = [64] if args.quick else [64, 256]
-    rows = [
+    rows = LiveTable(
         f"Training throughput on {ENV} (training protocol), {steps} steps after {args.warmup} "
         "warm-up steps, one process, one thread each.",
         "",
         "| algorithm | network | SB3 [steps/s wall] | SBX [steps/s wall] | SBX/SB3 wall | "
         "SB3 [steps/s CPU] | SBX [steps/s CPU] | SBX/SB3 CPU | warm-up SB3 / SBX [s] |",
         "|---|---|---|---|---|---|---|---|---|",
-    ]
-    print("\n".join(rows), flush=True)
+    )
     for base in HYPERPARAMS:
         for width in widths:
             w0, sb3_wall, sb3_cpu = _rates(base, base, width, args.warmup, steps)
@@ -80,12 +79,11 @@ def main() -> None:
             case = f"{base} {width}x{width}"
             record_rate("sbx", case, "SBX steps/s wall", sbx_wall, f"SB3 {base}", sb3_wall)
             record_rate("sbx", case, "SBX steps/s CPU", sbx_cpu, f"SB3 {base}", sb3_cpu)
-            rows.append(
+            rows.add(
                 f"| {base} | {width}x{width} | {sb3_wall:,.0f} | {sbx_wall:,.0f} | "
                 f"{sbx_wall / sb3_wall:.2f}x | {sb3_cpu:,.0f} | {sbx_cpu:,.0f} | "
                 f"{sbx_cpu / sb3_cpu:.2f}x | {w0:.1f} / {w1:.1f} |"
             )
-            print(rows[-1], flush=True)
 
 
 if __name__ == "__main__":

@@ -52,7 +52,7 @@ import lqbench.envs  # noqa: F401  (registers the tasks)
 from lqbench.envs.sb3_adapter import SB3VecEnv
 from lqbench.experiments import runner, training
 from lqbench.experiments.agents import SB3Learner
-from lqbench.experiments.bench_rows import BenchRow, Target, record, record_rate
+from lqbench.experiments.bench_rows import BenchRow, LiveTable, Target, record, record_rate
 from lqbench.experiments.config import expand_runs, load_config
 from lqbench.experiments.learners import EnvFactory
 from lqbench.experiments.protocol import DEFAULT_STATE_BOUND
@@ -123,11 +123,11 @@ def _stage(name: str, budget: int, root: Path) -> float:
 
 
 def throughput_table(budgets: dict[str, int], root: Path) -> list[str]:
-    rows = [
+    rows = LiveTable(
         "| algorithm | steps | plain SB3 [steps/s] | lqbench learner [steps/s] | "
         "learner / plain | training stage [steps/s] | stage / plain |",
         "|---|---|---|---|---|---|---|",
-    ]
+    )
     for name, budget in budgets.items():
         plain = budget / _plain(name, budget)
         learner = budget / _learner(name, budget)
@@ -135,11 +135,10 @@ def throughput_table(budgets: dict[str, int], root: Path) -> list[str]:
         for measured, rate in (("SB3Learner.learn", learner), ("training stage", stage)):
             record_rate("training", f"{name}, {budget} steps", measured, rate,
                         "plain SB3 model.learn", plain)  # fmt: skip
-        rows.append(
+        rows.add(
             f"| {name} | {budget} | {plain:,.0f} | {learner:,.0f} | {learner / plain:.2f}x | "
             f"{stage:,.0f} | {stage / plain:.2f}x |"
         )
-        print(rows[-1], flush=True)
     return rows
 
 
@@ -253,8 +252,8 @@ def main() -> None:
     budgets = {"PPO": 8192, "SAC": 1500} if args.quick else {"PPO": 20480, "SAC": 3000}
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
-        print("### Training throughput against plain SB3\n")
-        print("\n".join(throughput_table(budgets, root)))
+        print("### Training throughput against plain SB3")
+        throughput_table(budgets, root)
         print("\n### Profile of one learned run\n")
         print("\n".join(profile_table(8192 if args.quick else 40_000, root)))
 

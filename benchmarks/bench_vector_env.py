@@ -16,7 +16,7 @@ import numpy as np
 from gymnasium.vector import SyncVectorEnv
 
 from lqbench.envs import LinearQuadraticEnv, LinearQuadraticVectorEnv, random_system
-from lqbench.experiments.bench_rows import record_rate, record_time
+from lqbench.experiments.bench_rows import LiveTable, record_rate, record_time
 
 
 def _rate(env, actions) -> float:
@@ -29,11 +29,11 @@ def _rate(env, actions) -> float:
 
 
 def vector_table(sizes: list[int], dims: list[tuple[int, int]], quick: bool) -> list[str]:
-    rows = [
+    rows = LiveTable(
         "| n | m | envs | native, whole episodes [steps/s] | native, within episode "
         "[steps/s] | SyncVectorEnv [steps/s] | ratio |",
         "|---|---|---|---|---|---|---|",
-    ]
+    )
     rng = np.random.default_rng(0)
     for n, m in dims:
         pb = random_system(n, m)
@@ -52,11 +52,10 @@ def vector_table(sizes: list[int], dims: list[tuple[int, int]], quick: bool) -> 
                 "vector_env", f"n={n} m={m} envs={E}", "LinearQuadraticVectorEnv step",
                 whole, "SyncVectorEnv", ref,
             )  # fmt: skip
-            rows.append(
+            rows.add(
                 f"| {n} | {m} | {E} | {whole:,.0f} | {within:,.0f} | {ref:,.0f} | "
                 f"{whole / ref:,.0f}x |"
             )
-            print(rows[-1], flush=True)
     return rows
 
 
@@ -94,9 +93,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="one episode per size (smoke run)")
     args = parser.parse_args()
-    rows = vector_table([1, 64, 1024, 4096], [(4, 2), (12, 4)], args.quick)
-    print()
-    print("\n".join(rows))
+    vector_table([1, 64, 1024, 4096], [(4, 2), (12, 4)], args.quick)
     print()
     print("\n".join(ppo_table(8, 4096 if args.quick else 16384)))
 

@@ -134,6 +134,22 @@ record_time = functools.partial(record_pair, unit="s")
 record_rate = functools.partial(record_pair, unit="steps/s", higher_is_better=True)
 
 
+class LiveTable(list):
+    """The lines of a Markdown table, each printed when it is added: a long benchmark shows its
+    rows as they come, and its log holds each line once. A blank line comes first."""
+
+    def __init__(self, *header: str) -> None:
+        super().__init__()
+        print(flush=True)
+        for line in header:
+            self.add(line)
+
+    def add(self, line: str) -> None:
+        """Append ``line`` and print it."""
+        self.append(line)
+        print(line, flush=True)
+
+
 def read_rows(path: str | os.PathLike) -> list[BenchRow]:
     """The rows a script recorded in ``path`` (none if it does not exist)."""
     try:

@@ -14,6 +14,7 @@ import pytest
 from lqbench.experiments.bench_rows import (
     ROWS_ENV,
     BenchRow,
+    LiveTable,
     Target,
     read_rows,
     record,
@@ -50,6 +51,14 @@ def test_rows_round_trip_and_targets(tmp_path, monkeypatch):
     assert read_rows(tmp_path / "none.jsonl") == []
     nan = BenchRow("b", "c", "m", math.nan, "not timed", None, "s", None, "")
     assert nan.met is None and BenchRow.from_json(nan.to_json()).ratio is None
+
+
+def test_a_live_table_prints_each_line_once_as_it_is_added(capsys):
+    rows = LiveTable("| a | b |", "|---|---|")
+    assert capsys.readouterr().out == "\n| a | b |\n|---|---|\n"
+    rows.add("| 1 | 2 |")
+    assert capsys.readouterr().out == "| 1 | 2 |\n"
+    assert rows == ["| a | b |", "|---|---|", "| 1 | 2 |"]
 
 
 def test_target_rejects_unknown_operators():
