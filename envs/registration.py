@@ -31,6 +31,7 @@ import functools
 import hashlib
 import importlib
 import json
+import math
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -264,10 +265,29 @@ FINGERPRINT_DIGITS = 8
 
 
 def _rounded(value: Any) -> Any:
-    """Numbers (arrays too) as strings of ``FINGERPRINT_DIGITS`` significant digits."""
+    """Numbers (arrays too) as integer multiples of one quantum per array, about
+    ``FINGERPRINT_DIGITS`` significant digits of its largest entry: ``10 ** (round(log10(s))
+    - FINGERPRINT_DIGITS)`` for ``s = max |x|``.
+
+    Each entry is rounded on the scale of its array, not of itself: an entry at rounding level
+    (``1e-19`` beside entries of order 1, where exact arithmetic gives 0) differs between BLAS
+    kernels in every digit, so digits of its own would make the hash machine-dependent.
+    ``round`` puts the quantum's decade boundary at ``s = 10 ** (k + 1/2)``, away from the
+    round numbers (1, 10) that a largest entry often is up to rounding.
+    """
     array = np.asarray(value, dtype=np.float64)
-    text = [f"{x:.{FINGERPRINT_DIGITS - 1}e}" for x in array.ravel()]
-    return {"shape": list(array.shape), "values": text}
+    finite = array[np.isfinite(array)]
+    scale = float(np.max(np.abs(finite))) if finite.size else 0.0
+    if scale == 0.0:
+        values = [repr(float(x)) if not np.isfinite(x) else "0" for x in array.ravel()]
+        return {"shape": list(array.shape), "values": values}
+    exponent = round(math.log10(scale)) - FINGERPRINT_DIGITS
+    steps = np.rint(np.where(np.isfinite(array), array, 0.0) / 10.0**exponent)
+    values = [
+        str(int(q)) if np.isfinite(x) else repr(float(x))
+        for q, x in zip(steps.ravel(), array.ravel(), strict=True)
+    ]
+    return {"shape": list(array.shape), "quantum": f"1e{exponent}", "values": values}
 
 
 def _rounded_set(P: Any) -> Any:

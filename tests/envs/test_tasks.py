@@ -21,6 +21,7 @@ from lqbench.envs import (
     env_ids,
     mujoco_id,
 )
+from lqbench.envs.registration import _rounded
 from tests.envs.task_kinds import skip_mujoco
 
 FULLY_OBSERVED = [i for i in env_ids() if "-PO-v" not in i]
@@ -260,3 +261,25 @@ def test_a_copy_continues_exactly_and_independently(env_id, how):
         np.testing.assert_array_equal(out[0], out_copy[0])
         assert out[1:] == out_copy[1:]
         before = env.state
+
+
+@pytest.mark.parametrize("env_id", ["lqbench/Quadrotor-v1", "lqbench/MassSpringDamper6-v1"])
+def test_the_task_fingerprint_ignores_rounding_and_sees_a_change(env_id):
+    """The fingerprint is the same on every machine: another BLAS kernel changes a task's
+    matrices at rounding level only (about 1e-16 of each matrix's largest entry, every digit
+    of an entry that exact arithmetic makes 0), which must not change the rounded content; a
+    change of one entry by 1e-6 of its matrix's scale must."""
+    pb = gym.make(env_id).unwrapped.problem
+    rng = np.random.default_rng(0)
+    for name in ("A", "B", "Q", "W"):
+        M = np.asarray(getattr(pb, name), dtype=np.float64)
+        scale = np.abs(M).max()
+        noisy = M + 4e-16 * scale * rng.standard_normal(M.shape)  # rounding of a BLAS kernel
+        assert _rounded(noisy) == _rounded(M), name
+        changed = M.copy()
+        changed.flat[int(np.argmax(np.abs(M)))] += 1e-6 * scale
+        assert _rounded(changed) != _rounded(M), name
+    # entries at rounding level beside order-1 ones round to 0, whatever their digits
+    assert _rounded([1.0, 7.754818242684634e-26]) == _rounded([1.0, -1.3234889800848443e-23])
+    assert _rounded([0.0, 0.0]) == _rounded([0.0, -0.0]) != _rounded([0.0, 1e-300])
+    assert _rounded([np.inf, 1.0])["values"][0] == "inf"
