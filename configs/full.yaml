@@ -24,7 +24,7 @@
 # the 90 of HInfinityLQR and LEQG on the nine nominal linear tasks (seconds each).
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
-# steps on the nominal task of each plant family, about 11 CPU-hours for the nine linear
+# steps (IdentifiedLQR 10k, its run budget) on the nominal task of each plant family, about 11 CPU-hours for the nine linear
 # families (the off-policy methods about 80% of it), about 5 more for the four MuJoCo ones.
 name: full
 envs:

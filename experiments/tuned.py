@@ -8,7 +8,8 @@ rl-baselines3-zoo style, under a header that records how the values were found::
     method: PPO                     # its key (label) in the config
     config: quick
     trials: 20                      # trials done on each tuned env (complete, pruned, failed)
-    steps: 50000                    # environment steps of each trial, per training seed
+    steps: 50000                    # the tuning's steps per trial and training seed (a
+                                    # method with shorter runs trains as long as its runs)
     seeds: [100, 101]               # the training seeds of every trial
     objective: log10 of the median over seeds of the final relative regret ...
     studies:                        # one Optuna study per tuned env

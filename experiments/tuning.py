@@ -2,9 +2,11 @@
 
 A config's ``tuning`` section (``lqbench.experiments.specs.TuningSpec``) fixes the budget once
 for all learned methods: ``trials`` trials of ``steps`` environment steps per training seed on
-each env of ``tuning.envs`` (one per plant family). Each (method, tuned env) is one Optuna
-study, named ``<config>/<method key>/<env id>``, in a sqlite database (``tuning.storage``,
-default ``runs/tuning/<config name>.db``), sampled by TPE and pruned by the median rule.
+each env of ``tuning.envs`` (one per plant family), or of the method's own run budget where
+that is smaller (``trial_steps``: a trial never trains longer than the runs it tunes). Each
+(method, tuned env) is one Optuna study, named ``<config>/<method key>/<env id>``, in a sqlite
+database (``tuning.storage``, default ``runs/tuning/<config name>.db``), sampled by TPE and
+pruned by the median rule.
 
 The objective of a trial (minimised), ``tuning_value``: train once per seed of
 ``tuning.seeds`` with the trial's values, take each seed's final learning-curve point (the
@@ -245,16 +247,29 @@ def _median(values: Sequence[float]) -> float:
         return float(np.median(np.asarray(values, dtype=np.float64)))
 
 
+def trial_steps(method: MethodSpec, env: EnvSpec, steps: int) -> int:
+    """A trial's budget on ``env`` per training seed: the tuning's ``steps``, or the method's
+    own run budget there (its override's, else its own) where that is smaller, so that a
+    trial never trains longer than the runs it tunes (IdentifiedLQR's 10k steps under a
+    20k-step tuning budget: values tuned at 20k steps do not transfer to 10k)."""
+    override = method.overrides.get(env.id)
+    budget = method.total_timesteps
+    if override is not None and override.total_timesteps is not None:
+        budget = override.total_timesteps
+    return steps if budget is None else min(steps, budget)
+
+
 def tuning_base(method: MethodSpec, env: EnvSpec, steps: int) -> MethodSpec:
     """The method as a trial on ``env`` starts from: its own values and its explicit override
-    for ``env`` (whose keys are then not tuned there), no tuned file, ``steps`` steps."""
+    for ``env`` (whose keys are then not tuned there), no tuned file, ``trial_steps`` steps
+    of a tuning budget of ``steps``."""
     override = method.overrides.get(env.id)
     overrides = {}
     if override is not None:  # a trial's budget is the tuning's
         overrides[env.id] = dataclasses.replace(override, total_timesteps=None)
     return dataclasses.replace(
         method,
-        total_timesteps=steps,
+        total_timesteps=trial_steps(method, env, steps),
         overrides=overrides,
         envs=[],
         tuned="",
@@ -306,7 +321,8 @@ def _run_trial(
     trial.set_user_attr("values", values)
     method = resolve_method(trial_method(base, env, values, where), env)
     ev = cfg.evaluation
-    points = curve_points(tuning.steps, ev.curve_spacing, ev.points_per_decade, ev.frequency)
+    steps = base.total_timesteps
+    points = curve_points(steps, ev.curve_spacing, ev.points_per_decade, ev.frequency)
     finals: list[float] = []
     for j, seed in enumerate(tuning.seeds):
         if seed + method.n_envs - 1 >= MIN_EVAL_SEED:
@@ -315,7 +331,7 @@ def _run_trial(
                 f"{seed + method.n_envs - 1}; expected them below {MIN_EVAL_SEED}"
             )
         run = RunSpec(cfg.name, env, method, seed, ev, cfg.training)
-        reporter = _CurveReporter(trial, j * (tuning.steps + 1), finals, optimal, points)
+        reporter = _CurveReporter(trial, j * (steps + 1), finals, optimal, points)
         with tempfile.TemporaryDirectory(prefix="lqbench-tune-") as directory:
             episodes = train(run, Path(directory), on_point=reporter)
         finals.append(
@@ -433,7 +449,7 @@ def tune_study(
             storage=rdb,
             study_name=name,
             direction="minimize",
-            pruner=_pruner(tuning.steps),
+            pruner=_pruner(base.total_timesteps),
             load_if_exists=True,
         )
         _check_settings(study, _settings(cfg, base, env, tuning.seeds), str(path))
@@ -485,8 +501,6 @@ def run_trial_task(task: TrialTask) -> None:
     seed that counts the trials other workers are running as bad ones (``constant_liar``)
     and the study's pruner, and run one trial of it (``_one_trial``)."""
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    tuning = task.cfg.tuning
-    assert tuning is not None
     sampler = optuna.samplers.TPESampler(
         n_startup_trials=STARTUP_TRIALS, seed=task.seed, constant_liar=True
     )
@@ -494,7 +508,7 @@ def run_trial_task(task: TrialTask) -> None:
         study_name=task.name,
         storage=_storage(task.url),
         sampler=sampler,
-        pruner=_pruner(tuning.steps),
+        pruner=_pruner(task.base.total_timesteps),
     )
     space = search_space_for(task.base, f"method {task.base.key}")
     _one_trial(study, lambda t: _run_trial(t, task.cfg, task.base, task.env, space, task.optimal))

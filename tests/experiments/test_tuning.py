@@ -43,6 +43,7 @@ from lqbench.experiments.tuning import (
     relative_regret,
     study_name,
     trial_method,
+    trial_steps,
     tune_config,
     tuned_methods,
     tuning_base,
@@ -328,6 +329,23 @@ def test_trials_report_the_running_median_at_the_curve_points_of_each_seed(tmp_p
     assert sorted(trial.intermediate_values) == [j * 401 + p for j in (0, 1) for p in points]
     # the last report is the objective: the median of both seeds' final relative regrets
     assert trial.intermediate_values[2 * 401 - 1] == trial.value
+
+
+def test_a_trial_trains_no_longer_than_the_runs_it_tunes(tmp_path):
+    """A method whose run budget (100 steps) is below the tuning's (400) trains each trial for
+    its run budget: values tuned at a longer budget need not be the best at its own."""
+    methods = [_toy(total_timesteps=100, overrides={DI_SAT: {"total_timesteps": 50}})]
+    cfg, file = _load(tmp_path, _config(tmp_path, methods, {"trials": 1}), tuned=False)
+    (method,) = [m for m in cfg.methods if m.learned]
+    assert trial_steps(method, cfg.envs[0], 400) == 100
+    assert trial_steps(method, cfg.envs[1], 400) == 50  # the env's override budget
+    assert trial_steps(method, cfg.envs[0], 80) == 80
+    tune_config(cfg, file, out=tmp_path / "tuned")
+    study = _study(tmp_path)
+    (trial,) = study.trials
+    points = curve_points(100, "log", 1, 5000)
+    assert sorted(trial.intermediate_values) == [j * 101 + p for j in (0, 1) for p in points]
+    assert study.user_attrs["settings"]["steps"] == 100
 
 
 def test_an_interrupted_trial_does_not_count(tmp_path):
