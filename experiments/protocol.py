@@ -227,8 +227,7 @@ class StateBoundVectorWrapper(gym.vector.VectorWrapper):
     def step(self, actions: Any) -> tuple[Any, NDArray, NDArray, NDArray, dict[str, Any]]:
         obs, rewards, terminated, truncated, info = self.env.step(actions)
         native = self.env.unwrapped
-        states = native.states  # a copy
-        inside = np.abs(states, out=states) <= self.bound.bound  # NaN counts as outside
+        inside = np.abs(native.states) <= self.bound.bound  # NaN counts as outside
         if np.logical_and.reduce(inside, axis=None):  # ndarray.all() costs twice as much
             return obs, rewards, terminated, truncated, info
         crossed = ~inside.all(axis=1) & ~(terminated | truncated)
