@@ -1,10 +1,10 @@
 """Load time of a run store: ``tables.collect`` against reading each CSV with ``pd.read_csv``.
 
-Run: ``.venv/bin/python benchmarks/bench_store.py [RUNS_DIR]`` (default ``runs/full``, the
-committed store of the full benchmark: 1475 runs, about 485 000 episode rows). Both readers run
-side by side in one process on the same store; the anchor is the per-file reader that
-``collect`` used before (one ``read_csv`` and ``assign`` per file, then ``concat``). The script
-checks that both give the same tables and exits 1 if they differ.
+Run: ``.venv/bin/python benchmarks/bench_store.py [RUNS_DIR]`` (default ``runs/full-v0``, the
+committed store of the full benchmark's first version: 1475 runs, about 485 000 episode
+rows). Both readers run side by side in one process on the same store; the anchor is the
+per-file reader that ``collect`` used before (one ``read_csv`` and ``assign`` per file, then
+``concat``). The script checks that both give the same tables and exits 1 if they differ.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ def per_file(runs_dir: Path, name: str, keys: pd.DataFrame) -> pd.DataFrame:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs_dir", nargs="?", default="runs/full", type=Path)
+    parser.add_argument("runs_dir", nargs="?", default="runs/full-v0", type=Path)
     args = parser.parse_args()
     start = time.perf_counter()
     store = collect(args.runs_dir)

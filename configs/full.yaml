@@ -1,31 +1,35 @@
-# The whole benchmark: every registered task x every applicable method, 5 seeds, under the
-# training protocol (state-bound termination at 10 sigma, reward normalisation, each task's
-# default discount: lqbench list-envs). Every RL learner gets the same budget, 100k environment
-# steps, on- and off-policy alike; IdentifiedLQR 10k (its curve covers 10^2 ... 10^4 steps).
+# The whole benchmark: every registered task x every applicable method, 5 seeds for every
+# learned method (a model-based one runs once per task: its numbers do not depend on the seed),
+# under the training protocol (state-bound termination at 10 sigma, reward normalisation, each
+# task's default discount: lqbench list-envs). Every RL learner gets the same budget, 100k
+# environment steps, on- and off-policy alike; IdentifiedLQR 10k (its curve covers
+# 10^2 ... 10^4 steps).
 #
 # CPU cost, estimated from single-run throughput on one core of this machine (PPO and A2C about
 # 2.7k steps/s, ARS faster, RecurrentPPO (LSTM 32) about 1k, SAC, TD3 and DDPG about 370 with
-# 64x64 networks): the 450 off-policy runs dominate at about 5 minutes each, about 38
-# CPU-hours; everything else (1160 runs) adds about 8. The sweep resumes where it stopped
-# (lqbench run configs/full.yaml --jobs 2), so it may be produced over several sittings.
+# 64x64 networks): on the linear tasks the 450 off-policy runs dominate at about 5 minutes
+# each, about 38 CPU-hours; everything else (818 runs) adds about 8.
 #
 # The linearised MuJoCo tasks (cart-pole, inverted pendulum, double inverted pendulum: nominal
 # at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO; the humanoid
-# balancing on one leg) add 885 runs, most of their cost the 270 off-policy runs: about 29
+# balancing on one leg) add 701 runs, most of their cost the 270 off-policy runs: about 29
 # CPU-hours more (the MuJoCo step runs at about half the linear env's rate, still far above
-# what a learner consumes), about 75 in all.
+# what a learner consumes).
 #
 # The constrained tasks (-Det for the nine linear plants: the -Sat task without noise; -Box
 # for CartPole, Quadrotor and ShearBuilding: state limits) with every learner that runs on
 # -Sat, and the constrained baselines (SaturatedLQR, GainScheduledLQR, MPC with horizon 30,
 # ConstrainedLQR on -Det, ExplicitMPC on the double integrator) on every constrained task, add
-# 910 runs: the 180 off-policy ones about 15 CPU-hours, the baselines (MPC at about 1-10 ms a
-# step, 5 seeds each) about 5, the rest about 3: about 98 CPU-hours in all, 3495 runs with
-# the 90 of HInfinityLQR and LEQG on the nine nominal linear tasks (seconds each).
+# 490 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3 (MPC at about 1-10 ms
+# a step). About 93 CPU-hours in all, 2459 runs (2200 learned, 259 model-based). The sweep
+# resumes where it stopped (lqbench run configs/full.yaml --jobs 2), so it may be produced
+# over several sittings.
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
-# steps (IdentifiedLQR 10k, its run budget) on the nominal task of each plant family, about 11 CPU-hours for the nine linear
-# families (the off-policy methods about 80% of it), about 5 more for the four MuJoCo ones.
+# steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
+# families. Measured: IdentifiedLQR 0.55 CPU-hours for its 13 studies, PPO 1.3, A2C 0.31 for
+# its first 7; an off-policy trial takes 2-7 CPU-minutes, so SAC, TD3 and DDPG need about 8
+# each: about 30 CPU-hours in all.
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1

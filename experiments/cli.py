@@ -432,8 +432,9 @@ def build_parser() -> argparse.ArgumentParser:
     report.add_argument("--out", help="report folder (default: reports/<runs folder name>)")
     report.add_argument(
         "--config",
-        help="the config of these runs: adds how many of its runs are still to do (and warns "
-        "when the store does not hold its runs)",
+        help="the config of these runs: the tables show its runs with its current settings "
+        "alone (runs of earlier settings in the store are counted, not shown), and a section "
+        "says how many are still to do (and warns when the store does not hold its runs)",
     )
     report.add_argument("--readme", help=README_HELP)
     report.set_defaults(func=_report)

@@ -120,11 +120,16 @@ def resolve_method(method: MethodSpec, env: EnvSpec | str) -> MethodSpec:
 
 
 def expand_runs(cfg: ExperimentConfig) -> list[RunSpec]:
-    """Every run of a config, in config order: env, then method, then seed."""
+    """Every run of a config, in config order: env, then method, then seed.
+
+    A learned method runs once per seed; a model-based one once per env, on the first seed:
+    its controller and the evaluation episodes do not depend on the seed, so further seeds
+    would repeat its numbers exactly.
+    """
     return [
         RunSpec(cfg.name, env, resolve_method(method, env), seed, cfg.evaluation, cfg.training)
         for env in cfg.envs
         for method in cfg.methods
         if not method.envs or env.id in method.envs
-        for seed in cfg.seeds
+        for seed in (cfg.seeds if method.learned else cfg.seeds[:1])
     ]

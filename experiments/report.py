@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +30,16 @@ from lqbench.experiments.formatting import (
 )
 from lqbench.experiments.references import best_baselines, reference_table
 from lqbench.experiments.runner import first_line
-from lqbench.experiments.store import atomic_write
+from lqbench.experiments.store import (
+    COMPLETE_FILE,
+    CONFIG_FILE,
+    FAILED_FILE,
+    atomic_write,
+    completion_marker,
+    config_hash,
+    read_json,
+    run_dir,
+)
 from lqbench.experiments.tables import (
     THRESHOLDS,
     budget_table,
@@ -280,46 +290,109 @@ def store_warnings(
     return warnings
 
 
-def progress_lines(runs_dir: Path, config: Path) -> list[str]:
-    """A ``## Progress`` section: how many of the config's runs the store holds finished
-    (with the config's current resolved settings), per method how many are still to run, and
-    the compute they need at each method's mean run time so far (training plus evaluation),
-    in CPU-hours and in wall-clock hours summed over the runs.
+@dataclass
+class ConfigProgress:
+    """Where a config's sweep stands in a run store (``config_progress``).
 
-    The runs are looked up in ``runs_dir`` itself. When it does not look like the config's
-    store (its folder is not named after the config, or it holds none of the config's runs
-    finished), a warning is logged and put at the top of the section.
+    Attributes:
+        config: The config file. name: The config's name. runs: How many runs it has.
+        current: The directories of its runs that were started with its current resolved
+            settings (their ``config.json`` is today's): finished, failed or running.
+        present: How many of its runs have a directory in the store.
+        missing: Per method key, how many of its runs are not finished.
+        seconds: Per method key, ``run_seconds`` of each finished run.
+        others: How many finished or failed runs in the store are not in ``current``.
     """
+
+    config: Path
+    name: str
+    runs: int
+    current: list[Path]
+    present: int
+    missing: dict[str, int]
+    seconds: dict[str, list[tuple[float, float | None]]]
+    others: int
+
+    @property
+    def done(self) -> int:
+        """How many of the config's runs are finished with its current settings."""
+        return self.runs - sum(self.missing.values())
+
+
+def config_progress(runs_dir: Path, config: Path) -> ConfigProgress:
+    """How far the runs of ``config`` are in the run store ``runs_dir`` (the folder of one
+    config's runs), each run judged by its current resolved settings."""
     from lqbench.experiments.config import expand_runs, load_config
-    from lqbench.experiments.store import completion_marker, config_hash, run_dir
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
     missing: dict[str, int] = {}
     seconds: dict[str, list[tuple[float, float | None]]] = {}
+    current: list[Path] = []
     present = 0
     for run in runs:
         directory = run_dir(runs_dir.parent, runs_dir.name, run.env, run.method.key, run.seed)
         present += directory.is_dir()
-        marker = completion_marker(directory, config_hash(run.resolved()))
+        digest = config_hash(run.resolved())
+        stored = read_json(directory / CONFIG_FILE)
+        if isinstance(stored, dict) and config_hash(stored) == digest:
+            current.append(directory)
+        marker = completion_marker(directory, digest)
         if marker is not None:
             seconds.setdefault(run.method.key, []).append(run_seconds(marker))
         else:
             missing[run.method.key] = missing.get(run.method.key, 0) + 1
-    done = len(runs) - sum(missing.values())
-    warnings = store_warnings(runs_dir, config, cfg.name, len(runs), done, present)
+    ended = {
+        path.parent
+        for name in (COMPLETE_FILE, FAILED_FILE)
+        for path in runs_dir.glob(f"**/{name}")
+        if (path.parent / CONFIG_FILE).is_file()
+    }
+    others = len(ended - set(current))
+    return ConfigProgress(config, cfg.name, len(runs), current, present, missing, seconds, others)
+
+
+def progress_lines(runs_dir: Path, progress: ConfigProgress) -> list[str]:
+    """A ``## Progress`` section: how many of the config's runs the store holds finished
+    (with the config's current resolved settings), per method how many are still to run, and
+    the compute they need at each method's mean run time so far (training plus evaluation),
+    in CPU-hours and in wall-clock hours summed over the runs; and how many finished runs of
+    the store the tables leave out, as not the config's (``write_report``).
+
+    When the store does not look like the config's (its folder is not named after the
+    config, or it holds none of the config's runs finished), a warning is logged and put at
+    the top of the section.
+    """
+    config, missing, seconds, done = (
+        progress.config,
+        progress.missing,
+        progress.seconds,
+        progress.done,
+    )
+    warnings = store_warnings(
+        runs_dir, config, progress.name, progress.runs, done, progress.present
+    )
     for warning in warnings:
         log.warning("report: %s", warning)
     lines = [
         "## Progress",
         "",
         *[f"**Warning:** {w}\n" for w in warnings],
-        f"All {len(runs)} runs of `{config}` are finished; their training and evaluation "
+        f"All {progress.runs} runs of `{config}` are finished; their training and evaluation "
         f"took {compute_text(*_columns(seconds.values()))}."
         if not missing
-        else f"{done} of the {len(runs)} runs of `{config}` are finished; the tables cover "
-        "those. The sweep resumes where it stopped (`lqbench run` skips finished runs).",
+        else f"{done} of the {progress.runs} runs of `{config}` are finished; the tables "
+        "cover those. The sweep resumes where it stopped (`lqbench run` skips finished runs).",
     ]
+    if done and progress.others:
+        one = progress.others == 1
+        lines += [
+            "",
+            f"{progress.others} finished or failed run{'' if one else 's'} in the store "
+            f"{'is' if one else 'are'} not one of this config's runs with its current settings "
+            "(an earlier config's, or a task or method this config no longer has): the tables "
+            f"leave {'it' if one else 'them'} out.",
+        ]
     if missing:
         lines += [
             "",
@@ -506,7 +579,10 @@ def write_report(
 
     if readme is not None:
         replace_summary(readme.read_text(), "", str(readme))  # refuse before any work
-    store = collect(runs_dir)
+    progress = config_progress(runs_dir, config) if config is not None else None
+    # with its config, the tables show that config's runs (unless none of them is finished:
+    # then the store's, with a warning)
+    store = collect(runs_dir, progress.current if progress and progress.done else None)
     if store.runs.empty:
         raise NoFinishedRunsError(f"no finished run under {source or runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -531,7 +607,7 @@ def write_report(
         block,
         "Data: [summary.md](summary.md), [summary.csv](summary.csv), [summary.tex](summary.tex).",
         "",
-        *(progress_lines(runs_dir, config) if config is not None else []),
+        *(progress_lines(runs_dir, progress) if progress is not None else []),
         "## Regret",
         "",
         regret_caption(n_eval, bool(saturated), bool(linearised)),

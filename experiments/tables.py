@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import json
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -233,8 +234,9 @@ def _failed_row(directory: Path, failure: dict, resolved: dict) -> dict:
     }
 
 
-def collect(runs_dir: Path) -> RunStore:
-    """Read every finished or failed run under ``runs_dir`` (sorted by path, so deterministic).
+def collect(runs_dir: Path, only: Iterable[Path] | None = None) -> RunStore:
+    """Read every finished or failed run under ``runs_dir`` (sorted by path, so deterministic),
+    or with ``only``, those of these run directories.
 
     A finished model-based run stored without an exact regret gets the one its controller
     states (``stated_exact_regret``), computed once per env and controller settings. A run
@@ -243,7 +245,8 @@ def collect(runs_dir: Path) -> RunStore:
     runs, incomplete = [], []
     episodes, curves = _TableReader(), _TableReader()
     stated: dict[str, float | None] = {}
-    for config_file in sorted(runs_dir.glob(f"**/{CONFIG_FILE}")):
+    found = runs_dir.glob(f"**/{CONFIG_FILE}") if only is None else (d / CONFIG_FILE for d in only)
+    for config_file in sorted(found):
         directory = config_file.parent
         complete = read_json(directory / COMPLETE_FILE)
         failure = read_json(directory / FAILED_FILE) if complete is None else None

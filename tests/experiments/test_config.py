@@ -473,25 +473,24 @@ def test_curve_points_are_log_spaced_from_100_or_linear_and_include_start_and_bu
     assert points == sorted(set(points))
 
 
-#: The model-based methods the committed store runs/full was computed with.
+#: The model-based methods the committed store runs/full-v0 was computed with.
 STORED_BASELINES = ("LQR", "ContinuousLQR", "DiscountedLQR", "LQG", "PolePlacementLQG", "ZeroInput")
 
 
 def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_task():
-    """The committed store runs/full was computed before runs were keyed on the task's
+    """The committed store runs/full-v0 was computed before runs were keyed on the task's
     content, before the v1 ids and before the training protocol: every finished run's marker
     holds the hash of the resolved config stored beside it (the store is intact), and the
     model-based runs on the tasks whose episodes did not change (the v0 ids) resolve to the
     stored config plus its task fingerprint (learned runs train under the protocol now, so
     theirs differ)."""
-    from lqbench.experiments.runner import run_directory
     from lqbench.experiments.specs import parse_config
-    from lqbench.experiments.store import CONFIG_FILE, is_complete
+    from lqbench.experiments.store import CONFIG_FILE, is_complete, run_dir
 
     store = ROOT / "runs"
-    if not (store / "full").is_dir():
-        pytest.skip("the committed run store runs/full is not there (`make clean` removes it)")
-    stored = sorted((store / "full").glob("*/*/seed*/" + CONFIG_FILE))
+    if not (store / "full-v0").is_dir():
+        pytest.skip("the committed run store runs/full-v0 is not there (`make clean` removes it)")
+    stored = sorted((store / "full-v0").glob("*/*/seed*/" + CONFIG_FILE))
     assert len(stored) > 1000
     for path in stored:
         assert is_complete(path.parent, config_hash(json.loads(path.read_text()))), path
@@ -505,10 +504,11 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
         and not any(f"-{variant}-" in r.env.id for variant in ("Det", "Box"))
         and r.method.name in STORED_BASELINES
     ]
-    assert len(unchanged) > 50
+    assert len(unchanged) >= 20  # GraphLaplacian and Random: one run per method and task
     for run in unchanged:
         resolved = run.resolved()
-        old = json.loads((run_directory(run, store) / CONFIG_FILE).read_text())
+        directory = run_dir(store, "full-v0", run.env, run.method.key, run.seed)
+        old = json.loads((directory / CONFIG_FILE).read_text())
         assert "task" not in old and len(resolved.pop("task")) == 16
         assert resolved == old, run.name
 

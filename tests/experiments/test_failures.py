@@ -19,8 +19,9 @@ RUNS = ("t", "DoubleIntegrator-v1")
 
 
 def _config(**failing) -> dict:
-    """LQR, the failing learner (seed 0 fails) and ZeroInput, on two seeds: the failing run
-    comes before others in config order."""
+    """LQR, the failing learner (seed 0 fails) and ZeroInput, on two seeds (the learner's
+    two runs, one run of each model-based method): the failing run comes before others in
+    config order."""
     hyperparams = {"exploration": 1.0, **failing}
     return {
         "name": "t",
@@ -57,7 +58,7 @@ def test_a_failing_run_is_recorded_and_the_sweep_goes_on(tmp_path, capsys, jobs)
     err = capsys.readouterr().err
     failed = "t/DoubleIntegrator-v1/Failing/seed0"
     assert f"{failed}: failed: ValueError: Expected parameter loc" in err
-    assert "1 of 6 runs failed" in err and err.rstrip().endswith(failed)
+    assert "1 of 4 runs failed" in err and err.rstrip().endswith(failed)
     # the failure, in a file of its own: the exception whole, the innermost traceback lines
     marker = _marker(tmp_path)
     assert marker["status"] == "failed" and marker["stage"] == "train"
@@ -68,13 +69,7 @@ def test_a_failing_run_is_recorded_and_the_sweep_goes_on(tmp_path, capsys, jobs)
     assert marker["optimal_cost"] > 0
     assert not (_run(tmp_path, "Failing", 0) / "trained.json").exists()
     # every other run finished, those after the failing one included
-    for method, seed in [
-        ("LQR", 0),
-        ("LQR", 1),
-        ("Failing", 1),
-        ("ZeroInput", 0),
-        ("ZeroInput", 1),
-    ]:
+    for method, seed in [("LQR", 0), ("Failing", 1), ("ZeroInput", 0)]:
         complete = json.loads((_run(tmp_path, method, seed) / "complete.json").read_text())
         assert complete["status"] == "ok", (method, seed)
     # the report is written: the failed run in its own section, its cells "failed"
@@ -112,7 +107,7 @@ def test_a_failed_run_stays_failed_until_retried_or_changed(tmp_path, capsys):
         "t/DoubleIntegrator-v1/Failing/seed0: failed earlier with this config, not rerun "
         "(--retry-failed reruns it): ValueError: Expected parameter loc"
     ) in err
-    assert "1 of 6 runs failed" in err and "`--retry-failed` reruns them" in err
+    assert "1 of 4 runs failed" in err and "`--retry-failed` reruns them" in err
     assert marker.stat().st_mtime_ns == first
     assert "## Failed runs" in (tmp_path / "rep" / "report.md").read_text()
     # evaluating it says that its training failed (not that it has not trained yet)
@@ -141,7 +136,7 @@ def test_a_failed_evaluation_keeps_the_trained_model(tmp_path, capsys):
     assert main(_argv(tmp_path, "train")) == 0  # training is fine
     assert main(_argv(tmp_path, "evaluate")) == 1
     err = capsys.readouterr().err
-    assert "1 of 6 runs failed" in err and err.rstrip().endswith(
+    assert "1 of 4 runs failed" in err and err.rstrip().endswith(
         "t/DoubleIntegrator-v1/Failing/seed0"
     )
     marker = _marker(tmp_path)

@@ -314,7 +314,7 @@ def test_failed_and_diverging_baselines_are_reported(tmp_path_factory, monkeypat
     write_config(root, {**GOOD, "methods": methods})
     assert main(_argv(root)) == 0
     text = (root / "rep" / "report.md").read_text()
-    assert "failed (2/2 seeds)" in text and "## Failed baselines" in text
+    assert "failed (1/1 seeds)" in text and "## Failed baselines" in text
     assert "RiccatiError: no stabilising solution (test)" in text
     table = pd.read_csv(root / "rep" / "regret.csv").set_index("method")
     assert table.loc["Unsolvable", "status"].startswith("failed")
@@ -396,8 +396,8 @@ def test_bench_runs_the_benchmark_scripts(tmp_path, capfd):
 
 def test_report_counts_the_runs_still_to_do(tmp_path):
     cfg = {
-        "name": "partial",
-        "envs": [{"id": "lqbench/DoubleIntegrator-v1"}],
+        "name": "partial",  # model-based methods run once per env
+        "envs": [{"id": "lqbench/DoubleIntegrator-v1"}, {"id": "lqbench/GraphLaplacian-v0"}],
         "methods": [{"name": "LQR"}, {"name": "DiscountedLQR", "options": {"gamma": 0.9}}],
         "seeds": [0, 1],
         "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2},
@@ -411,12 +411,10 @@ def test_report_counts_the_runs_still_to_do(tmp_path):
     assert "2 of the 4 runs of" in text and "Runs still to do: DiscountedLQR 2." in text
     assert "no finished run yet to estimate DiscountedLQR" in text
     # a method with finished runs is estimated from their run times
-    (runs / "partial" / "lqbench/DoubleIntegrator-v1".split("/")[-1] / "LQR" / "seed1").joinpath(
-        "complete.json"
-    ).unlink()
+    (runs / "partial" / "GraphLaplacian-v0" / "LQR" / "seed0" / "complete.json").unlink()
     assert main(["report", str(runs / "partial"), "--out", str(out), "--config", str(path)]) == 0
     text = (out / "report.md").read_text()
-    assert "Runs still to do: LQR 1, DiscountedLQR 2." in text
+    assert "Runs still to do: DiscountedLQR 2, LQR 1." in text
     assert re.search(r"they need about \S+ CPU-hours and \S+ wall-clock hours summed over", text)
     # a finished sweep says so, with the compute it took
     assert main(["run", str(path), "--runs-dir", str(runs), "--no-report"]) == 0

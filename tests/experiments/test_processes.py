@@ -38,7 +38,7 @@ linux_only = pytest.mark.skipif(
 
 def _config(sleep: float) -> dict:
     """LQR and the paced learner (``sleep`` seconds per run, same results whatever it is) on
-    two seeds."""
+    two seeds: ``ALL_RUNS``."""
     return {
         "name": "p",
         "envs": [{"id": DI}],
@@ -49,6 +49,14 @@ def _config(sleep: float) -> dict:
         "seeds": [0, 1],
         "evaluation": {"episodes": 4, "seed": 1_000_000, "curve_episodes": 2, "frequency": 100},
     }
+
+
+#: The three runs of ``_config``, as the log names them: LQR once (a model-based method runs
+#: on the first seed alone), the learner on both seeds.
+ALL_RUNS = [
+    "p/DoubleIntegrator-v1/LQR/seed0",
+    *(f"p/DoubleIntegrator-v1/PacedLeastSquaresLQR/seed{s}" for s in (0, 1)),
+]
 
 
 def _argv(root: Path, report: str = "rep", *extra: str) -> list[str]:
@@ -265,7 +273,7 @@ def test_a_stale_lock_is_broken_with_a_message(tmp_path, capsys):
 def test_a_sweep_leaves_a_locked_run_alone_and_waits_for_it(tmp_path):
     """Another process holds the lock of LQR seed0: the sweep says so, never writes into that
     run while it is locked, does the other run, and does the locked one once it is free."""
-    write_config(tmp_path, {**_config(0.0), "methods": [{"name": "LQR"}]})
+    write_config(tmp_path, {**_config(0.0), "methods": [{"name": "LQR"}, {"name": "ZeroInput"}]})
     run = tmp_path / "runs" / RUNS / "LQR" / "seed0"
     lock_path(run).parent.mkdir(parents=True)
     holder = Child(  # another process holding the lock, until its stdin closes
@@ -289,7 +297,7 @@ def test_a_sweep_leaves_a_locked_run_alone_and_waits_for_it(tmp_path):
             sweep,
         )
         assert f"p/DoubleIntegrator-v1/LQR/seed0: locked by pid {holder.pid} on h" in line
-        other = run.with_name("seed1") / "complete.json"
+        other = run.parent.parent / "ZeroInput" / "seed0" / "complete.json"
         _wait_until(other.is_file, 60, "the other run", sweep)
         time.sleep(0.5)
         assert sweep.running() and not run.exists()  # waiting, and nothing written
@@ -387,10 +395,8 @@ def test_two_sweeps_on_one_store_share_its_runs(tmp_path, reference):
     errs = [first.output, second.output]
     assert status == [0, 0], errs
     work = _work_log(errs[0]) + _work_log(errs[1])
-    runs = [f"p/DoubleIntegrator-v1/{m}/seed{s}" for m in ("LQR", "PacedLeastSquaresLQR")
-            for s in (0, 1)]  # fmt: skip
-    assert work == Counter(runs), errs
-    for run in runs:
+    assert work == Counter(ALL_RUNS), errs
+    for run in ALL_RUNS:
         marker = json.loads((tmp_path / "runs" / run / "complete.json").read_text())
         assert marker["status"] == "ok"
     store = tmp_path / "runs"

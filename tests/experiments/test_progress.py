@@ -132,17 +132,19 @@ def test_an_old_store_states_its_wall_clock_time_as_such(copy, capsys):
     # the estimate for the runs still to do (here seed 1) is wall-clock time too
     more = write_config(copy, {**CONFIG, "seeds": [0, 1]}, "more.yaml")
     progress, _ = _report(copy, more, capsys)
-    assert (  # one more run of each method, at its mean so far: the runs of seed 0 again
-        f"they need about {sum(walls) / 3600:.3g} wall-clock hours summed over "
+    paced = [w for p, w in zip(paths, walls, strict=True) if "Paced" in str(p)]
+    assert (  # one more run of the learned method (LQR runs once), at its seed 0's time
+        f"they need about {paced[0] / 3600:.3g} wall-clock hours summed over "
         "the runs (not all of the finished runs recorded their CPU time)" in progress
     )
     assert "CPU-hours" not in progress
 
 
 def test_the_full_benchmark_cost_is_stated_as_the_wall_clock_time_it_measured():
-    """The committed full benchmark's store has the runs' wall-clock times only: the README
+    """The committed store of the full benchmark's first version has the runs' wall-clock
+    times only: the README
     states their sum as wall-clock hours (with --jobs 2), not as CPU-hours."""
-    times = [run_seconds(json.loads(p.read_text())) for p in _markers(ROOT / "runs" / "full")]
+    times = [run_seconds(json.loads(p.read_text())) for p in _markers(ROOT / "runs" / "full-v0")]
     assert len(times) == 1475 and all(cpu is None for _, cpu in times)
     wall = [w for w, _ in times]
     text = compute_text(wall, [None] * len(wall))
@@ -199,3 +201,26 @@ def test_report_warns_when_the_store_and_the_config_do_not_match(copy, capsys):
     err = capsys.readouterr().err
     assert "is named `renamed`, but the config" in err and "none of the" not in err
     assert "All 2 runs of" in _progress(copy / "rep" / "report.md")
+
+
+def test_with_its_config_the_report_shows_that_config_s_runs_alone(copy, capsys):
+    """A store also holds runs of earlier settings (here the paced run, whose config has
+    changed since): with the config, the tables hold its runs with its current settings alone
+    and the Progress section counts the others it left out; without it, every finished run."""
+    import pandas as pd
+
+    changed = [CONFIG["methods"][0], {**CONFIG["methods"][1], "hyperparams": {"sleep": 0.5}}]
+    later = write_config(copy, {**CONFIG, "methods": changed}, "later.yaml")
+    progress, err = _report(copy, later, capsys)
+    assert "1 of the 2 runs of" in progress and "Warning" not in progress and not err
+    assert (
+        "1 finished or failed run in the store is not one of this config's runs with its current "
+        "settings (an earlier config's, or a task or method this config no longer has): "
+        "the tables leave it out." in " ".join(progress.split())
+    )
+    regret = pd.read_csv(copy / "rep" / "regret.csv")
+    assert list(regret["method"]) == ["LQR"]
+
+    assert main(["report", str(copy / "runs" / "labels"), "--out", str(copy / "all")]) == 0
+    everything = pd.read_csv(copy / "all" / "regret.csv")
+    assert sorted(everything["method"]) == ["LQR", PACED.rpartition(":")[2]]

@@ -49,10 +49,8 @@ ray = pytest.importorskip("ray")
 reference = test_processes.reference
 KILLED_ONCE = "tests.experiments.toy_learner:KilledOnce"
 RAY = ("--backend", "ray", "--jobs", "2")
-#: The four runs of ``_config``, as the log names them.
-ALL_RUNS = [
-    f"p/DoubleIntegrator-v1/{m}/seed{s}" for m in ("LQR", "PacedLeastSquaresLQR") for s in (0, 1)
-]
+#: The runs of ``_config``, as the log names them.
+ALL_RUNS = test_processes.ALL_RUNS
 
 
 @pytest.fixture(scope="module")

@@ -33,11 +33,9 @@ fsspec = pytest.importorskip("fsspec")
 
 #: The uninterrupted sequential sweep of ``_config`` on a directory store (a fixture).
 reference = test_processes.reference
-#: The four runs of ``_config``, as the log names them.
-ALL_RUNS = [
-    f"p/DoubleIntegrator-v1/{m}/seed{s}" for m in ("LQR", "PacedLeastSquaresLQR") for s in (0, 1)
-]
-LQR0, LEARNED0 = ALL_RUNS[0], ALL_RUNS[2]
+#: The runs of ``_config``, as the log names them.
+ALL_RUNS = test_processes.ALL_RUNS
+LQR0, LEARNED0 = ALL_RUNS[0], ALL_RUNS[1]
 MARKERS = ("trained.json", "complete.json", "failed.json")
 
 
