@@ -105,6 +105,24 @@ def test_a_slow_closed_loop_under_an_input_box_alone():
     assert np.all(pb.input_set.contains(-_sample(O_inf, 200, seed=2) @ K.T, tol=1e-9))
 
 
+def test_a_nearly_unbounded_constraint_set_of_six_masses():
+    """MassSpringDamper6-Det: its constraint set is bounded but nearly unbounded (the
+    smallest singular value of its rows is about 1e-8), on which HiGHS's presolve reports
+    numerical difficulties (status 4) for the support LPs: they are solved without it, and
+    O_inf is bounded, its every facet invariant, its sampled points admissible."""
+    from lqbench.envs import make_task
+
+    pb = make_task("MassSpringDamper6", "det")
+    K, _ = dlqr(pb.A, pb.B, pb.Q, pb.R, pb.N)
+    O_inf, k_star = invariant_set(pb)
+    assert k_star > 10
+    assert all(np.isfinite(O_inf.support(s * e)) for e in np.eye(pb.n) for s in (1.0, -1.0))
+    A_cl = pb.A - pb.B @ K
+    for row, h in zip(O_inf.H, O_inf.h, strict=True):
+        assert O_inf.support(A_cl.T @ row) <= h + LP_TOL * max(1.0, abs(h))
+    assert np.all(pb.input_set.contains(-_sample(O_inf, 200, seed=3) @ K.T, tol=1e-9))
+
+
 def test_maximality_a_point_just_outside_each_facet_leaves_within_k_star_steps():
     """A point beyond any facet violates a constraint within k* steps of the closed loop (so
     no admissible point was cut off), while the facet's own point stays admissible."""
