@@ -19,11 +19,11 @@
 # The constrained tasks (-Det for the nine linear plants: the -Sat task without noise; -Box
 # for CartPole, Quadrotor and ShearBuilding: state limits) with every learner that runs on
 # -Sat, and the constrained baselines (SaturatedLQR, GainScheduledLQR, MPC with horizon 30,
-# ConstrainedLQR on -Det, ExplicitMPC on the double integrator) on every constrained task, add
-# 490 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3 (MPC at about 1-10 ms
-# a step). About 93 CPU-hours in all, 2459 runs (2200 learned, 259 model-based). The sweep
-# resumes where it stopped (lqbench run configs/full.yaml --jobs 2), so it may be produced
-# over several sittings.
+# ConstrainedLQR on -Det but Spacecraft's, ExplicitMPC on the double integrator) on every
+# constrained task, add 489 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3
+# (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 93 CPU-hours in all,
+# 2458 runs (2200 learned, 258 model-based). The sweep resumes where it stopped (lqbench run
+# configs/full.yaml --jobs 2), so it may be produced over several sittings.
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
@@ -258,7 +258,10 @@ methods:
   - name: MPC
     options: {horizon: 30}
     envs: *constrained
-  - name: ConstrainedLQR  # the certified constrained optimum on the noise-free tasks
+  # the certified constrained optimum on the noise-free tasks; not on Spacecraft-Det, whose
+  # states need the 256-step QP at every step (about 2.4 s a step, some 40 CPU-hours for its
+  # 200 episodes of 300 steps): its reference is the best of the other baselines
+  - name: ConstrainedLQR
     envs:
       - lqbench/DoubleIntegrator-Det-v1
       - lqbench/GraphLaplacian-Det-v0
@@ -266,7 +269,6 @@ methods:
       - lqbench/MassSpringDamper-Det-v1
       - lqbench/MassSpringDamper6-Det-v1
       - lqbench/Quadrotor-Det-v1
-      - lqbench/Spacecraft-Det-v1
       - lqbench/ShearBuilding-Det-v1
       - lqbench/Random-Det-v0
   - name: ExplicitMPC  # the MPC(5) law solved offline into regions, on the 2-state plant
