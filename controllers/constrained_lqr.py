@@ -18,13 +18,19 @@ from lqbench.lq.polytope import Polytope
 CERTIFY_TOL = 1e-7
 #: Steps of Gilbert and Tan's iteration tried before ``invariant_set`` gives up.
 INVARIANT_MAX_STEPS = 500
+#: ``log.status`` of a step whose state lay in ``O_inf``: the LQR input was applied, no QP
+#: solved (``log.horizon`` 0).
+IN_O_INF = "in O_inf: LQR"
 
 
 class ConstrainedLQR(_QPController):
     """The infinite-horizon constrained optimum ``min sum_k c_k`` subject to the input set at
     every step and the state set at every step after the first, for a deterministic plant.
 
-    At each state the ``N``-step QP with terminal cost ``x_N' P_inf x_N`` and no terminal
+    At a state in ``O_inf`` (below) the LQR input ``-K x`` is the constrained optimum: the
+    LQR closed loop from there meets every constraint, and it is the unconstrained optimum.
+    It is applied without a QP (``log.horizon`` 0, ``log.status`` ``IN_O_INF``). At any
+    other state the ``N``-step QP with terminal cost ``x_N' P_inf x_N`` and no terminal
     constraint is solved for ``N = horizon, 2 horizon, 4 horizon, ...`` up to
     ``max_horizon`` until its predicted ``x_N`` lies in ``O_inf``, the maximal positively
     invariant set of the LQR closed loop ``x+ = (A - BK) x`` under the input and state
@@ -131,6 +137,12 @@ class ConstrainedLQR(_QPController):
             sol, info = self._solve(qp, x0, start)
             self.log.append(horizon=qp.L, certified=True, **info)
             return qp.inputs(sol.z)[0]
+        if self._invariant(x0):  # the LQR law is admissible from here on, hence optimal
+            self.log.append(
+                status=IN_O_INF, solve_time=0.0, iterations=0, slack=0.0, horizon=0,
+                infeasible=False, penalty_raised=False, certified=True,
+            )  # fmt: skip
+            return -self.K @ x0
         U = np.zeros((0, pb.m))
         total = {"solve_time": 0.0, "iterations": 0}
         for N in self.horizons:

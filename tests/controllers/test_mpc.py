@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from lqbench.controllers import LQR, MPC, ConstrainedLQR, MPCError
+from lqbench.controllers.constrained_lqr import IN_O_INF
 from lqbench.controllers.mpc_qp import CondensedQP, HorizonQP, block_length
 from lqbench.envs import Constraints, LinearQuadraticEnv, LQProblem, double_integrator, make_task
 from lqbench.experiments.evaluation import episode_costs
@@ -117,6 +118,30 @@ def test_constrained_lqr_attains_the_open_loop_optimum_of_the_episode():
         assert clqr._invariant(qp.states(z)[-1])
         assert J == pytest.approx(optimum, rel=1e-6)
     assert clqr.statistics()["uncertified"] == 0
+
+
+def test_a_state_in_o_inf_gets_the_lqr_input_without_a_qp():
+    """In ``O_inf`` the constrained optimum is the LQR input: the ``N``-step QP's first input
+    there equals ``-K x0`` (to QP tolerance), and the law applies ``-K x0`` without solving
+    one; outside, it solves QPs and certifies."""
+    pb = det_random()
+    clqr = ConstrainedLQR.from_problem(pb)
+    rng = np.random.default_rng(7)
+    inside = [x for x in 0.3 * rng.standard_normal((40, 4)) if clqr._invariant(x)]
+    env = LinearQuadraticEnv(pb)
+    env.reset(seed=0)
+    outside = env.unwrapped.state  # an episode's start, where the boxes bind
+    assert len(inside) >= 5 and not clqr._invariant(outside)
+    qp = clqr._qp(clqr.horizon)
+    for x0 in inside:
+        u_qp = qp.inputs(qp.solve(x0, soft=False).z)[0]
+        np.testing.assert_allclose(u_qp, -clqr.K @ x0, rtol=1e-5, atol=1e-7)
+        action, _ = clqr.predict(x0)
+        np.testing.assert_allclose(action * pb.u_scale, -clqr.K @ x0, rtol=F32)
+    clqr.predict(outside)
+    assert clqr.log.horizon == [0] * len(inside) + [clqr.log.horizon[-1]]
+    assert clqr.log.horizon[-1] >= clqr.horizon and clqr.log.certified[-1]
+    assert clqr.log.status[: len(inside)] == [IN_O_INF] * len(inside)
 
 
 def test_costs_are_ordered_constrained_lqr_mpc_clipped_lqr():
@@ -404,7 +429,8 @@ def test_certified_horizon_grows_with_the_distance_of_x0():
     for scale in (0.1, 2.0, 8.0, 32.0):
         clqr.predict(np.array([scale, 0.0]))
     N = clqr.log.horizon
-    assert N == sorted(N) and N[0] == 4 and N[-1] > N[-2] > N[0]
+    assert N[0] == 0  # 0.1 lies in O_inf: no QP
+    assert N == sorted(N) and N[1] == 4 and N[-1] > N[-2] > N[1]
     assert clqr.statistics()["uncertified"] == 0
 
 
