@@ -362,6 +362,11 @@ def _choose(kind: str, value: Any, valid: list[str]) -> str:
 def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQProblem:
     """The ``LQProblem`` of a catalogue plant in one of the task variants.
 
+    A task is built once per process for each (plant, variant, keyword arguments) whose
+    arguments are hashable, and the same problem is returned after: an ``LQProblem`` is
+    frozen and its arrays are read-only, so sharing it is safe (and a config that names a
+    task for many methods does not redo its discretisations and Riccati solutions).
+
     * ``"nominal"``: the plant function's problem as it is.
     * ``"finite"``: ``Qf = FINITE_QF_FACTOR * P_inf`` (a real terminal weight, so the optimal
       gains vary near the end); episodes terminate and charge ``x_T' Qf x_T``.
@@ -401,6 +406,21 @@ def make_task(plant: str, variant: str = "nominal", **plant_kwargs: Any) -> LQPr
     """
     plant = _choose("plant", plant, sorted(PLANTS))
     variant = _choose_variant(plant, variant)
+    # the type is part of the key: 1, 1.0 and True hash alike, and a plant may refuse one
+    items = tuple((name, type(value), value) for name, value in sorted(plant_kwargs.items()))
+    try:
+        hash(items)
+    except TypeError:  # an unhashable argument (a list, an array): built each time
+        return _build_task(plant, variant, plant_kwargs)
+    return _task(plant, variant, items)
+
+
+@functools.lru_cache(maxsize=256)
+def _task(plant: str, variant: str, items: tuple[tuple[str, type, Any], ...]) -> LQProblem:
+    return _build_task(plant, variant, {name: value for name, _, value in items})
+
+
+def _build_task(plant: str, variant: str, plant_kwargs: dict[str, Any]) -> LQProblem:
     factory = PLANTS[plant]
     check_plant_arguments(plant, factory, plant_kwargs)
     if variant == "po":

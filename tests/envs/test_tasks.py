@@ -19,6 +19,7 @@ from lqbench.envs import (
     VARIANTS,
     env_id,
     env_ids,
+    make_task,
     mujoco_id,
 )
 from lqbench.envs.registration import _rounded
@@ -283,3 +284,22 @@ def test_the_task_fingerprint_ignores_rounding_and_sees_a_change(env_id):
     assert _rounded([1.0, 7.754818242684634e-26]) == _rounded([1.0, -1.3234889800848443e-23])
     assert _rounded([0.0, 0.0]) == _rounded([0.0, -0.0]) != _rounded([0.0, 1e-300])
     assert _rounded([np.inf, 1.0])["values"][0] == "inf"
+
+
+def test_a_task_is_built_once_and_shared_read_only():
+    """``make_task`` returns the problem it built for the same arguments (of the same types);
+    the shared problem cannot be changed in place, and other arguments build another one."""
+    box = make_task("Quadrotor", "box")
+    assert make_task("Quadrotor", "box") is box
+    for array in (box.A, box.Q, box.x0_cov, box.u_scale, box.state_set.H, box.state_set.h):
+        assert not array.flags.writeable
+    with pytest.raises(ValueError, match="read-only"):
+        box.A[0, 0] = 1.0
+    heavier = make_task("DoubleIntegrator", mass=2)
+    assert heavier is make_task("DoubleIntegrator", mass=2)
+    assert heavier is not make_task("DoubleIntegrator")
+    np.testing.assert_array_equal(heavier.B, make_task("DoubleIntegrator", mass=2.0).B)
+    with pytest.raises(ValueError, match=r"mass.*a finite number.*found True"):
+        make_task("DoubleIntegrator", mass=True)  # hashes as 1, still refused
+    listed = make_task("Quadrotor", inertia=[0.003, 0.003, 0.005])  # unhashable: built anew
+    assert listed is not make_task("Quadrotor", inertia=[0.003, 0.003, 0.005])
