@@ -30,10 +30,9 @@ from dataclasses import dataclass
 from itertools import combinations
 
 import numpy as np
-import scipy.optimize
 from numpy.typing import NDArray
 
-from lqbench.lq.polytope import Polytope, PolytopeError
+from lqbench.lq.polytope import Polytope, PolytopeError, highs_linprog
 
 #: Rank tolerance of the LICQ test (relative to the largest singular value).
 RANK_TOL = 1e-9
@@ -153,11 +152,7 @@ def _primal_feasible(
     idx = list(active)
     A_eq = np.hstack([G[idx], -S[idx]]) if idx else None
     b_eq = w[idx] if idx else None
-    res = scipy.optimize.linprog(
-        np.zeros(d + n), A_ub=A_ub, b_ub=b_ub, A_eq=A_eq, b_eq=b_eq,
-        bounds=[(None, None)] * (d + n), method="highs",
-    )  # fmt: skip
-    return res.status == 0
+    return highs_linprog(np.zeros(d + n), A_ub, b_ub, A_eq=A_eq, b_eq=b_eq).status == 0
 
 
 def _critical_region(

@@ -170,7 +170,7 @@ class Polytope:
         c = np.zeros(d + 1)
         c[-1] = -1.0
         A = np.hstack([self.H, np.ones((self.rows, 1))])
-        res = _linprog(c, A, self.h, [(None, None)] * d + [(None, 1e12)])
+        res = highs_linprog(c, A, self.h, [(None, None)] * d + [(None, 1e12)])
         if res.status != 0:
             return np.zeros(d), -float("inf")
         radius = float(res.x[-1])
@@ -197,7 +197,7 @@ class Polytope:
             PolytopeError: The set is empty.
         """
         a = np.asarray(direction, dtype=np.float64).reshape(-1)
-        res = _linprog(-a, self.H, self.h)
+        res = highs_linprog(-a, self.H, self.h)
         if res.status == 3:
             return float("inf")
         if res.status == 2 and not self.is_empty():
@@ -227,7 +227,7 @@ class Polytope:
             others[i] = False
             A = np.vstack([self.H[others], self.H[i]])
             b = np.concatenate([self.h[others], [self.h[i] + 1.0]])
-            res = _linprog(-self.H[i], A, b)
+            res = highs_linprog(-self.H[i], A, b)
             if res.status == 0 and -res.fun <= self.h[i] + LP_TOL * max(1.0, abs(self.h[i])):
                 keep[i] = False
         return Polytope(self.H[keep], self.h[keep], name=self.name)
@@ -236,21 +236,22 @@ class Polytope:
         return f"Polytope({self.name!r}, dim={self.dim}, rows={self.rows})"
 
 
-def _linprog(
+def highs_linprog(
     c: NDArray[np.float64],
     A_ub: NDArray[np.float64],
     b_ub: NDArray[np.float64],
     bounds: list[tuple[float | None, float | None]] | None = None,
+    A_eq: NDArray[np.float64] | None = None,
+    b_eq: NDArray[np.float64] | None = None,
 ) -> scipy.optimize.OptimizeResult:
-    """``min c' z`` subject to ``A_ub z <= b_ub`` and ``bounds`` (default: ``z`` free), by
-    HiGHS; when its presolve reports numerical difficulties (status 4: it does on sets that
-    are bounded but nearly unbounded, such as a box seen through a nearly singular map:
-    MassSpringDamper6-Det's constraint set), solved again without presolve, which HiGHS then
-    solves to optimality."""
+    """``min c' z`` subject to ``A_ub z <= b_ub``, ``A_eq z = b_eq`` and ``bounds`` (default:
+    ``z`` free), by HiGHS; when its presolve reports numerical difficulties (status 4: it
+    does on sets that are bounded but nearly unbounded, such as a box seen through a nearly
+    singular map: MassSpringDamper6-Det's constraint set), solved again without presolve,
+    which HiGHS then solves to optimality."""
     bounds = [(None, None)] * c.shape[0] if bounds is None else bounds
-    res = scipy.optimize.linprog(c, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method="highs")
+    problem = {"A_ub": A_ub, "b_ub": b_ub, "A_eq": A_eq, "b_eq": b_eq, "bounds": bounds}
+    res = scipy.optimize.linprog(c, **problem, method="highs")
     if res.status == 4:
-        res = scipy.optimize.linprog(
-            c, A_ub=A_ub, b_ub=b_ub, bounds=bounds, method="highs", options={"presolve": False}
-        )
+        res = scipy.optimize.linprog(c, **problem, method="highs", options={"presolve": False})
     return res

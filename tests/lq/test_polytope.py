@@ -66,3 +66,29 @@ def test_the_whole_space_has_no_rows_and_holds_every_point() -> None:
         assert P.contains([1e9, -1e9]) and not P.is_empty()
         assert P.chebyshev()[1] == np.inf and P.support([1.0, 0.0]) == np.inf
         assert P.minimal().rows == 0
+
+
+def test_an_lp_that_presolve_finds_difficult_is_solved_without_it(monkeypatch):
+    """``highs_linprog`` (every LP of ``Polytope`` and of the explicit MPC's active sets):
+    min x + y s.t. x + y >= 1 (as -x - y <= -1), x - y = 0.5, x, y >= 0 has the optimum 1 at
+    (0.75, 0.25); where presolve answers status 4 the LP is solved again without it."""
+    import scipy.optimize
+
+    from lqbench.lq.polytope import highs_linprog
+
+    real, calls = scipy.optimize.linprog, []
+
+    def difficult_presolve(*args, options=None, **kwargs):
+        calls.append(options)
+        if options is None:
+            return scipy.optimize.OptimizeResult(status=4, x=None, fun=None)
+        return real(*args, options=options, **kwargs)
+
+    monkeypatch.setattr(scipy.optimize, "linprog", difficult_presolve)
+    res = highs_linprog(
+        np.array([1.0, 1.0]), np.array([[-1.0, -1.0]]), np.array([-1.0]),
+        bounds=[(0, None), (0, None)], A_eq=np.array([[1.0, -1.0]]), b_eq=np.array([0.5]),
+    )  # fmt: skip
+    assert calls == [None, {"presolve": False}]
+    assert res.status == 0 and res.fun == pytest.approx(1.0)
+    np.testing.assert_allclose(res.x, [0.75, 0.25], atol=1e-12)
