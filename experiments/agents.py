@@ -521,6 +521,8 @@ class SB3Learner:
                 )
         cls._check_memory(method, kind, settings, where, factory)
         venv = make_training_env(factory, method.n_envs, 0, method.normalize, method.frame_stack)
+        threads = torch.get_num_threads()
+        torch.set_num_threads(1)  # as in training: small nets initialise several times faster
         try:
             build_agent(method, venv, seed=0)
         except (TypeError, ValueError, AssertionError) as exc:
@@ -528,6 +530,7 @@ class SB3Learner:
                 f"{where}: cannot build the agent: {type(exc).__name__}: {exc}"
             ) from None
         finally:
+            torch.set_num_threads(threads)
             venv.close()
 
     @classmethod
