@@ -19,10 +19,10 @@
 # The constrained tasks (-Det for the nine linear plants: the -Sat task without noise; -Box
 # for CartPole, Quadrotor and ShearBuilding: state limits) with every learner that runs on
 # -Sat, and the constrained baselines (SaturatedLQR, GainScheduledLQR, MPC with horizon 30,
-# ConstrainedLQR on -Det but Spacecraft's, ExplicitMPC on the double integrator) on every
-# constrained task, add 489 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3
+# ConstrainedLQR on -Det but Spacecraft's and ShearBuilding's, ExplicitMPC on the double
+# integrator) on every constrained task, add 488 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3
 # (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 93 CPU-hours in all,
-# 2458 runs (2200 learned, 258 model-based). The sweep resumes where it stopped (lqbench run
+# 2457 runs (2200 learned, 257 model-based). The sweep resumes where it stopped (lqbench run
 # configs/full.yaml --jobs 2), so it may be produced over several sittings.
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
@@ -258,9 +258,12 @@ methods:
   - name: MPC
     options: {horizon: 30}
     envs: *constrained
-  # the certified constrained optimum on the noise-free tasks; not on Spacecraft-Det, whose
-  # states need the 256-step QP at every step (about 2.4 s a step, some 40 CPU-hours for its
-  # 200 episodes of 300 steps): its reference is the best of the other baselines
+  # the certified constrained optimum on the noise-free tasks; not on Spacecraft-Det and
+  # ShearBuilding-Det, whose states need the 256-step QP at every step until they enter
+  # O_inf (Spacecraft about 2.4 s a step, 98% of its episodes start outside O_inf, some
+  # 40 CPU-hours for 200 episodes of 300 steps; ShearBuilding's lightly damped storeys: 71%
+  # of its episodes start outside, where even 256 steps do not certify, at 2-5 s a step):
+  # their reference is the best of the other baselines
   - name: ConstrainedLQR
     envs:
       - lqbench/DoubleIntegrator-Det-v1
@@ -269,7 +272,6 @@ methods:
       - lqbench/MassSpringDamper-Det-v1
       - lqbench/MassSpringDamper6-Det-v1
       - lqbench/Quadrotor-Det-v1
-      - lqbench/ShearBuilding-Det-v1
       - lqbench/Random-Det-v0
   - name: ExplicitMPC  # the MPC(5) law solved offline into regions, on the 2-state plant
     options: {horizon: 5, outside: qp}
