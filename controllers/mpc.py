@@ -40,7 +40,8 @@ class SolveLog:
     Fields (lists, one item per step): ``status`` (the solver's status of the solve whose
     input was applied), ``solve_time`` (seconds in the solver, all solves of the step),
     ``iterations`` (ADMM iterations, all solves; 0 for qpsolvers' solvers), ``slack``
-    (largest slack of the applied plan), ``horizon`` (steps of the applied QP), ``infeasible``
+    (largest slack of the applied plan), ``horizon`` (steps of the applied QP; 0 where
+    ConstrainedLQR applied the LQR input in ``O_inf``, no QP), ``infeasible``
     (the hard QP had no solution; the soft one was applied), ``penalty_raised`` (the soft
     QP used slack although the hard one was feasible: the L1 weight was raised above the
     hard QP's multipliers and the hard solution applied), ``certified`` (ConstrainedLQR: the
