@@ -12,11 +12,13 @@ the gap between them.
 
 from __future__ import annotations
 
+import functools
 import json
 from dataclasses import replace
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
 from lqbench.experiments.evaluation import mean_interval
 
@@ -30,6 +32,8 @@ REFERENCE_COLUMNS = [
     "E[J*]",
     "gap",
     "relative gap",
+    "gap low",
+    "gap high",
     "candidates",
     "ROA x0 share",
     "ROA x0 low",
@@ -43,11 +47,15 @@ def best_baselines(store, bound: set[str]) -> pd.DataFrame:
 
     A baseline's cost per episode is averaged over its seeds (a controller does not depend
     on the training seed, so they agree). ``E[J_ref]`` is the reference's mean cost with its
-    95 % t-interval over the episodes; ``gap = E[J_ref] - E[J*]`` (the Riccati lower bound),
-    ``relative gap = gap / E[J*]``; ``candidates`` how many baselines competed; ``ROA x0
-    share`` the initial states the clipped LQR certainly recovers (``attraction_share``). An
-    env with no
-    finite candidate has no row (its regret stays against the stored reference policy).
+    95 % t-interval over the episodes. ``gap`` estimates ``E[J_ref] - E[J*]`` (``E[J*]``
+    the Riccati lower bound) paired episode by episode: the mean of ``J_ref - J*`` with
+    ``J*`` the unconstrained LQR's cost of the same episode (``unconstrained_costs``), and
+    ``gap low``/``gap high`` its 95 % t-interval, relative to ``E[J*]`` like ``relative gap
+    = gap / E[J*]``. Where that episode cost is not available the gap is ``E[J_ref] -
+    E[J*]`` without an interval. ``candidates``: how many baselines competed; ``ROA x0
+    share``: the initial states the clipped LQR certainly recovers (``attraction_share``).
+    An env with no finite candidate has no row (its regret stays against the stored
+    reference policy).
 
     Args:
         store: A ``RunStore`` (``lqbench.experiments.tables.collect``).
@@ -79,6 +87,11 @@ def best_baselines(store, bound: set[str]) -> pd.DataFrame:
         mean, method, per_episode = best
         _, low, high = mean_interval(per_episode.to_numpy())
         optimal = float(runs.loc[runs["env"] == env, "optimal_cost"].dropna().iloc[0])
+        bound_costs = unconstrained_costs(env, per_episode.index.to_numpy())
+        if bound_costs is None:
+            gap, gap_low, gap_high = mean - optimal, np.nan, np.nan
+        else:
+            gap, gap_low, gap_high = mean_interval(per_episode.to_numpy() - bound_costs)
         rows.append(
             {
                 "env": env,
@@ -87,8 +100,10 @@ def best_baselines(store, bound: set[str]) -> pd.DataFrame:
                 "ref low": low,
                 "ref high": high,
                 "E[J*]": optimal,
-                "gap": mean - optimal,
-                "relative gap": (mean - optimal) / optimal,
+                "gap": gap,
+                "relative gap": gap / optimal,
+                "gap low": gap_low / optimal,
+                "gap high": gap_high / optimal,
                 "candidates": candidates,
                 **attraction_share(env),
                 "_costs": per_episode,
@@ -96,6 +111,40 @@ def best_baselines(store, bound: set[str]) -> pd.DataFrame:
         )
     table = pd.DataFrame(rows, columns=[*REFERENCE_COLUMNS, "_costs"])
     return table
+
+
+def unconstrained_costs(env: str, seeds: NDArray[np.int64]) -> NDArray[np.float64] | None:
+    """Episode costs of the Riccati-optimal LQR on the task without its constraints, one per
+    episode seed: the same plant, cost, initial-state distribution and noise (a seed draws
+    the same ``x0`` and noise whatever the actions and the input box), without the input box,
+    the state set and its penalty. Their expectation is the Riccati bound ``E[J*]``, and each
+    is paired with the constrained task's episode of that seed. None where the env is not a
+    fully observed linear task with its problem (or no longer builds). Computed once per
+    env and seeds (a report asks for each twice), returned read-only."""
+    return _unconstrained_costs(env, tuple(int(s) for s in seeds))
+
+
+@functools.lru_cache(maxsize=128)
+def _unconstrained_costs(env: str, seeds: tuple[int, ...]) -> NDArray[np.float64] | None:
+    import gymnasium as gym
+
+    from lqbench.controllers import LQR
+    from lqbench.envs import LinearQuadraticEnv
+    from lqbench.experiments.evaluation import episode_costs
+
+    env_id, _, kwargs = env.partition(" ")
+    try:
+        base = gym.make(env_id, **(json.loads(kwargs) if kwargs else {})).unwrapped
+    except (ValueError, TypeError, ImportError, gym.error.Error):
+        return None
+    if type(base) is not LinearQuadraticEnv or base.model != "given" or base.observe != "state":
+        return None
+    free = base.problem.replace(saturate=False, constraints=None)
+    options = {"observe": base.observe, "time_aware": base.time_aware}
+    policy = LQR.from_problem(free, time_aware=base.time_aware)
+    costs = episode_costs(policy, lambda: LinearQuadraticEnv(free, **options), list(seeds))
+    costs.setflags(write=False)
+    return costs
 
 
 def attraction_share(env: str) -> dict[str, float]:

@@ -165,12 +165,17 @@ REFERENCE_CAPTION = (
     "lowest mean cost over the evaluation episodes (`candidates`: how many model-based methods "
     "finished there), its mean cost `E[J_ref]` with a 95% t-interval over the episodes, the "
     "Riccati lower bound `E[J*]` (the unconstrained optimum, which no admissible policy can "
-    "beat), and the gap `(E[J_ref] − E[J*]) / E[J*]`: how much of the bound the constraints "
-    "cost the best known policy. On the noise-free `-Det` tasks ConstrainedLQR is the exact "
-    "constrained optimum; on noisy ones the best baseline is an upper bound on it. `x0 in ROA`: "
-    "the share (95% interval) of the initial-state distribution inside the clipped LQR's "
-    "region-of-attraction ellipsoid (a Lyapunov LMI, `SaturatedLQR.region_of_attraction`), "
-    "from which it certainly recovers without noise; empty where none is computed."
+    "beat in expectation), and the gap `(E[J_ref] − E[J*]) / E[J*]`: how much of the bound "
+    "the constraints cost the best known policy. The gap is estimated episode by episode, as "
+    "the mean of `J_ref − J*` with `J*` the unconstrained LQR's cost of the same episode (the "
+    "same x0 and noise, without the constraints), with its 95% t-interval (`gap 95% CI`): "
+    "pairing removes the episodes' common spread, so the gap is known far more precisely than "
+    "`E[J_ref]`, whose sample mean alone can fall below `E[J*]` by chance. On the noise-free "
+    "`-Det` tasks ConstrainedLQR is the exact constrained optimum; on noisy ones the best "
+    "baseline is an upper bound on it. `x0 in ROA`: the share (95% interval) of the "
+    "initial-state distribution inside the clipped LQR's region-of-attraction ellipsoid (a "
+    "Lyapunov LMI, `SaturatedLQR.region_of_attraction`), from which it certainly recovers "
+    "without noise; empty where none is computed."
 )
 
 
@@ -187,6 +192,10 @@ def shown_reference_table(table: pd.DataFrame) -> pd.DataFrame:
             ],
             "E[J*] (bound)": [number_text(v) for v in table["E[J*]"]],
             "gap": [percent_text(v) for v in table["relative gap"]],
+            "gap 95% CI": [
+                f"[{percent_text(lo)}, {percent_text(hi)}]" if np.isfinite(lo) else MISSING
+                for lo, hi in zip(table["gap low"], table["gap high"], strict=True)
+            ],
             "candidates": table["candidates"],
             "x0 in ROA": [
                 f"{share_text(v)} ({share_text(lo)} – {share_text(hi)})" if np.isfinite(v) else ""

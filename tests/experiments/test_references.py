@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from lqbench.experiments.evaluation import mean_interval
-from lqbench.experiments.references import best_baselines, reference_table
+from lqbench.experiments.references import best_baselines, reference_table, unconstrained_costs
 from lqbench.experiments.tables import RunStore, regret_table, violation_shares
 
 SAT = "lqbench/DoubleIntegrator-Sat-v1"
@@ -54,8 +54,12 @@ def test_the_best_baseline_is_the_lowest_mean_cost_and_regret_is_paired_against_
     assert row["reference"] == "MPC" and row["candidates"] == 2
     mean, lo, hi = mean_interval(mpc)
     assert (row["E[J_ref]"], row["ref low"], row["ref high"]) == pytest.approx((mean, lo, hi))
-    assert row["gap"] == pytest.approx(mean - BOUND)
-    assert row["relative gap"] == pytest.approx((mean - BOUND) / BOUND)
+    # the gap is paired: each episode against the unconstrained LQR's cost of that episode
+    gap, gap_lo, gap_hi = mean_interval(mpc - unconstrained_costs(SAT, np.arange(100, 160)))
+    assert row["gap"] == pytest.approx(gap)
+    assert (row["relative gap"], row["gap low"], row["gap high"]) == pytest.approx(
+        (gap / BOUND, gap_lo / BOUND, gap_hi / BOUND)
+    )
 
     table = regret_table(store).set_index("method")
     paired = (agent - mpc[None]).mean(axis=0)  # seed-averaged per episode, then the interval
@@ -99,3 +103,36 @@ def test_violation_shares_count_steps_and_episodes():
     assert shares["violating episodes"] == pytest.approx(0.5)
     nothing = violation_shares(pd.DataFrame({"J": [1.0]}))
     assert np.isnan(nothing["violating steps"]) and np.isnan(nothing["violating episodes"])
+
+
+def test_the_unconstrained_twin_replays_the_episodes_of_the_constrained_task():
+    """``unconstrained_costs`` of DoubleIntegrator-Sat is the LQR on the registered
+    unconstrained task, episode by episode (the same x0 and noise; only the float32 actions'
+    rounding differs, the action scales being different); on the noise-free -Det task it is
+    the closed form ``sum_k x_k' (Q + K'RK) x_k`` of the LQR closed loop from each x0."""
+    import gymnasium as gym
+
+    from lqbench.controllers import LQR
+    from lqbench.experiments.evaluation import episode_costs
+
+    seeds = np.arange(500, 540)
+    nominal = gym.make(EXACT)
+    lqr = LQR.from_problem(nominal.unwrapped.problem)
+    J = episode_costs(lqr, lambda: gym.make(EXACT), list(seeds))
+    np.testing.assert_allclose(unconstrained_costs(SAT, seeds), J, rtol=1e-6)
+
+    det = "lqbench/DoubleIntegrator-Det-v1"
+    env = gym.make(det)
+    pb = env.unwrapped.problem
+    K = LQR.from_problem(pb).K
+    stage, closed = pb.Q + K.T @ pb.R @ K - pb.N @ K - K.T @ pb.N.T, pb.A - pb.B @ K
+    expected = []
+    for seed in seeds:
+        env.reset(seed=int(seed))
+        x, total = env.unwrapped.state, 0.0
+        for _ in range(pb.horizon):
+            total += x @ stage @ x
+            x = closed @ x
+        expected.append(total)
+    np.testing.assert_allclose(unconstrained_costs(det, seeds), expected, rtol=1e-6)
+    assert unconstrained_costs("lqbench/MuJoCoCartPole-Sat-v0", seeds[:2]) is None
