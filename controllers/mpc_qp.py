@@ -54,11 +54,14 @@ OSQP_SETTINGS = {
     "verbose": False,
 }
 #: Where OSQP stops unsolved or inaccurate (ADMM stalls on ill-conditioned horizons: a fast
-#: unstable plant, L1 state slacks on millimetre-scale states), the same QP is solved by this
-#: exact dual active-set solver through qpsolvers (dense, fast at these sizes); the log says
-#: so (status ``"solved (fallback)"``). An interior-point solver (Clarabel) was tried and
-#: declared some of these soft, always feasible QPs infeasible.
-FALLBACK_SOLVER = "daqp"
+#: unstable plant, L1 state slacks on millimetre-scale states) or declares the QP infeasible
+#: (a certificate that these solvers confirm or refute), the same QP is solved through
+#: qpsolvers by the first of these that solves it: DAQP, an exact dual active-set solver
+#: (dense, fast at these sizes), then Clarabel, an interior-point solver. Each of the three
+#: declares some soft, always feasible QPs infeasible that another solves (Clarabel on
+#: fast unstable plants, OSQP and DAQP at some ShearBuilding-Box states). The log says so
+#: (status ``"solved (fallback)"``).
+FALLBACK_SOLVERS = ("daqp", "clarabel")
 
 #: Where ``_OSQPProblem._two_stage`` is set (``CondensedQP``), ADMM stops at this looser
 #: tolerance and the polished plan is kept only if it passes the KKT check at the tight
@@ -184,12 +187,17 @@ class _OSQPProblem:
             iterations += int(result.info.iter)
         status = result.info.status
         ok = status in ("solved", "solved inaccurate")
-        infeasible = status in ("primal infeasible", "primal infeasible inaccurate")
-        if status != "solved" and not infeasible:
-            # stopped short (iteration limit, stalled): solved exactly by the fallback; an
-            # inaccurate plan is kept only if the fallback fails too
-            fallback = self._solve_qpsolvers(q, lower, upper, FALLBACK_SOLVER, {})
-            fallback.solve_time += run_time
+        if status != "solved":
+            # stopped short (iteration limit, stalled) or declared infeasible: solved exactly
+            # by the fallback, which also checks OSQP's infeasibility certificate (it can be
+            # wrong on a badly scaled QP: ShearBuilding-Box's soft MPC QP, always feasible,
+            # at some states); an inaccurate plan is kept only if the fallback fails too
+            for name in FALLBACK_SOLVERS:
+                fallback = self._solve_qpsolvers(q, lower, upper, name, {})
+                run_time += fallback.solve_time
+                if fallback.solved:
+                    break
+            fallback.solve_time = run_time
             fallback.iterations += iterations
             if fallback.solved:
                 fallback.status = "solved (fallback)"

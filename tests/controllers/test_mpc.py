@@ -464,6 +464,21 @@ def test_batched_episodes_equal_single_ones_and_warm_start_saves_iterations():
     assert cold.memory_dim == 0 and warm.memory_dim > 0
 
 
+def test_an_infeasibility_that_osqp_declares_wrongly_is_checked_by_the_fallback():
+    """ShearBuilding-Box's soft MPC(30) QP is feasible at every state (its state rows have
+    slacks), yet OSQP declares it primal infeasible at this one (storey drifts of a few
+    centimetres, a badly scaled QP); the exact fallback solves it, as Clarabel does."""
+    env = gym.make("lqbench/ShearBuilding-Box-v1")
+    x0 = np.array([0.00468554, 0.00862852, 0.01102582, 0.06394758, 0.14445828, 0.19506548])
+    mpc = MPC.from_env(env, horizon=30)
+    assert mpc.soft
+    action, _ = mpc.predict(x0)
+    assert mpc.statistics()["status"] == {"solved (fallback)": 1}
+    clarabel = MPC.from_env(env, horizon=30, solver="clarabel")
+    reference, _ = clarabel.predict(x0)
+    np.testing.assert_allclose(action, reference, atol=1e-5)
+
+
 # -- bad input ----------------------------------------------------------------------------------
 
 
