@@ -15,6 +15,7 @@ from __future__ import annotations
 import functools
 import json
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -126,18 +127,14 @@ def unconstrained_costs(env: str, seeds: NDArray[np.int64]) -> NDArray[np.float6
 
 @functools.lru_cache(maxsize=128)
 def _unconstrained_costs(env: str, seeds: tuple[int, ...]) -> NDArray[np.float64] | None:
-    import gymnasium as gym
-
     from lqbench.controllers import LQR
     from lqbench.envs import LinearQuadraticEnv
     from lqbench.experiments.evaluation import episode_costs
 
-    env_id, _, kwargs = env.partition(" ")
-    try:
-        base = gym.make(env_id, **(json.loads(kwargs) if kwargs else {})).unwrapped
-    except (ValueError, TypeError, ImportError, gym.error.Error):
+    base = _task_env(env)
+    if base is None or type(base) is not LinearQuadraticEnv:
         return None
-    if type(base) is not LinearQuadraticEnv or base.model != "given" or base.observe != "state":
+    if base.model != "given" or base.observe != "state":
         return None
     free = base.problem.replace(saturate=False, constraints=None)
     options = {"observe": base.observe, "time_aware": base.time_aware}
@@ -147,24 +144,33 @@ def _unconstrained_costs(env: str, seeds: tuple[int, ...]) -> NDArray[np.float64
     return costs
 
 
+def _task_env(env: str) -> Any:
+    """The unwrapped env of a store's env label (``"id"`` or ``"id {kwargs json}"``); None
+    where it no longer builds."""
+    import gymnasium as gym
+
+    env_id, _, kwargs = env.partition(" ")
+    try:
+        return gym.make(env_id, **(json.loads(kwargs) if kwargs else {})).unwrapped
+    except (ValueError, TypeError, ImportError, gym.error.Error):
+        return None
+
+
 def attraction_share(env: str) -> dict[str, float]:
     """The share of the task's initial-state distribution inside ``SaturatedLQR``'s
     region-of-attraction ellipsoid (``SaturatedLQR.region_of_attraction``: the clipped LQR
     certainly brings those states back, without noise), with its 95 % interval; NaN where no
     ellipsoid is computed (a finite-horizon task, an input set that is not a symmetric box,
     LMIs that fail, an env that no longer builds)."""
-    import gymnasium as gym
-
     from lqbench.controllers import SaturatedLQR
 
     nothing = {"ROA x0 share": np.nan, "ROA x0 low": np.nan, "ROA x0 high": np.nan}
-    env_id, _, kwargs = env.partition(" ")
+    base = _task_env(env)
+    if base is None:
+        return nothing
     try:
-        made = gym.make(env_id, **(json.loads(kwargs) if kwargs else {}))
-        region = SaturatedLQR.from_problem(made.unwrapped.problem).region_of_attraction(
-            n_samples=20_000
-        )
-    except (ValueError, TypeError, ImportError, gym.error.Error):
+        region = SaturatedLQR.from_problem(base.problem).region_of_attraction(n_samples=20_000)
+    except (ValueError, TypeError):
         return nothing
     low, high = region.x0_share_ci
     return {"ROA x0 share": region.x0_share, "ROA x0 low": low, "ROA x0 high": high}
