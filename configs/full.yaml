@@ -105,7 +105,7 @@ envs:
   - id: lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
   - id: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
   - id: lqbench/MuJoCoInvertedDoublePendulum-PO-v0
-  - id: lqbench/MuJoCoHumanoid-v0
+  - id: lqbench/MuJoCoHumanoid-v1
 methods:
   - name: LQR
     envs:
@@ -158,7 +158,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
   - name: ContinuousLQR
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -331,7 +331,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
@@ -440,7 +440,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
     envs:
@@ -493,7 +493,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
   - name: SAC
     total_timesteps: 100000
     hyperparams:
@@ -557,7 +557,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
   - name: DDPG
     total_timesteps: 100000
     action_noise: {kind: normal, sigma: 0.1}
@@ -614,7 +614,7 @@ methods:
       - lqbench/MuJoCoInvertedDoublePendulum-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Finite-v0
       - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-      - lqbench/MuJoCoHumanoid-v0
+      - lqbench/MuJoCoHumanoid-v1
 seeds: [0, 1, 2, 3, 4]
 evaluation:
   episodes: 200
@@ -639,7 +639,7 @@ tuning:
     - lqbench/MuJoCoCartPole-Wide-v0
     - lqbench/MuJoCoInvertedPendulum-Wide-v0
     - lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-    - lqbench/MuJoCoHumanoid-v0
+    - lqbench/MuJoCoHumanoid-v1
 # online regret over one long episode per seed on the graph-Laplacian system (Dean et al.'s
 # example), its model hidden from the learners: certainty equivalence, Thompson sampling,
 # optimism (OFU, at its theoretical radius and at 1% of it) and robust adaptive SLS learn

@@ -76,6 +76,13 @@ class MuJoCoPlant:
             ``solve_equilibrium`` over the controls and ``free_qpos``.
         state_cost: ``state_cost(model, equilibrium) -> Q`` (2nv, 2nv), a full state weight;
             then ``state_weights`` is empty. None: ``Q = diag(state_weights)``.
+        floor_anchor: The body stands on a flat floor on a free root: after every step it is
+            moved back to the equilibrium's horizontal position and heading, which changes
+            none of its dynamics (``TangentStepper``'s ``anchor``).
+        solver_tolerance: The constraint solver's ``opt.tolerance``; None: the model's. The
+            solver stops once an iteration improves its cost by less than it, which makes the
+            step a function of the state only to about that relative size: centred differences
+            with step FD_EPS amplify it by 1 / FD_EPS.
     """
 
     name: str
@@ -94,6 +101,8 @@ class MuJoCoPlant:
     keyframe: int | None = None
     equilibrium_solver: Callable[..., Equilibrium] | None = None
     state_cost: Callable[[mujoco.MjModel, Equilibrium], NDArray[np.float64]] | None = None
+    floor_anchor: bool = False
+    solver_tolerance: float | None = None
 
     def load(self, timestep: float | None = None, integrator: str | None = None) -> mujoco.MjModel:
         """The compiled model, with ``timestep`` (or the plant's) as its time step and
@@ -109,6 +118,8 @@ class MuJoCoPlant:
                     f"found {integrator!r}"
                 )
             model.opt.integrator = INTEGRATORS[integrator]
+        if self.solver_tolerance is not None:
+            model.opt.tolerance = self.solver_tolerance
         # a diverging state ends the episode as lost instead of being reset by MuJoCo
         model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
         return model
@@ -265,7 +276,9 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
                 )
         self.R = np.diag(np.asarray(plant.input_weights, dtype=np.float64))
         self.region = np.asarray(plant.region, dtype=np.float64)
-        self._stepper = TangentStepper(model, self.equilibrium, self.frame_skip)
+        self._stepper = TangentStepper(
+            model, self.equilibrium, self.frame_skip, anchor=plant.floor_anchor
+        )
         self._x0_std = self.spread * np.asarray(plant.x0_std, dtype=np.float64)
         self._w_factor = noise_factor(np.diag(np.square(plant.force_noise)))
         self._measured = np.asarray(plant.measured, dtype=np.int64)
@@ -303,8 +316,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         ``A``, ``B`` and the force map ``G`` are centred finite differences of the whole env
         step (``TangentStepper.linearize``); ``B`` acts on physical inputs with
         ``u_scale = h`` (so the twin's normalised actions are the env's); ``Q``, ``R`` are the
-        cost's; ``W = G diag(force_noise^2) G'``; ``x0 ~ N(0, diag((spread x0_std)^2))``; on
-        ``-PO`` ``C`` selects the measured positions and ``V = diag(sensor_noise^2)``.
+        cost's; ``W = G diag(force_noise^2) G'``; ``x0 ~ N(0, diag((spread x0_std)^2))``
+        (anchored to the floor with ``floor_anchor``: ``P diag P'``, ``P`` the anchor's
+        Jacobian); on ``-PO`` ``C`` selects the measured positions and
+        ``V = diag(sensor_noise^2)``.
 
         Args:
             finite_qf_factor: None: the env's own task (the default); else the finite task
@@ -317,6 +332,11 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             finite_qf_factor = getattr(self, "_finite_qf_factor", None)
         A, B, G = self.step_jacobians()
         nv = self.model.nv
+        x0_cov = np.diag(self._x0_std**2)
+        if self._stepper.anchor:
+            P = self._stepper.anchor_jacobian()
+            x0_cov = P @ x0_cov @ P.T
+            x0_cov = 0.5 * (x0_cov + x0_cov.T)
         force_var = np.diag(np.square(self.plant.force_noise))
         W = G @ force_var @ G.T
         options: dict[str, Any] = {}
@@ -330,7 +350,7 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
             self.R,
             W=0.5 * (W + W.T),
             x0_mean=np.zeros(2 * nv),
-            x0_cov=np.diag(self._x0_std**2),
+            x0_cov=x0_cov,
             horizon=self.plant.horizon,
             u_scale=self.u_scale,
             saturate=self.saturate,
@@ -347,7 +367,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         """``(A, B, G)`` of the env step, ``dx+ = A dx + B du + G f`` to first order in the
         state error, the input and the applied generalised force ``f`` (centred differences,
         ``TangentStepper.linearize``); ``linearize()`` builds the twin from them."""
-        return TangentStepper(self.model, self.equilibrium, self.frame_skip).linearize()
+        stepper = TangentStepper(
+            self.model, self.equilibrium, self.frame_skip, anchor=self._stepper.anchor
+        )
+        return stepper.linearize()
 
     def transition_fd(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(A, B)`` of the env step from ``mjd_transitionFD`` composed over the sub-steps.

@@ -108,6 +108,48 @@ def tangent_states(
     out[:, nv:] = physics[:, 1 + nq : 1 + nq + nv]
 
 
+def anchor_to_floor(
+    qpos: NDArray[np.float64], qvel: NDArray[np.float64], qpos_eq: NDArray[np.float64]
+) -> None:
+    """Move each row's body back to the equilibrium's horizontal position and heading, in
+    place: a free root (``qpos[:7]`` position and unit quaternion, ``qvel[:3]`` its linear
+    velocity in the world frame, ``qvel[3:6]`` its angular velocity in its own frame) on a
+    flat, level floor.
+
+    Such a body's dynamics do not change when the whole of it slides on the floor or turns
+    about the vertical. The turn removed is the twist about the world's z axis of the root's
+    rotation from the equilibrium's, ``r = q conj(q*)``: ``t = (r_w, 0, 0, r_z) / |.|`` and
+    ``q <- conj(t) q``, which leaves ``r_z = 0`` (the rotation from ``q*`` has no component
+    about the vertical); the root's ``x, y`` are set to the equilibrium's and its linear
+    velocity is turned by ``conj(t)``; the angular velocity, in the body's frame, and every
+    other joint are left as they are. Applied twice, the second changes nothing. A row whose
+    rotation is a half turn about a horizontal axis (no twist is defined, ``r_w = r_z = 0``)
+    is only moved.
+
+    Args:
+        qpos: (batch, nq) rows, C-contiguous or views of such rows. qvel: (batch, nv).
+        qpos_eq: (nq,) the equilibrium pose.
+    """
+    w, x, y, z = (qpos[:, 3 + i] for i in range(4))
+    e = qpos_eq[3:7]
+    # r = q conj(q*), its w and z parts (the Hamilton product written out, elementwise)
+    rw = w * e[0] + x * e[1] + y * e[2] + z * e[3]
+    rz = -w * e[3] - x * e[2] + y * e[1] + z * e[0]
+    size = np.sqrt(rw * rw + rz * rz)
+    ok = size > 0
+    c = np.where(ok, rw / np.where(ok, size, 1.0), 1.0)  # t = (c, 0, 0, s): turn by 2 atan2
+    s = np.where(ok, rz / np.where(ok, size, 1.0), 0.0)
+    # conj(t) q with conj(t) = (c, 0, 0, -s)
+    turned = np.stack([c * w + s * z, c * x + s * y, c * y - s * x, c * z - s * w], axis=1)
+    qpos[:, 3:7] = turned
+    qpos[:, 0:2] = qpos_eq[0:2]
+    # the rotation of conj(t) about z: by the angle -2 atan2(s, c)
+    cos, sin = c * c - s * s, 2 * c * s
+    vx, vy = qvel[:, 0].copy(), qvel[:, 1].copy()
+    qvel[:, 0] = cos * vx + sin * vy
+    qvel[:, 1] = cos * vy - sin * vx
+
+
 def in_region(dx: NDArray[np.float64], region: NDArray[np.float64]) -> NDArray[np.bool_]:
     """(batch,) whether every ``|dx_ij| <= region_j`` (False where an entry is NaN)."""
     return np.all(np.abs(dx) <= region, axis=1)

@@ -16,6 +16,8 @@ import numpy as np
 import scipy.optimize
 from numpy.typing import NDArray
 
+from lqbench.envs.mujoco_kernel import anchor_to_floor
+
 #: Relative step of the centred finite differences of the linearisations.
 FD_EPS = 1e-6
 #: Largest equilibrium residual accepted, relative to the model's gravity forces at the pose.
@@ -130,9 +132,11 @@ def solve_contact_equilibrium(
     *,
     height: int = 2,
     search: float = 1e-3,
+    balance: tuple[str, ...] = (),
     name: str = "model",
 ) -> Equilibrium:
-    """An equilibrium in contact, as MuJoCo's LQR tutorial finds it (``python/LQR.ipynb``).
+    """An equilibrium in contact, as MuJoCo's LQR tutorial finds it (``python/LQR.ipynb``),
+    made exact by the angles of the ``balance`` joints.
 
     1. The height offset: ``qpos[height]`` is moved by the offset in ``[-search, search]``
        (2001 points, 1 um apart at the default) whose inverse dynamics at ``qacc = 0`` needs
@@ -142,14 +146,21 @@ def solve_contact_equilibrium(
     2. The control: ``qfrc_inverse`` at that pose mapped through the actuator moments by least
        squares, ``u* = argmin |M' u - qfrc_inverse|`` (``actuator_moments``).
 
-    What the actuators cannot supply is left as the residual generalised force
-    (``Equilibrium.residual``): on a free-floating body, the torques on its root that the
-    contact forces of this pose do not balance.
+    3. The balance: steps 1 and 2 leave the torques on a free-floating root that the contact
+       forces of the pose do not balance (the centre of pressure is not under the centre of
+       mass), which no actuator can supply. With ``balance`` joints (hinges or slides, e.g.
+       the stance foot's ankle), the controls, the height ``qpos[height]`` and those joints'
+       positions are then solved together for a zero residual on every coordinate, by
+       Levenberg-Marquardt from steps 1-2: tilting the foot moves the centre of pressure.
+
+    Without ``balance`` the root torques stay in the residual (``Equilibrium.residual``), and
+    the pose is no rest point of the dynamics: a closed loop about it settles elsewhere.
 
     Raises:
-        EquilibriumError: No sign change of the vertical force in the search range, or a
-            residual on the actuated coordinates above ``EQUILIBRIUM_RTOL`` of the gravity and
-            bias forces (the least squares did not reach what the actuators can apply).
+        EquilibriumError: No sign change of the vertical force in the search range; a
+            ``balance`` name that is no hinge or slide joint of the model; or a residual above
+            ``EQUILIBRIUM_RTOL`` of the gravity and bias forces on the actuated coordinates
+            (every coordinate with ``balance``): the solve did not reach an equilibrium.
     """
     data = mujoco.MjData(model)
     base = np.array(qpos, dtype=np.float64)
@@ -181,15 +192,59 @@ def solve_contact_equilibrium(
     qfrc = inverse(offset)
     moments = actuator_moments(model, data)
     ctrl = np.linalg.lstsq(moments.T, qfrc, rcond=None)[0]
-    residual = residual_force(model, data, q, ctrl)
-    actuated = np.abs(moments).sum(axis=0) > 0
     scale = max(float(np.abs(data.qfrc_bias).max()), 1.0)
-    if not np.abs(residual[actuated]).max() <= EQUILIBRIUM_RTOL * scale:
+    checked = np.abs(moments).sum(axis=0) > 0
+    if balance:
+        q, ctrl = _balance(model, data, q, ctrl, height, balance, name)
+        checked = np.ones(model.nv, dtype=bool)
+    residual = residual_force(model, data, q, ctrl)
+    if not np.abs(residual[checked]).max() <= EQUILIBRIUM_RTOL * scale:
+        what = "every coordinate" if balance else "the coordinates the actuators move"
         raise EquilibriumError(
-            f"{name}: the actuators leave a residual {residual[actuated]} on the coordinates "
-            f"they move (largest accepted {EQUILIBRIUM_RTOL * scale:.3g})"
+            f"{name}: a residual {residual[checked]} is left on {what} (largest accepted "
+            f"{EQUILIBRIUM_RTOL * scale:.3g})"
         )
     return Equilibrium(qpos=q, ctrl=ctrl, residual=residual)
+
+
+def _balance(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    qpos: NDArray[np.float64],
+    ctrl: NDArray[np.float64],
+    height: int,
+    balance: tuple[str, ...],
+    name: str,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Step 3 of ``solve_contact_equilibrium``: the controls, ``qpos[height]`` and the
+    positions of the ``balance`` joints with zero residual force on every coordinate."""
+    scalar = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+    names = [model.joint(i).name for i in range(model.njnt)]
+    hinges = [n for i, n in enumerate(names) if int(model.jnt_type[i]) in scalar]
+    coordinates = [height]
+    for joint in balance:
+        if joint not in hinges:
+            raise EquilibriumError(
+                f"balance of {name} must name hinge or slide joints of the model, one of "
+                f"{hinges}; found {joint!r}"
+            )
+        coordinates.append(int(model.joint(joint).qposadr[0]))
+
+    def unpack(z: NDArray) -> tuple[NDArray, NDArray]:
+        q = qpos.copy()
+        q[coordinates] = z[model.nu :]
+        return q, z[: model.nu]
+
+    z0 = np.concatenate([ctrl, qpos[coordinates]])
+    fit = scipy.optimize.least_squares(
+        lambda z: residual_force(model, data, *unpack(z)),
+        z0,
+        method="lm",
+        xtol=1e-15,
+        ftol=1e-15,
+        gtol=1e-15,
+    )
+    return unpack(fit.x)
 
 
 class TangentStepper:
@@ -199,24 +254,49 @@ class TangentStepper:
         model: The MuJoCo model (no activation states: ``na = 0``).
         equilibrium: Its ``Equilibrium``.
         frame_skip: ``mj_step`` calls per env step (control and applied force held).
+        anchor: The body stands on a flat floor on a free root (joint 0): after every step,
+            and when a state is set, it is moved back to the equilibrium's horizontal position
+            and heading (``mujoco_kernel.anchor_to_floor``). Sliding or turning the whole body
+            on the floor changes none of its dynamics, and in contact at rest no input can do
+            it, so without the anchor these are modes at ``lambda = 1`` that no input reaches;
+            with it, they are ``lambda = 0`` and the state's root ``x, y`` are always 0.
     """
 
-    def __init__(self, model: mujoco.MjModel, equilibrium: Equilibrium, frame_skip: int) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        equilibrium: Equilibrium,
+        frame_skip: int,
+        *,
+        anchor: bool = False,
+    ) -> None:
         if model.na:
             raise ValueError(
                 f"models with activation states are not supported; found na={model.na}"
             )
+        if anchor and not (model.njnt and model.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE):
+            raise ValueError(
+                "anchor needs a model whose first joint is a free joint; found joint types "
+                f"{model.jnt_type[:1].tolist()}"
+            )
         self.model, self.eq, self.frame_skip = model, equilibrium, frame_skip
+        self.anchor = anchor
         self.data = mujoco.MjData(model)
         self.nv, self.nu = model.nv, model.nu
 
+    def _anchor(self) -> None:
+        if self.anchor:
+            anchor_to_floor(self.data.qpos[None, :], self.data.qvel[None, :], self.eq.qpos)
+
     def set_state(self, dx: NDArray) -> None:
-        """Put the data at the state error ``dx`` (2 nv,), time 0, no applied force."""
+        """Put the data at the state error ``dx`` (2 nv,), time 0, no applied force (then
+        anchored to the floor, with ``anchor``)."""
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         d.qpos[:] = self.eq.qpos
         mujoco.mj_integratePos(m, d.qpos, np.ascontiguousarray(dx[: self.nv]), 1.0)
         d.qvel[:] = dx[self.nv :]
+        self._anchor()
 
     def state(self) -> NDArray[np.float64]:
         """The state error ``dx`` (2 nv,) of the data."""
@@ -245,12 +325,29 @@ class TangentStepper:
         d.qacc_warmstart[:] = 0.0
         for _ in range(self.frame_skip):
             mujoco.mj_step(m, d)
+        self._anchor()
 
     def step(self, dx: NDArray, du: NDArray, force: NDArray | None = None) -> NDArray[np.float64]:
         """The next state error from ``dx`` under ``u = u* + du`` and the applied force."""
         self.set_state(dx)
         self.advance(self.eq.ctrl + du, force)
         return self.state()
+
+    def anchor_jacobian(self) -> NDArray[np.float64]:
+        """(2nv, 2nv) the Jacobian at 0 of the state error as set (``set_state``, anchored)
+        against the one asked for: the identity without ``anchor``; with it, the projection
+        that zeroes the root's ``x, y`` and removes from its rotation vector (in the root's
+        frame at q*, ``R*' `` of the world's) its part about the vertical, ``I - a a'`` with
+        ``a = R*' e_z``. The velocities' turn is of second order."""
+        n = 2 * self.nv
+        P = np.eye(n)
+        if self.anchor:
+            R = np.empty(9)
+            mujoco.mju_quat2Mat(R, self.eq.qpos[3:7])
+            a = R.reshape(3, 3)[2]  # R*' e_z: the world's vertical in the root's frame
+            P[0, 0] = P[1, 1] = 0.0
+            P[3:6, 3:6] -= np.outer(a, a)
+        return P
 
     def linearize(self) -> tuple[NDArray, NDArray, NDArray]:
         """``(A, B, G)`` of the whole step by centred finite differences of ``step``:

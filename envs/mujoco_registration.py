@@ -1,10 +1,10 @@
 """Registered MuJoCo tasks and their linear twins.
 
-Every MuJoCo plant of ``MUJOCO_PLANTS`` is registered as ``lqbench/<Plant><suffix>-v0``, a
+Every MuJoCo plant of ``MUJOCO_PLANTS`` is registered as ``lqbench/<Plant><suffix>-v<N>``, a
 nonlinear ``MuJoCoQuadraticEnv`` with reference kind ``"linearised"`` (reference: LQR, or LQG
 on ``-PO``, designed on the linear twin) and its natively batched ``MuJoCoQuadraticVectorEnv``
 (``gym.make_vec``), and its twin as the linear task
-``lqbench/<Plant>Twin<suffix>-v0`` (a ``LinearQuadraticEnv`` on ``env.linearize()``, with its
+``lqbench/<Plant>Twin<suffix>-v<N>`` (a ``LinearQuadraticEnv`` on ``env.linearize()``, with its
 exact optimum; ``"bound"`` on ``-Sat``):
 
 | variant     | suffix    | task                                                                 |
@@ -66,11 +66,24 @@ _PLANT_OF = {
 }
 
 
+#: Version of each MuJoCo plant's ids (its tasks' and its twins'). v1 of the humanoid stands
+#: at an exact equilibrium (the stance ankle solved for, every residual force zero) and is
+#: anchored to the floor; v0 stood at the tutorial's pose, whose unbalanced root torques made
+#: the closed loop settle away from it.
+MUJOCO_VERSIONS = {
+    "MuJoCoCartPole": 0,
+    "MuJoCoInvertedPendulum": 0,
+    "MuJoCoInvertedDoublePendulum": 0,
+    "MuJoCoHumanoid": 1,
+}
+
+
 def mujoco_id(plant: str, variant: str = "nominal", *, twin: bool = False) -> str:
     """The registered id of a MuJoCo task (``twin``: of its linear twin)."""
     plant = _choose("MuJoCo plant", plant, sorted(MUJOCO_VARIANTS))
     variant = _choose("variant", variant, list(MUJOCO_VARIANTS[plant]))
-    return f"lqbench/{plant}{'Twin' if twin else ''}{MUJOCO_SUFFIXES[variant]}-v0"
+    version = MUJOCO_VERSIONS[plant]
+    return f"lqbench/{plant}{'Twin' if twin else ''}{MUJOCO_SUFFIXES[variant]}-v{version}"
 
 
 def _env_options(plant: str, variant: str, spread: float | None) -> dict[str, Any]:

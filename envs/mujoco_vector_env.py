@@ -24,6 +24,7 @@ from lqbench.envs.mujoco_env import MUJOCO_MAX_CONTROL, MuJoCoPlant, MuJoCoQuadr
 from lqbench.envs.mujoco_kernel import (
     INPUTS,
     PHYSICS,
+    anchor_to_floor,
     in_region,
     quadratic_costs,
     tangent_states,
@@ -307,6 +308,13 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
         run = stepping[applicable[stepping]]
         if run.size:
             self._roll(run, ctrl[run], None if force is None else force[run])
+            if env._stepper.anchor:  # as the single env's stepper after its steps
+                rows = self._physics[run]
+                nq = self.model.nq
+                anchor_to_floor(
+                    rows[:, 1 : 1 + nq], rows[:, 1 + nq : 1 + nq + n // 2], env.equilibrium.qpos
+                )
+                self._physics[run] = rows
             self._dx[run] = self._tangent(run)
         k[stepping] += 1
         rewards[stepping] = -cost[stepping]

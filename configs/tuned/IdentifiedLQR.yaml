@@ -130,16 +130,6 @@ studies:
     best_value: -9.0
     cpu_seconds: 96.119
     wall_seconds: 96.958
-  lqbench/MuJoCoHumanoid-v0:
-    study: full/IdentifiedLQR/lqbench/MuJoCoHumanoid-v0
-    storage: runs/tuning/full.db
-    complete: 10
-    pruned: 0
-    failed: 0
-    best_trial: 6
-    best_value: 6.5947685313494455
-    cpu_seconds: 570.402
-    wall_seconds: 572.965
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
@@ -445,9 +435,4 @@ envs:
     tuned_on: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
     hyperparams:
       exploration: 0.14687790863698474
-      episode_length: 50
-  lqbench/MuJoCoHumanoid-v0:
-    tuned_on: lqbench/MuJoCoHumanoid-v0
-    hyperparams:
-      exploration: 0.10333521076713742
       episode_length: 50

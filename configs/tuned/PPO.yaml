@@ -130,16 +130,6 @@ studies:
     best_value: 3.658099114553604
     cpu_seconds: 363.104
     wall_seconds: 555.646
-  lqbench/MuJoCoHumanoid-v0:
-    study: full/PPO/lqbench/MuJoCoHumanoid-v0
-    storage: runs/tuning/full.db
-    complete: 6
-    pruned: 4
-    failed: 0
-    best_trial: 6
-    best_value: 6.662468953234235
-    cpu_seconds: 309.3
-    wall_seconds: 500.869
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
@@ -1178,20 +1168,3 @@ envs:
       batch_size: 8
       n_epochs: 10
       clip_range: 0.2
-  lqbench/MuJoCoHumanoid-v0:
-    tuned_on: lqbench/MuJoCoHumanoid-v0
-    n_envs: 2
-    hyperparams:
-      n_steps: 256
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: 0.0010347314218333314
-      ent_coef: 0.005564446436140429
-      max_grad_norm: 2.7912009384504004
-      policy_kwargs:
-        net_arch: [64]
-        activation_fn: ReLU
-        log_std_init: -2.0858022602671196
-      batch_size: 512
-      n_epochs: 10
-      clip_range: 0.4

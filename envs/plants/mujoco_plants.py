@@ -134,11 +134,6 @@ def inverted_double_pendulum() -> MuJoCoPlant:
 #: the joints that balancing needs (the abdomen's and the left leg's, their z joints aside),
 #: the other joints.
 BALANCE_COST, BALANCE_JOINT_COST, OTHER_JOINT_COST = 1000.0, 3.0, 0.3
-#: Weight on the humanoid's horizontal root position [1/m^2]: the dynamics on a flat floor do
-#: not change when the whole body slides or turns on it, which leaves modes at |lambda| = 1
-#: that the tutorial's cost does not see; this weight (1e-5 of the balancing cost's) makes the
-#: twin detectable and barely changes the tutorial's gains.
-ROOT_POSITION_COST = 0.01
 
 
 def humanoid_balance_cost(model: mujoco.MjModel, equilibrium: Equilibrium) -> NDArray[np.float64]:
@@ -151,7 +146,8 @@ def humanoid_balance_cost(model: mujoco.MjModel, equilibrium: Equilibrium) -> ND
     ``J_com`` the Jacobian of the torso subtree's centre of mass (``mj_jacSubtreeCom``), ``J_foot``
     that of the left foot's (``mj_jacBodyCom``), and ``Q_joint`` diagonal: 0 on the root's six
     coordinates, ``BALANCE_JOINT_COST`` on the balancing joints, ``OTHER_JOINT_COST`` on the
-    others; plus ``ROOT_POSITION_COST`` on the root's x and y.
+    others. The root's horizontal position and heading carry no weight: the task anchors them
+    to the floor (``MuJoCoPlant.floor_anchor``).
     """
     nv = model.nv
     data = mujoco.MjData(model)
@@ -172,11 +168,23 @@ def humanoid_balance_cost(model: mujoco.MjModel, equilibrium: Equilibrium) -> ND
     joint = np.full(nv, OTHER_JOINT_COST)
     joint[:6] = 0.0
     joint[balance] = BALANCE_JOINT_COST
-    joint[:2] = ROOT_POSITION_COST
     Q = np.zeros((2 * nv, 2 * nv))
     Qpos = BALANCE_COST * J.T @ J + np.diag(joint)
     Q[:nv, :nv] = 0.5 * (Qpos + Qpos.T)  # exactly symmetric (the product may round apart)
     return Q
+
+
+#: The humanoid's stance ankle, whose two angles put the centre of pressure of the foot's
+#: contacts under the centre of mass (``solve_contact_equilibrium``'s ``balance``).
+STANCE_ANKLE = ("ankle_y_left", "ankle_x_left")
+
+
+def humanoid_equilibrium(
+    model: mujoco.MjModel, qpos: NDArray, *, name: str = "Humanoid"
+) -> Equilibrium:
+    """The humanoid's equilibrium on its left leg: ``solve_contact_equilibrium`` balanced by
+    ``STANCE_ANKLE``."""
+    return solve_contact_equilibrium(model, qpos, balance=STANCE_ANKLE, name=name)
 
 
 def humanoid() -> MuJoCoPlant:
@@ -189,21 +197,29 @@ def humanoid() -> MuJoCoPlant:
     with the floor (pyramidal friction cones), Euler with a 5 ms step, one step per env step
     (the tutorial's LQR rate). ``nq = 28``, ``nv = 27``: 54 states, 21 inputs.
 
-    Equilibrium: the keyframe ``stand_on_left_leg`` lowered by the height offset at which the
-    inverse dynamics needs no vertical force (-0.507 mm), its control the inverse dynamics'
-    generalised forces through the actuator moments by least squares
-    (``solve_contact_equilibrium``); what remains are torques of about 3.5, 0.2 and 0.8 N m on
-    the root (the contact forces of this pose balance the rest), which the closed loop
-    compensates by a small steady offset.
+    Equilibrium (``humanoid_equilibrium``): the tutorial's, the keyframe ``stand_on_left_leg``
+    lowered by the height offset at which the inverse dynamics needs no vertical force
+    (-0.507 mm), its control the inverse dynamics' generalised forces through the actuator
+    moments by least squares, leaves torques of about 3.5, 0.2 and 0.8 N m on the root that no
+    actuator supplies, so it is no rest point (v0 of this task stood there, and the twin's LQR
+    cost 73 times the twin's E[J*]). Here the left ankle's two angles (changed by -0.0003 and
+    -0.0104 rad) are solved for with the height (-0.478 mm) and the controls until every
+    coordinate's residual is zero: the exact equilibrium next to the tutorial's.
+
+    Anchored to the floor (``floor_anchor``): sliding or turning the whole body on the floor
+    changes nothing and no input can do it at rest, so the root's horizontal position and
+    heading are taken out after every step. Solver tolerance 1e-12 (MuJoCo's default 1e-8
+    leaves errors of about 10% in the finite differences of the step; Newton's method
+    converges in about 3 iterations either way).
 
     State error ``dx = (dq, qvel)`` in tangent coordinates (``mj_differentiatePos``: the root's
     orientation error is a rotation vector). Stage cost per step: the tutorial's,
     ``humanoid_balance_cost`` and ``R = I``. Noise: generalised forces with standard deviation
     0.5 N m on every hinge, none on the root. ``dx[0]`` standard deviation 0.002 (m, rad, m/s,
     rad/s) at spread 1. Lost when the root is 0.2 m above or below its pose (it fell), its
-    horizontal position 1 m away, its orientation 0.5 rad, a joint 1.5 rad, or a speed
-    exceeds 20. ``-PO`` sensors: every position coordinate, 0.001 noise. Horizon 1000 steps
-    (5 s, the tutorial's balancing run).
+    orientation 0.5 rad away, a joint 1.5 rad, or a speed exceeds 20 (the horizontal position
+    is anchored: always 0). ``-PO`` sensors: every position coordinate, 0.001 noise. Horizon
+    1000 steps (5 s, the tutorial's balancing run).
     """
     nv = 27
     root = (1.0, 1.0, 0.2, 0.5, 0.5, 0.5)
@@ -220,8 +236,10 @@ def humanoid() -> MuJoCoPlant:
         sensor_noise=(0.001,) * nv,
         horizon=1000,
         keyframe=1,
-        equilibrium_solver=solve_contact_equilibrium,
+        equilibrium_solver=humanoid_equilibrium,
         state_cost=humanoid_balance_cost,
+        floor_anchor=True,
+        solver_tolerance=1e-12,
     )
 
 

@@ -165,7 +165,9 @@ def test_the_twin_carries_the_cost_noise_and_initial_spread_of_the_env(plant):
     else:
         np.testing.assert_array_equal(pb.Q, spec.state_cost(env.model, env.equilibrium))
     np.testing.assert_array_equal(pb.R, np.diag(spec.input_weights))
-    np.testing.assert_array_equal(pb.x0_cov, np.diag((3.0 * np.array(spec.x0_std)) ** 2))
+    P = env._stepper.anchor_jacobian()  # the identity but on a floor (the humanoid's)
+    x0_cov = P @ np.diag((3.0 * np.array(spec.x0_std)) ** 2) @ P.T
+    np.testing.assert_array_equal(pb.x0_cov, 0.5 * (x0_cov + x0_cov.T))
     np.testing.assert_array_equal(pb.u_scale, 0.5 * np.diff(env.model.actuator_ctrlrange)[:, 0])
     # W is the force covariance through the force map G = d x+ / d qfrc_applied
     _, _, G = env._stepper.linearize()

@@ -4,19 +4,28 @@ keeping it standing."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import gymnasium as gym
 import mujoco
 import numpy as np
 import pytest
 
-from lqbench.controllers import LQR
+from lqbench.controllers import LQR, optimal_cost
 from lqbench.envs import MUJOCO_PLANTS, MuJoCoQuadraticEnv, mujoco_id
+from lqbench.envs.mujoco_kernel import anchor_to_floor
 from lqbench.envs.mujoco_model import (
     EQUILIBRIUM_RTOL,
     FD_EPS,
+    EquilibriumError,
+    TangentStepper,
     actuator_moments,
     residual_force,
+    solve_contact_equilibrium,
+    solve_equilibrium,
 )
+from lqbench.envs.plants.mujoco_plants import STANCE_ANKLE
+from tests.envs.test_mujoco_env import _paired_costs, _t_half_width
 
 EPS = np.finfo(float).eps
 ENV_ID = mujoco_id("MuJoCoHumanoid")
@@ -32,96 +41,180 @@ def test_sizes_and_the_tangent_space_of_the_free_joint(env):
     rotation coordinates) and 21 inputs; a state error put into the data
     (``mj_integratePos``) and read back (``mj_differentiatePos``) is itself, and the root's
     quaternion stays a unit quaternion, to the rounding of the quaternion's exponential and
-    logarithm (a few dozen operations on numbers of size 1: 64 eps)."""
+    logarithm (a few dozen operations on numbers of size 1: 64 eps). (Without the floor
+    anchor: the task's stepper anchors what it is given, below.)"""
     m = env.model
     assert (m.nq, m.nv, m.nu) == (28, 27, 21)
     assert (env.problem.n, env.problem.m) == (54, 21)
+    stepper = TangentStepper(m, env.equilibrium, 1)
     rng = np.random.default_rng(0)
     for scale in (1e-3, 0.3):
         dx = scale * rng.standard_normal(2 * m.nv)
-        env._stepper.set_state(dx)
-        quat = env._stepper.data.qpos[3:7]
+        stepper.set_state(dx)
+        quat = stepper.data.qpos[3:7]
         assert abs(np.linalg.norm(quat) - 1.0) <= 64 * EPS
         assert not np.allclose(quat, env.equilibrium.qpos[3:7])  # the orientation did change
-        np.testing.assert_allclose(env._stepper.state(), dx, rtol=0, atol=64 * EPS)
+        np.testing.assert_allclose(stepper.state(), dx, rtol=0, atol=64 * EPS)
 
 
-def test_the_equilibrium_in_contact_is_the_tutorials_and_its_residual_is_checked(env):
-    """The pose is the keyframe lowered by the tutorial's height offset (-0.5 mm; it found
-    -0.507 mm on a 1 um grid, refined here to the sign change), the control leaves no residual
-    on the actuated joints (least squares of a square, full-rank map: rounding), the vertical
-    residual is the root finder's step (2e-12 m) times the contact's vertical stiffness, and
-    what remains are the root torques the contacts of this pose do not balance, under 1% of
-    the body's weight times its height (3.5 N m against 400 N x 1.2 m)."""
+def test_the_equilibrium_in_contact_is_exact_and_a_rest_point_of_the_step(env):
+    """The pose is the keyframe lowered by about the tutorial's height offset (it found
+    -0.507 mm on a 1 um grid; solved with the ankle, -0.48 mm) with the left ankle's two
+    angles moved by less than 0.02 rad; the residual force is zero on every coordinate, the
+    root's included, to EQUILIBRIUM_RTOL of the gravity forces; and one Euler step from the
+    pose with u* moves no coordinate by more than 1e-12 (rounding of the contact solver's
+    sums: the unstable open loop doubles it in a few steps). The tutorial's own equilibrium,
+    without the ankle, leaves torques of over 1 N m on the root, which no actuator supplies,
+    and the same step leaves its pose by over 0.01."""
     m, eq = env.model, env.equilibrium
     key = m.key_qpos[1]
-    offset = eq.qpos[2] - key[2]
-    assert offset == pytest.approx(-0.507e-3, abs=1e-6)
-    np.testing.assert_array_equal(np.delete(eq.qpos, 2), np.delete(key, 2))
+    ankle = [m.joint(n).qposadr[0] for n in STANCE_ANKLE]
+    moved = np.flatnonzero(eq.qpos != key)
+    assert set(moved) <= {2, *ankle}
+    assert eq.qpos[2] - key[2] == pytest.approx(-0.5e-3, abs=0.05e-3)
+    assert 0 < np.abs(eq.qpos[ankle] - key[ankle]).max() < 0.02
     data = mujoco.MjData(m)
     residual = residual_force(m, data, eq.qpos, eq.ctrl)
     np.testing.assert_array_equal(residual, eq.residual)
     scale = np.abs(data.qfrc_bias).max()
+    assert np.abs(residual).max() <= EQUILIBRIUM_RTOL * scale
+    stepper = TangentStepper(m, eq, 1)
+    assert np.abs(stepper.step(np.zeros(2 * m.nv), np.zeros(m.nu))).max() <= 1e-12
+    # the tutorial's equilibrium
+    tutorial = solve_contact_equilibrium(m, key.copy())
+    assert tutorial.qpos[2] - key[2] == pytest.approx(-0.507e-3, abs=1e-6)
+    assert np.abs(tutorial.residual[3:6]).max() > 1.0
     moments = actuator_moments(m, data)
-    actuated = np.abs(moments).sum(axis=0) > 0
-    assert actuated.tolist() == [False] * 6 + [True] * 21
-    assert np.linalg.matrix_rank(moments[:, 6:]) == 21
-    assert np.abs(residual[actuated]).max() <= EQUILIBRIUM_RTOL * scale
-    # the vertical force's slope at the pose, from two inverse-dynamics evaluations 1 um apart
-    up, down = eq.qpos.copy(), eq.qpos.copy()
-    up[2] += 5e-7
-    down[2] -= 5e-7
-    stiffness = abs(
-        residual_force(m, data, up, eq.ctrl)[2] - residual_force(m, data, down, eq.ctrl)[2]
-    )
-    stiffness /= 1e-6
-    assert abs(residual[2]) <= stiffness * 2e-12 + 100 * EPS * scale
-    assert np.abs(residual[:2]).max() <= 100 * EPS * scale  # gravity and the normals: vertical
-    weight = m.body_subtreemass[1] * np.linalg.norm(m.opt.gravity)
-    assert 0 < np.abs(residual[3:6]).max() < 0.01 * weight * eq.qpos[2]
+    assert np.linalg.matrix_rank(moments[:, 6:]) == 21  # every hinge actuated, the root not
+    assert not np.abs(moments[:, :6]).any()
+    away = TangentStepper(m, tutorial, 1).step(np.zeros(2 * m.nv), np.zeros(m.nu))
+    assert np.abs(away).max() > 0.01
 
 
-def _chart_change(env: MuJoCoQuadraticEnv, q_from, q_to, at) -> np.ndarray:
-    """(nv, nv) Jacobian at ``at`` of the map from tangent coordinates about ``q_from`` to those
-    about ``q_to`` (identity where the pose is flat, a rotation's correction on the root)."""
-    m, nv = env.model, env.model.nv
+def test_a_balance_that_is_no_hinge_is_refused_by_name(env):
+    with pytest.raises(EquilibriumError, match=r"balance of H must name hinge or slide joints"):
+        solve_contact_equilibrium(
+            env.model, env.model.key_qpos[1].copy(), balance=("root",), name="H"
+        )
 
-    def chart(v):
-        q = q_from.copy()
-        mujoco.mj_integratePos(m, q, np.ascontiguousarray(v), 1.0)
-        out = np.zeros(nv)
-        mujoco.mj_differentiatePos(m, out, 1.0, q_to, q)
-        return out
 
-    D = np.empty((nv, nv))
-    for j in range(nv):
-        e = np.zeros(nv)
+def _random_states(rng, count: int) -> list[np.ndarray]:
+    """State errors with the body slid up to 0.5 m on the floor and turned up to 1 rad."""
+    states = []
+    for _ in range(count):
+        dx = 0.01 * rng.standard_normal(54)
+        dx[:2] = rng.uniform(-0.5, 0.5, 2)
+        dx[3:6] += rng.uniform(-1.0, 1.0, 3)
+        states.append(dx)
+    return states
+
+
+def test_the_floor_anchor_commutes_with_the_step_and_leaves_no_turn_about_the_vertical(env):
+    """Sliding the body on the floor or turning it about the vertical changes none of its
+    dynamics, so anchoring before a step changes nothing once the step's result is anchored:
+    from 20 states far from the anchor (slid 0.5 m, turned 1 rad), anchor(step(X)) equals
+    anchor(step(anchor(X))) to rounding (1e-12 on sizes of 1). Anchored, the root's x, y are
+    the equilibrium's, its quaternion is a unit one whose rotation from q* has no world z
+    part, and anchoring again changes nothing."""
+    m, eq = env.model, env.equilibrium
+    plain, anchored = TangentStepper(m, eq, 1), TangentStepper(m, eq, 1, anchor=True)
+    rng = np.random.default_rng(1)
+    for dx in _random_states(rng, 20):
+        du = 0.1 * rng.standard_normal(m.nu)
+        plain.set_state(dx)
+        plain.advance(eq.ctrl + du, None)
+        qpos, qvel = plain.data.qpos.copy()[None], plain.data.qvel.copy()[None]
+        anchor_to_floor(qpos, qvel, eq.qpos)
+        anchored.set_state(dx)
+        anchored.advance(eq.ctrl + du, None)
+        np.testing.assert_allclose(anchored.data.qpos, qpos[0], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(anchored.data.qvel, qvel[0], rtol=0, atol=1e-12)
+        q = anchored.data.qpos
+        assert abs(np.linalg.norm(q[3:7]) - 1.0) <= 4 * EPS
+        np.testing.assert_array_equal(q[:2], eq.qpos[:2])
+        r = np.empty(4)
+        conj = eq.qpos[3:7] * np.array([1.0, -1.0, -1.0, -1.0])
+        mujoco.mju_mulQuat(r, q[3:7], conj)
+        assert abs(r[3]) <= 4 * EPS
+        again_q, again_v = q.copy()[None], anchored.data.qvel.copy()[None]
+        anchor_to_floor(again_q, again_v, eq.qpos)
+        np.testing.assert_allclose(again_q[0], q, rtol=0, atol=4 * EPS)
+        np.testing.assert_allclose(again_v[0], anchored.data.qvel, rtol=0, atol=4 * EPS)
+
+
+def test_without_the_anchor_the_floors_directions_are_unreachable_modes_at_one():
+    """Linearised at rest in contact, sliding and turning the whole body on the floor are
+    three modes at lambda = 1 (the dynamics do not change along them) that no input reaches
+    (each left eigenvector's reach |u'B| is finite-difference noise, 1e-6 of B's size), so
+    the twin would not be stabilisable; the anchor makes those directions lambda = 0, and A
+    maps the three floor directions (root x, root y, the turn about the vertical in the
+    root's coordinates) to zero."""
+    spec = MUJOCO_PLANTS["Humanoid"]()
+    m = spec.load()
+    eq = spec.equilibrium_solver(m, m.key_qpos[1].copy(), name="H")
+    A, B, _ = TangentStepper(m, eq, 1).linearize()
+    w, U = np.linalg.eig(A.T)
+    at_one = np.flatnonzero(np.abs(w - 1) < 1e-6)
+    assert at_one.size == 3
+    reach = np.abs(np.real(U[:, at_one]).T @ B).max(axis=1)
+    assert reach.max() < 1e-6 * np.abs(B).max()
+    Aa, _, _ = TangentStepper(m, eq, 1, anchor=True).linearize()
+    assert not np.any(np.abs(np.linalg.eigvals(Aa) - 1) < 1e-6)
+    R = np.empty(9)
+    mujoco.mju_quat2Mat(R, eq.qpos[3:7])
+    floor = np.zeros((54, 3))
+    floor[0, 0] = floor[1, 1] = 1.0
+    floor[3:6, 2] = R.reshape(3, 3).T @ np.array([0.0, 0.0, 1.0])  # world z in the root frame
+    np.testing.assert_allclose(A @ floor, floor, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(Aa @ floor, 0.0, rtol=0, atol=1e-6)
+
+
+def test_the_anchors_jacobian_is_its_finite_differences(env):
+    """The closed form (the root's x, y zeroed, ``I - a a'`` on its rotation vector) against
+    centred differences of setting a state with the anchor, to FD_ERROR of entries of size 1;
+    it is a projection of rank 2nv - 3."""
+    stepper = env._stepper
+    n = 2 * env.model.nv
+    P = stepper.anchor_jacobian()
+    D = np.empty((n, n))
+    for j in range(n):
+        e = np.zeros(n)
         e[j] = FD_EPS
-        D[:, j] = (chart(at + e) - chart(at - e)) / (2 * FD_EPS)
-    return D
+        stepper.set_state(e)
+        plus = stepper.state()
+        stepper.set_state(-e)
+        D[:, j] = (plus - stepper.state()) / (2 * FD_EPS)
+    np.testing.assert_allclose(D, P, rtol=0, atol=5 * EPS / FD_EPS)
+    np.testing.assert_allclose(P @ P, P, rtol=0, atol=4 * EPS)
+    assert np.linalg.matrix_rank(P) == n - 3
+
+
+def test_anchor_needs_a_free_root():
+    model = MUJOCO_PLANTS["MuJoCoCartPole"]().load()
+    eq = solve_equilibrium(model, model.qpos0.copy(), name="cart")
+    with pytest.raises(ValueError, match=r"anchor needs a model whose first joint is a free"):
+        TangentStepper(model, eq, 1, anchor=True)
 
 
 def test_finite_differences_of_the_step_agree_with_mjd_transition_fd(env):
-    """Both are centred differences (step FD_EPS) of one Euler step in contact, with the next
-    state in different charts: the env's about the equilibrium pose q*, MuJoCo's about the
-    unperturbed next pose, which the root torques left by the equilibrium turn away from q*.
-    Mapped into MuJoCo's chart (the chart change's Jacobian, by centred differences too), the
-    env's (A, B) equal ``mjd_transitionFD``'s to rounding: FD_ERROR per entry of each of the
-    two differences and of the nv products that map a column. Without the chart change they
-    differ by about 5e-5, well above that."""
+    """Both are centred differences (step FD_EPS) of one Euler step in contact, in the chart
+    about q* (the equilibrium is a rest point: the unperturbed step returns to it). Without
+    the floor anchor, the step's (A, B) equal ``mjd_transitionFD``'s to rounding: FD_ERROR per
+    entry of each of the two differences, on entries of size up to max|A|. The task's step
+    anchors its result, so its (A, B) are MuJoCo's mapped by the anchor's Jacobian P (by
+    centred differences too), to that bound for each of the 2nv products of a column."""
     m, nv = env.model, env.model.nv
-    A_fd, B_fd, _ = env.step_jacobians()
     A, B = env.transition_fd()
-    stepper = env._stepper
-    x1 = stepper.step(np.zeros(2 * nv), np.zeros(m.nu))
-    q1 = stepper.data.qpos.copy()
-    T = np.eye(2 * nv)
-    T[:nv, :nv] = _chart_change(env, env.equilibrium.qpos, q1, x1[:nv])
+    A_plain, B_plain, _ = TangentStepper(m, env.equilibrium, 1).linearize()
     fd_error = 5 * EPS / FD_EPS
-    bound = (2 + nv) * fd_error * max(1.0, np.abs(A).max())
-    assert np.abs(A_fd - A).max() > 5 * bound  # the charts do differ
-    np.testing.assert_allclose(T @ A_fd, A, rtol=0, atol=bound)
-    np.testing.assert_allclose(T @ B_fd, B, rtol=0, atol=bound)
+    bound = 2 * fd_error * max(1.0, np.abs(A).max())
+    np.testing.assert_allclose(A_plain, A, rtol=0, atol=bound)
+    np.testing.assert_allclose(B_plain, B, rtol=0, atol=bound)
+    A_env, B_env, _ = env.step_jacobians()
+    P = env._stepper.anchor_jacobian()
+    assert np.abs(A_env - A).max() > 0.1  # the anchor does change the step
+    np.testing.assert_allclose(A_env, P @ A, rtol=0, atol=2 * nv * bound)
+    np.testing.assert_allclose(B_env, P @ B, rtol=0, atol=2 * nv * bound)
 
 
 def test_the_twins_lqr_keeps_the_humanoid_standing_for_whole_episodes():
@@ -139,3 +232,55 @@ def test_the_twins_lqr_keeps_the_humanoid_standing_for_whole_episodes():
             obs, _, terminated, truncated, info = env.step(action)
         assert truncated and not terminated and "lost" not in info
         assert abs(env.unwrapped._stepper.data.qpos[2] - eq.qpos[2]) < 0.02
+
+
+def _step_prediction_error(env: MuJoCoQuadraticEnv, scale: float) -> float:
+    """Median over 10 anchored states of size ``scale`` and hinge forces of the task's size
+    times ``scale / 0.01`` (the states' size in an episode) of |x+ - (A dx + G f)| /
+    |A dx + G f - dx|: the twin's error on one step's change."""
+    A, _, G = env.step_jacobians()
+    stepper = env._stepper
+    P = stepper.anchor_jacobian()
+    rng = np.random.default_rng(5)
+    errors = []
+    for _ in range(10):
+        dx = P @ (scale * rng.standard_normal(A.shape[0]))
+        f = np.array(env.plant.force_noise) * rng.standard_normal(G.shape[1]) * scale / 0.01
+        linear = A @ dx + G @ f
+        error = np.linalg.norm(stepper.step(dx, np.zeros(env.model.nu), f) - linear)
+        errors.append(error / np.linalg.norm(linear - dx))
+    return float(np.median(errors))
+
+
+def test_the_tight_solver_tolerance_makes_the_step_differentiable(env):
+    """The contact solver stops when an iteration gains less than ``opt.tolerance``: at
+    MuJoCo's default 1e-8 that leaves the step a function of the state only to about 1e-8,
+    which centred differences with step 1e-6 turn into errors of order 1e-2 in the step's
+    Jacobians (the force map G most); the twin then mispredicts even a 1e-6 step's change by
+    over 5% (12% measured). At the plant's 1e-12 the differences are clean and the error is
+    the step's curvature, of order the step size (under 1e-3 at 1e-6; 2e-4 measured)."""
+    assert env.model.opt.tolerance == 1e-12
+    assert _step_prediction_error(env, 1e-6) < 1e-3
+    default = dataclasses.replace(MUJOCO_PLANTS["Humanoid"](), solver_tolerance=None)
+    loose = MuJoCoQuadraticEnv(default)
+    assert loose.model.opt.tolerance == 1e-8
+    assert _step_prediction_error(loose, 1e-6) > 0.05
+
+
+@pytest.mark.slow
+def test_the_lqr_cost_at_a_small_spread_is_the_twins_optimum():
+    """Monte Carlo (100 episodes, common seeds, 99% t-intervals) of the twin's LQR on the
+    humanoid at spread 0.25 (the foot's contacts stay closed): the twin driven by the same
+    initial states and forces has mean E[J*] (its interval contains it), and the paired
+    excess of the humanoid's cost over the twin's, J - J_lin, has an interval that contains
+    0 and lies within 10% of E[J*]. (At the tutorial's pose, v0 of this task, the humanoid
+    cost 73 times E[J*].)"""
+    env = MuJoCoQuadraticEnv(MUJOCO_PLANTS["Humanoid"](), spread=0.25)
+    exact = optimal_cost(env.problem)
+    J, J_lin = _paired_costs(env, np.arange(50_000, 50_100))
+    level = 1 - 0.01 / 2
+    assert abs(J_lin.mean() - exact) <= _t_half_width(J_lin, level), (J_lin.mean(), exact)
+    D = J - J_lin
+    half = _t_half_width(D, level)
+    assert abs(D.mean()) <= half, (D.mean() / exact, half / exact)
+    assert (abs(D.mean()) + half) / exact < 0.1, (D.mean() / exact, half / exact)
