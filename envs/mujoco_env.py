@@ -74,8 +74,10 @@ class MuJoCoPlant:
             model's ``qpos0``.
         equilibrium_solver: ``solver(model, qpos, name=...) -> Equilibrium``; None:
             ``solve_equilibrium`` over the controls and ``free_qpos``.
-        state_cost: ``state_cost(model, equilibrium) -> Q`` (2nv, 2nv), a full state weight;
-            then ``state_weights`` is empty. None: ``Q = diag(state_weights)``.
+        state_cost: ``state_cost(model, equilibrium) -> Q`` (2nv, 2nv), a full state weight
+            in MuJoCo's tangent coordinates (with ``floor_anchor`` carried to the state's
+            chart, ``T Q T'``, ``TangentStepper.chart``); then ``state_weights`` is empty.
+            None: ``Q = diag(state_weights)``.
         floor_anchor: The body stands on a flat floor on a free root: after every step it is
             moved back to the equilibrium's horizontal position and heading, which changes
             none of its dynamics (``TangentStepper``'s ``anchor``).
@@ -279,6 +281,10 @@ class MuJoCoQuadraticEnv(gym.Env[NDArray[np.float32], NDArray[np.float32]]):
         self._stepper = TangentStepper(
             model, self.equilibrium, self.frame_skip, anchor=plant.floor_anchor
         )
+        if plant.floor_anchor:  # the weight in the anchored state's chart
+            T = self._stepper.chart()
+            Q = T @ self.Q @ T.T
+            self.Q = 0.5 * (Q + Q.T)
         self._x0_std = self.spread * np.asarray(plant.x0_std, dtype=np.float64)
         self._w_factor = noise_factor(np.diag(np.square(plant.force_noise)))
         self._measured = np.asarray(plant.measured, dtype=np.int64)

@@ -95,17 +95,39 @@ def tangent_states(
     qpos_eq: NDArray[np.float64],
     physics: NDArray[np.float64],
     out: NDArray[np.float64],
+    root_frame: NDArray[np.float64] | None = None,
 ) -> None:
     """The state errors ``dx = (mj_differentiatePos(q*, qpos), qvel)`` of physics rows.
 
     Args:
         model: The model. qpos_eq: (nq,) the equilibrium pose.
         physics: (batch, nstate) ``PHYSICS`` rows. out: (batch, 2 nv), written in place.
+        root_frame: With a body anchored to the floor, the rotation matrix ``R*`` of the
+            root at q*: the states are then in the anchored chart (``floor_chart``).
     """
     nq, nv = model.nq, model.nv
     for row, state in zip(out, physics, strict=True):
         mujoco.mj_differentiatePos(model, row[:nv], 1.0, qpos_eq, state[1 : 1 + nq])
     out[:, nv:] = physics[:, 1 + nq : 1 + nq + nv]
+    if root_frame is not None:
+        floor_chart(out, root_frame)
+
+
+def floor_chart(dx: NDArray[np.float64], root_frame: NDArray[np.float64]) -> None:
+    """Carry state errors of an anchored body (rows of ``dx``, MuJoCo's tangent chart) to the
+    anchored chart, in place: the root's rotation error in the world frame,
+    ``dq[3:6] <- R* dq[3:6]``. Its z part, the turn about the vertical that the anchor
+    removed, is left as rounding (about 1e-17) and set to exactly 0."""
+    rotate_rows(dx[:, 3:6], root_frame)
+    dx[:, 5] = 0.0
+
+
+def rotate_rows(v: NDArray[np.float64], R: NDArray[np.float64]) -> None:
+    """``v_i <- R v_i`` for each row of ``v`` (batch, 3), in place, written out elementwise
+    (no BLAS: the same rounding for every batch size)."""
+    a, b, c = v[:, 0].copy(), v[:, 1].copy(), v[:, 2].copy()
+    for i in range(3):
+        v[:, i] = R[i, 0] * a + R[i, 1] * b + R[i, 2] * c
 
 
 def anchor_to_floor(

@@ -16,7 +16,7 @@ import numpy as np
 import scipy.optimize
 from numpy.typing import NDArray
 
-from lqbench.envs.mujoco_kernel import anchor_to_floor
+from lqbench.envs.mujoco_kernel import anchor_to_floor, floor_chart, rotate_rows
 
 #: Relative step of the centred finite differences of the linearisations.
 FD_EPS = 1e-6
@@ -259,7 +259,11 @@ class TangentStepper:
             and heading (``mujoco_kernel.anchor_to_floor``). Sliding or turning the whole body
             on the floor changes none of its dynamics, and in contact at rest no input can do
             it, so without the anchor these are modes at ``lambda = 1`` that no input reaches;
-            with it, they are ``lambda = 0`` and the state's root ``x, y`` are always 0.
+            with it, they are ``lambda = 0``. The root's rotation error is then given in the
+            world frame (``R* dq[3:6]``, ``root_frame``), so that the three floor coordinates
+            of the state, ``dx[0]``, ``dx[1]`` and ``dx[5]``, are exactly 0 (in MuJoCo's frame
+            of the root the turn about the vertical is a combination of three coordinates,
+            which a float32 observation would not keep at 0).
     """
 
     def __init__(
@@ -281,6 +285,12 @@ class TangentStepper:
             )
         self.model, self.eq, self.frame_skip = model, equilibrium, frame_skip
         self.anchor = anchor
+        #: the root's rotation matrix at q* (with ``anchor``): world = R* root frame
+        self.root_frame: NDArray[np.float64] | None = None
+        if anchor:
+            R = np.empty(9)
+            mujoco.mju_quat2Mat(R, equilibrium.qpos[3:7])
+            self.root_frame = R.reshape(3, 3)
         self.data = mujoco.MjData(model)
         self.nv, self.nu = model.nv, model.nu
 
@@ -294,7 +304,10 @@ class TangentStepper:
         m, d = self.model, self.data
         mujoco.mj_resetData(m, d)
         d.qpos[:] = self.eq.qpos
-        mujoco.mj_integratePos(m, d.qpos, np.ascontiguousarray(dx[: self.nv]), 1.0)
+        dq = np.array(dx[: self.nv], dtype=np.float64)
+        if self.root_frame is not None:  # the world frame's rotation error, in the root's
+            rotate_rows(dq[None, 3:6], np.ascontiguousarray(self.root_frame.T))
+        mujoco.mj_integratePos(m, d.qpos, dq, 1.0)
         d.qvel[:] = dx[self.nv :]
         self._anchor()
 
@@ -309,6 +322,8 @@ class TangentStepper:
         d = self.data
         mujoco.mj_differentiatePos(self.model, dx[: self.nv], 1.0, self.eq.qpos, d.qpos)
         dx[self.nv :] = d.qvel
+        if self.root_frame is not None:
+            floor_chart(dx[None, :], self.root_frame)
 
     def advance(self, ctrl: NDArray, force: NDArray | None) -> None:
         """``frame_skip`` steps of the data with ``ctrl`` (nu,) and ``qfrc_applied = force``.
@@ -336,18 +351,20 @@ class TangentStepper:
     def anchor_jacobian(self) -> NDArray[np.float64]:
         """(2nv, 2nv) the Jacobian at 0 of the state error as set (``set_state``, anchored)
         against the one asked for: the identity without ``anchor``; with it, the projection
-        that zeroes the root's ``x, y`` and removes from its rotation vector (in the root's
-        frame at q*, ``R*' `` of the world's) its part about the vertical, ``I - a a'`` with
-        ``a = R*' e_z``. The velocities' turn is of second order."""
-        n = 2 * self.nv
-        P = np.eye(n)
+        that zeroes the three floor coordinates, the root's ``x, y`` and its rotation about
+        the world's vertical (``dx[5]``). The velocities' turn is of second order."""
+        P = np.eye(2 * self.nv)
         if self.anchor:
-            R = np.empty(9)
-            mujoco.mju_quat2Mat(R, self.eq.qpos[3:7])
-            a = R.reshape(3, 3)[2]  # R*' e_z: the world's vertical in the root's frame
-            P[0, 0] = P[1, 1] = 0.0
-            P[3:6, 3:6] -= np.outer(a, a)
+            P[0, 0] = P[1, 1] = P[5, 5] = 0.0
         return P
+
+    def chart(self) -> NDArray[np.float64]:
+        """(2nv, 2nv) ``T`` with ``dx = T dx_mujoco``: the identity, or with ``anchor`` the
+        rotation ``R*`` on the root's rotation error (MuJoCo's root frame to the world's)."""
+        T = np.eye(2 * self.nv)
+        if self.root_frame is not None:
+            T[3:6, 3:6] = self.root_frame
+        return T
 
     def linearize(self) -> tuple[NDArray, NDArray, NDArray]:
         """``(A, B, G)`` of the whole step by centred finite differences of ``step``:

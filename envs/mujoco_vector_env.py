@@ -343,7 +343,13 @@ class MuJoCoQuadraticVectorEnv(VectorEnv):
 
     def _tangent(self, rows: NDArray[np.int64]) -> NDArray[np.float64]:
         out = np.empty((rows.size, self._n))
-        tangent_states(self.model, self.env.equilibrium.qpos, self._physics[rows], out)
+        tangent_states(
+            self.model,
+            self.env.equilibrium.qpos,
+            self._physics[rows],
+            out,
+            self.env._stepper.root_frame,
+        )
         return out
 
     def _roll(

@@ -375,7 +375,10 @@ def _selection(parser: argparse.ArgumentParser, jobs: bool = True) -> None:
     parser.add_argument(
         "--retry-failed",
         action="store_true",
-        help="rerun runs that failed with the same config (by default they stay failed)",
+        help=(
+            "rerun runs that failed with the same config, and baselines that could not be "
+            "built (by default they stay failed)"
+        ),
     )
 
 

@@ -722,6 +722,7 @@ def write_report(
     baselines = failed[failed["failed_stage"] == ""]
     if len(baselines):
         lines += ["", "## Failed baselines", ""]
+        lines += ["Not built for the task (`lqbench run --retry-failed` builds them again):", ""]
         lines += [
             f"- {r.env} / {r.method} / seed {r.seed}: {r.error}" for r in baselines.itertuples()
         ]

@@ -63,9 +63,9 @@ from lqbench.experiments.store import (
     TRAINED_FILE,
     StoreURIError,
     atomic_write,
+    completion_marker,
     config_hash,
     failure_marker,
-    is_complete,
     is_trained,
     is_uri,
     library_versions,
@@ -197,7 +197,8 @@ def train_run(
 
 def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> RunResult:
     """The final evaluation of one run, unless it already finished with this config, or
-    failed to with this config and ``retry_failed`` is False.
+    failed to with this config and ``retry_failed`` is False (a baseline that could not be
+    built counts as finished, stored as failed, and is built again with ``retry_failed``).
 
     Paired episodes of the method and ``reference_policy`` on the evaluation seeds; writes
     ``episodes.csv`` (episode_seed, J, J_optimal, regret; on a task with a state set also
@@ -212,7 +213,8 @@ def evaluate_run(run: RunSpec, runs_root: Path, retry_failed: bool = False) -> R
 
     directory = run_directory(run, runs_root)
     digest = config_hash(run.resolved())
-    if is_complete(directory, digest):
+    done = completion_marker(directory, digest)
+    if done is not None and not (retry_failed and done.get("status") == "failed"):
         return RunResult(_key(directory, runs_root), directory, "skipped")
     earlier = failure_marker(directory, "evaluate", digest)
     if earlier is not None and not retry_failed:
@@ -386,11 +388,12 @@ def execute_run(
     return result
 
 
-def _finished(run: RunSpec, directory: Path, stage: Stage) -> bool:
+def _finished(run: RunSpec, directory: Path, stage: Stage, retry_failed: bool = False) -> bool:
     """True when ``execute_run`` would skip the run (read only, so no lock is needed)."""
     if stage == "train":
         return not run.method.learned or is_trained(directory, config_hash(run.resolved_training()))
-    complete = is_complete(directory, config_hash(run.resolved()))
+    marker = completion_marker(directory, config_hash(run.resolved()))
+    complete = marker is not None and not (retry_failed and marker.get("status") == "failed")
     if stage == "all" and run.method.learned:
         return complete and is_trained(directory, config_hash(run.resolved_training()))
     return complete
@@ -416,7 +419,7 @@ def locked_run(
     if is_uri(runs_root):
         return staged_run(run, str(runs_root), stage, progress, retry_failed)
     directory = run_directory(run, runs_root)
-    if _finished(run, directory, stage):
+    if _finished(run, directory, stage, retry_failed):
         return RunResult(_key(directory, runs_root), directory, "skipped")
     lock = RunLock(directory, wait=wait)
     try:
@@ -448,7 +451,7 @@ def staged_run(
             if fs.exists(store_join(remote, marker)):
                 markers.mkdir(parents=True, exist_ok=True)
                 fs.get_file(store_join(remote, marker), str(markers / marker))
-        if not _finished(run, markers, stage):
+        if not _finished(run, markers, stage, retry_failed):
             before = download(fs, remote, directory)
             result = locked_run(run, local_root, stage, progress, retry_failed=retry_failed)
             upload(fs, directory, remote, before)

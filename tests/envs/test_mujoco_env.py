@@ -163,7 +163,9 @@ def test_the_twin_carries_the_cost_noise_and_initial_spread_of_the_env(plant):
     if spec.state_cost is None:
         np.testing.assert_array_equal(pb.Q, np.diag(spec.state_weights))
     else:
-        np.testing.assert_array_equal(pb.Q, spec.state_cost(env.model, env.equilibrium))
+        T = env._stepper.chart()  # the identity but on a floor (the humanoid's)
+        Q = T @ spec.state_cost(env.model, env.equilibrium) @ T.T
+        np.testing.assert_array_equal(pb.Q, 0.5 * (Q + Q.T))
     np.testing.assert_array_equal(pb.R, np.diag(spec.input_weights))
     P = env._stepper.anchor_jacobian()  # the identity but on a floor (the humanoid's)
     x0_cov = P @ np.diag((3.0 * np.array(spec.x0_std)) ** 2) @ P.T

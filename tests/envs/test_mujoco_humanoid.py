@@ -121,7 +121,7 @@ def test_the_floor_anchor_commutes_with_the_step_and_leaves_no_turn_about_the_ve
     rng = np.random.default_rng(1)
     for dx in _random_states(rng, 20):
         du = 0.1 * rng.standard_normal(m.nu)
-        plain.set_state(dx)
+        plain.set_state(anchored.chart().T @ dx)  # X: dx of the anchored chart, not anchored
         plain.advance(eq.ctrl + du, None)
         qpos, qvel = plain.data.qpos.copy()[None], plain.data.qvel.copy()[None]
         anchor_to_floor(qpos, qvel, eq.qpos)
@@ -146,9 +146,10 @@ def test_without_the_anchor_the_floors_directions_are_unreachable_modes_at_one()
     """Linearised at rest in contact, sliding and turning the whole body on the floor are
     three modes at lambda = 1 (the dynamics do not change along them) that no input reaches
     (each left eigenvector's reach |u'B| is finite-difference noise, 1e-6 of B's size), so
-    the twin would not be stabilisable; the anchor makes those directions lambda = 0, and A
-    maps the three floor directions (root x, root y, the turn about the vertical in the
-    root's coordinates) to zero."""
+    the twin would not be stabilisable: in MuJoCo's chart A maps the floor directions (root
+    x, root y, the turn about the vertical in the root's coordinates) to themselves. The
+    anchor makes them lambda = 0: its A maps its floor coordinates (dx[0], dx[1], dx[5]) to
+    zero."""
     spec = MUJOCO_PLANTS["Humanoid"]()
     m = spec.load()
     eq = spec.equilibrium_solver(m, m.key_qpos[1].copy(), name="H")
@@ -166,13 +167,17 @@ def test_without_the_anchor_the_floors_directions_are_unreachable_modes_at_one()
     floor[0, 0] = floor[1, 1] = 1.0
     floor[3:6, 2] = R.reshape(3, 3).T @ np.array([0.0, 0.0, 1.0])  # world z in the root frame
     np.testing.assert_allclose(A @ floor, floor, rtol=0, atol=1e-6)
-    np.testing.assert_allclose(Aa @ floor, 0.0, rtol=0, atol=1e-6)
+    # anchored, the state's chart gives the root's rotation in the world frame: the turn
+    # about the vertical is the coordinate dx[5]
+    world = np.zeros((54, 3))
+    world[0, 0] = world[1, 1] = world[5, 2] = 1.0
+    np.testing.assert_allclose(Aa @ world, 0.0, rtol=0, atol=1e-6)
 
 
 def test_the_anchors_jacobian_is_its_finite_differences(env):
-    """The closed form (the root's x, y zeroed, ``I - a a'`` on its rotation vector) against
-    centred differences of setting a state with the anchor, to FD_ERROR of entries of size 1;
-    it is a projection of rank 2nv - 3."""
+    """The closed form (the three floor coordinates zeroed) against centred differences of
+    setting a state with the anchor, to FD_ERROR of entries of size 1; it is a projection of
+    rank 2nv - 3, and an anchored state read back has those coordinates exactly 0."""
     stepper = env._stepper
     n = 2 * env.model.nv
     P = stepper.anchor_jacobian()
@@ -187,6 +192,11 @@ def test_the_anchors_jacobian_is_its_finite_differences(env):
     np.testing.assert_allclose(D, P, rtol=0, atol=5 * EPS / FD_EPS)
     np.testing.assert_allclose(P @ P, P, rtol=0, atol=4 * EPS)
     assert np.linalg.matrix_rank(P) == n - 3
+    for dx in _random_states(np.random.default_rng(2), 5):
+        stepper.set_state(dx)
+        assert not stepper.state()[[0, 1, 5]].any()
+        stepper.advance(env.equilibrium.ctrl, None)
+        assert not stepper.state()[[0, 1, 5]].any()
 
 
 def test_anchor_needs_a_free_root():
@@ -201,8 +211,10 @@ def test_finite_differences_of_the_step_agree_with_mjd_transition_fd(env):
     about q* (the equilibrium is a rest point: the unperturbed step returns to it). Without
     the floor anchor, the step's (A, B) equal ``mjd_transitionFD``'s to rounding: FD_ERROR per
     entry of each of the two differences, on entries of size up to max|A|. The task's step
-    anchors its result, so its (A, B) are MuJoCo's mapped by the anchor's Jacobian P (by
-    centred differences too), to that bound for each of the 2nv products of a column."""
+    anchors its result and gives the root's rotation in the world frame (``chart`` T, a
+    rotation), so its (A, B) are MuJoCo's carried to that chart and mapped by the anchor's
+    Jacobian P, ``P T A T'`` and ``P T B``, to that bound for each of the 2nv products of a
+    column."""
     m, nv = env.model, env.model.nv
     A, B = env.transition_fd()
     A_plain, B_plain, _ = TangentStepper(m, env.equilibrium, 1).linearize()
@@ -211,10 +223,10 @@ def test_finite_differences_of_the_step_agree_with_mjd_transition_fd(env):
     np.testing.assert_allclose(A_plain, A, rtol=0, atol=bound)
     np.testing.assert_allclose(B_plain, B, rtol=0, atol=bound)
     A_env, B_env, _ = env.step_jacobians()
-    P = env._stepper.anchor_jacobian()
+    P, T = env._stepper.anchor_jacobian(), env._stepper.chart()
     assert np.abs(A_env - A).max() > 0.1  # the anchor does change the step
-    np.testing.assert_allclose(A_env, P @ A, rtol=0, atol=2 * nv * bound)
-    np.testing.assert_allclose(B_env, P @ B, rtol=0, atol=2 * nv * bound)
+    np.testing.assert_allclose(A_env, P @ T @ A @ T.T, rtol=0, atol=2 * nv * bound)
+    np.testing.assert_allclose(B_env, P @ T @ B, rtol=0, atol=2 * nv * bound)
 
 
 def test_the_twins_lqr_keeps_the_humanoid_standing_for_whole_episodes():

@@ -155,3 +155,39 @@ def test_a_failed_evaluation_keeps_the_trained_model(tmp_path, capsys):
     assert (run / GAIN_FILE).stat().st_mtime_ns == gain
     assert not (run / "failed.json").exists()
     assert json.loads((run / "complete.json").read_text())["status"] == "ok"
+
+
+def test_a_baseline_that_could_not_be_built_is_built_again_with_retry_failed(
+    tmp_path, capsys, monkeypatch
+):
+    """A model-based controller that raises while it is built is stored as a failed baseline
+    (a ``complete.json`` with status "failed"); a plain rerun leaves it, ``--retry-failed``
+    builds it again, and once it builds its run is complete."""
+    from lqbench.controllers import CONTROLLERS, LQR
+
+    flag = tmp_path / "still-failing"
+    flag.touch()
+
+    class Flaky(LQR):
+        def __init__(self, problem, *, observe="state", time_aware=False):
+            if flag.exists():
+                raise ValueError("cannot be built yet (test)")
+            super().__init__(problem, observe=observe, time_aware=time_aware)
+
+    monkeypatch.setitem(CONTROLLERS, "Flaky", Flaky)
+    config = _config()
+    config["methods"] = [{"name": "LQR"}, {"name": "Flaky"}]
+    write_config(tmp_path, config)
+    assert main(_argv(tmp_path)) == 0
+    complete = _run(tmp_path, "Flaky", 0) / "complete.json"
+    marker = json.loads(complete.read_text())
+    assert marker["status"] == "failed" and "cannot be built yet" in marker["error"]
+    first = complete.stat().st_mtime_ns
+    flag.unlink()
+    assert main(_argv(tmp_path)) == 0  # on record with this config: left as it is
+    assert complete.stat().st_mtime_ns == first
+    capsys.readouterr()
+    assert main(_argv(tmp_path, "run", "--retry-failed")) == 0
+    assert json.loads(complete.read_text())["status"] == "ok"
+    assert (complete.parent / "episodes.csv").exists()
+    assert "## Failed baselines" not in (tmp_path / "rep" / "report.md").read_text()
