@@ -368,7 +368,8 @@ class TangentStepper:
 
     def linearize(self) -> tuple[NDArray, NDArray, NDArray]:
         """``(A, B, G)`` of the whole step by centred finite differences of ``step``:
-        ``dx+ = A dx + B du + G f`` to first order, with ``f`` the applied generalised force.
+        ``dx+ = A dx + B du + G f`` to first order, with ``f`` the applied generalised force
+        (with ``anchor``, exactly 0 on the three floor coordinates).
 
         Returns:
             A (2nv, 2nv), B (2nv, nu), G (2nv, nv).
@@ -387,6 +388,14 @@ class TangentStepper:
         A = jac(n, lambda e: self.step(zero_x + e, zero_u))
         B = jac(self.nu, lambda e: self.step(zero_x, zero_u + e))
         G = jac(self.nv, lambda e: self.step(zero_x, zero_u, zero_f + e))
+        if self.anchor:
+            # the anchored step has exactly zero rows and columns on the floor coordinates;
+            # the differences leave the step's curvature there (about 1e-7), set to 0
+            floor = np.diag(self.anchor_jacobian()) == 0
+            A[floor, :] = 0.0
+            A[:, floor] = 0.0
+            B[floor] = 0.0
+            G[floor] = 0.0
         return A, B, G
 
     def transition_fd(self) -> tuple[NDArray, NDArray]:

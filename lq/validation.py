@@ -186,7 +186,8 @@ def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
     * Singular (or numerically so): the principal square root ``M^1/2 = V sqrt(D) V'``, the
       only symmetric PSD factor; eigenvalues below ``FACTOR_RTOL`` times the largest are set to
       zero exactly, so that the arbitrary basis an eigensolver picks for the null space (or any
-      repeated eigenvalue) cancels out of the sum.
+      repeated eigenvalue) cancels out of the sum; a zero row and column of ``M`` (a
+      coordinate without noise) is exactly zero in it.
 
     An eigendecomposition factor ``V sqrt(D)`` is *not* unique: with repeated eigenvalues (a
     noise covariance ``sigma^2 I`` on several states) every rotation of the eigenvectors is
@@ -209,7 +210,13 @@ def psd_factor(M: NDArray[np.float64]) -> NDArray[np.float64]:
     eigval, eigvec = np.linalg.eigh(M)
     root = np.where(eigval > FACTOR_RTOL * eigval[-1], np.sqrt(np.clip(eigval, 0.0, None)), 0.0)
     S = (eigvec * root) @ eigvec.T
-    return 0.5 * (S + S.T)
+    S = 0.5 * (S + S.T)
+    # a coordinate of zero variance (a zero row and column of M) has a zero row and column in
+    # M^1/2; the sum leaves rounding there (about 1e-17), which would give it noise
+    null = ~M.any(axis=0)
+    S[null, :] = 0.0
+    S[:, null] = 0.0
+    return S
 
 
 def lq_matrices(

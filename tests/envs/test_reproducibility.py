@@ -71,6 +71,22 @@ def test_a_singular_factor_is_the_principal_square_root_whatever_basis_the_solve
         np.testing.assert_allclose(psd_factor(Pm @ M @ Pm.T), Pm @ F @ Pm.T, atol=1e-13)
 
 
+def test_a_coordinate_without_noise_gets_an_exactly_zero_row_in_the_factor():
+    """A zero row and column of M (a state without noise) is a zero row and column of
+    M^1/2; the eigenvector sum leaves rounding there, which the factor sets to exactly 0 (else
+    that state would get noise of about 1e-17 of the others')."""
+    rng = np.random.default_rng(3)
+    inner = _psd(rng, 5, 3, False)
+    M = np.zeros((8, 8))
+    keep = [0, 2, 3, 6, 7]
+    M[np.ix_(keep, keep)] = inner
+    F = psd_factor(M)
+    null = [1, 4, 5]
+    assert not F[null, :].any() and not F[:, null].any()
+    np.testing.assert_allclose(F @ F, M, atol=1e-13)
+    np.testing.assert_allclose(F[np.ix_(keep, keep)], psd_factor(inner), atol=1e-13)
+
+
 def test_the_eigenvector_factor_would_not_be_unique():
     """The defect this guards against: V sqrt(D) changes with the eigenvector basis."""
     rng = np.random.default_rng(2)
