@@ -130,6 +130,16 @@ studies:
     best_value: -9.0
     cpu_seconds: 96.119
     wall_seconds: 96.958
+  lqbench/MuJoCoHumanoid-v1:
+    study: full/IdentifiedLQR/lqbench/MuJoCoHumanoid-v1
+    storage: runs/tuning/full.db
+    complete: 10
+    pruned: 0
+    failed: 0
+    best_trial: 5
+    best_value: -0.10505000604205639
+    cpu_seconds: 733.989
+    wall_seconds: 703.003
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
@@ -436,3 +446,8 @@ envs:
     hyperparams:
       exploration: 0.14687790863698474
       episode_length: 50
+  lqbench/MuJoCoHumanoid-v1:
+    tuned_on: lqbench/MuJoCoHumanoid-v1
+    hyperparams:
+      exploration: 0.10753839807601163
+      episode_length: 20

@@ -130,6 +130,16 @@ studies:
     best_value: 3.658099114553604
     cpu_seconds: 363.104
     wall_seconds: 555.646
+  lqbench/MuJoCoHumanoid-v1:
+    study: full/PPO/lqbench/MuJoCoHumanoid-v1
+    storage: runs/tuning/full.db
+    complete: 7
+    pruned: 3
+    failed: 0
+    best_trial: 8
+    best_value: 6.648866230602352
+    cpu_seconds: 636.373
+    wall_seconds: 672.762
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
@@ -1168,3 +1178,20 @@ envs:
       batch_size: 8
       n_epochs: 10
       clip_range: 0.2
+  lqbench/MuJoCoHumanoid-v1:
+    tuned_on: lqbench/MuJoCoHumanoid-v1
+    n_envs: 4
+    hyperparams:
+      n_steps: 256
+      gamma: 0.99
+      gae_lambda: 0.95
+      learning_rate: 0.0006918443777912086
+      ent_coef: 2.3566660284709743e-07
+      max_grad_norm: 1.9622602217689245
+      policy_kwargs:
+        net_arch: [64, 64]
+        activation_fn: Tanh
+        log_std_init: -2.032487168563005
+      batch_size: 128
+      n_epochs: 20
+      clip_range: 0.3
