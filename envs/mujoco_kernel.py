@@ -113,13 +113,18 @@ def tangent_states(
         floor_chart(out, root_frame)
 
 
+#: The floor coordinates of an anchored body's state error in the anchored chart: the root's
+#: x, y and its rotation about the world's vertical, always exactly 0.
+FLOOR_COORDINATES = (0, 1, 5)
+
+
 def floor_chart(dx: NDArray[np.float64], root_frame: NDArray[np.float64]) -> None:
     """Carry state errors of an anchored body (rows of ``dx``, MuJoCo's tangent chart) to the
     anchored chart, in place: the root's rotation error in the world frame,
     ``dq[3:6] <- R* dq[3:6]``. Its z part, the turn about the vertical that the anchor
     removed, is left as rounding (about 1e-17) and set to exactly 0."""
     rotate_rows(dx[:, 3:6], root_frame)
-    dx[:, 5] = 0.0
+    dx[:, FLOOR_COORDINATES[2]] = 0.0
 
 
 def rotate_rows(v: NDArray[np.float64], R: NDArray[np.float64]) -> None:

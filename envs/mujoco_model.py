@@ -16,7 +16,12 @@ import numpy as np
 import scipy.optimize
 from numpy.typing import NDArray
 
-from lqbench.envs.mujoco_kernel import anchor_to_floor, floor_chart, rotate_rows
+from lqbench.envs.mujoco_kernel import (
+    FLOOR_COORDINATES,
+    anchor_to_floor,
+    floor_chart,
+    rotate_rows,
+)
 
 #: Relative step of the centred finite differences of the linearisations.
 FD_EPS = 1e-6
@@ -355,7 +360,7 @@ class TangentStepper:
         the world's vertical (``dx[5]``). The velocities' turn is of second order."""
         P = np.eye(2 * self.nv)
         if self.anchor:
-            P[0, 0] = P[1, 1] = P[5, 5] = 0.0
+            P[FLOOR_COORDINATES, FLOOR_COORDINATES] = 0.0
         return P
 
     def chart(self) -> NDArray[np.float64]:
@@ -391,7 +396,7 @@ class TangentStepper:
         if self.anchor:
             # the anchored step has exactly zero rows and columns on the floor coordinates;
             # the differences leave the step's curvature there (about 1e-7), set to 0
-            floor = np.diag(self.anchor_jacobian()) == 0
+            floor = list(FLOOR_COORDINATES)
             A[floor, :] = 0.0
             A[:, floor] = 0.0
             B[floor] = 0.0
