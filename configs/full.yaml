@@ -29,7 +29,10 @@
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
 # families. Measured: IdentifiedLQR 0.55 CPU-hours for its 13 studies, PPO 1.3, A2C 0.31 for
 # its first 7; an off-policy trial takes 2-7 CPU-minutes, so SAC, TD3 and DDPG need about 8
-# each: about 30 CPU-hours in all.
+# each: about 30 CPU-hours in all. A learner's method names its tuned file once all its
+# studies are done (so far IdentifiedLQR, PPO and PPO-stack4); until every learner has one,
+# the sweep runs the tuned ones by name: lqbench run configs/full.yaml --method IdentifiedLQR
+# --method PPO --method PPO-stack4 (a run of an untuned learner is refused).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -281,6 +284,7 @@ methods:
   - name: ZeroInput  # u = 0 on every task: what leaving the plant alone costs
   - name: IdentifiedLQR  # least squares from observations, actions and rewards, then LQR
     total_timesteps: 10000
+    tuned: tuned/IdentifiedLQR.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1
@@ -335,6 +339,7 @@ methods:
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
+    tuned: tuned/PPO.yaml
     hyperparams:
       n_steps: 512
       batch_size: 128
@@ -345,6 +350,7 @@ methods:
     n_envs: 4
     total_timesteps: 100000
     frame_stack: 4
+    tuned: tuned/PPO-stack4.yaml
     hyperparams:
       n_steps: 512
       batch_size: 128

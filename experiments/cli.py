@@ -27,9 +27,19 @@ def _select(args: argparse.Namespace):
     """The config and the runs selected by ``--env``, ``--method`` and ``--seed``."""
     from lqbench.experiments.config import expand_runs, load_config
     from lqbench.experiments.specs import ConfigError, closest
+    from lqbench.experiments.tuned import untuned_learners
 
     cfg = load_config(args.config)
     runs = expand_runs(cfg)
+    waiting = untuned_learners(cfg)
+    if waiting and not args.method:  # named ones are refused by run_sweep
+        log.warning(
+            "%s: leaving out %s: no tuned file yet, while %s have one (equal tuning runs a "
+            "learned method only once `lqbench tune %s` has written its file)",
+            args.config, waiting, [m.key for m in cfg.methods if m.learned and m.tuned],
+            args.config,
+        )  # fmt: skip
+        runs = [r for r in runs if r.method.key not in waiting]
     for option, values, valid, of in (
         ("--env", args.env, [e.id for e in cfg.envs], lambda r: r.env.id),
         ("--method", args.method, [m.key for m in cfg.methods], lambda r: r.method.key),

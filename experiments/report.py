@@ -311,6 +311,8 @@ class ConfigProgress:
         missing: Per method key, how many of its runs are not finished.
         seconds: Per method key, ``run_seconds`` of each finished run.
         others: How many finished or failed runs in the store are not in ``current``.
+        waiting: The learned methods that wait for their tuned file (``untuned_learners``:
+            a config that names tuned files runs only learners that have one).
     """
 
     config: Path
@@ -321,6 +323,7 @@ class ConfigProgress:
     missing: dict[str, int]
     seconds: dict[str, list[tuple[float, float | None]]]
     others: int
+    waiting: list[str]
 
     @property
     def done(self) -> int:
@@ -332,6 +335,7 @@ def config_progress(runs_dir: Path, config: Path) -> ConfigProgress:
     """How far the runs of ``config`` are in the run store ``runs_dir`` (the folder of one
     config's runs), each run judged by its current resolved settings."""
     from lqbench.experiments.config import expand_runs, load_config
+    from lqbench.experiments.tuned import untuned_learners
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
@@ -358,7 +362,10 @@ def config_progress(runs_dir: Path, config: Path) -> ConfigProgress:
         if (path.parent / CONFIG_FILE).is_file()
     }
     others = len(ended - set(current))
-    return ConfigProgress(config, cfg.name, len(runs), current, present, missing, seconds, others)
+    return ConfigProgress(
+        config, cfg.name, len(runs), current, present, missing, seconds, others,
+        untuned_learners(cfg),
+    )  # fmt: skip
 
 
 def progress_lines(runs_dir: Path, progress: ConfigProgress) -> list[str]:
@@ -407,6 +414,14 @@ def progress_lines(runs_dir: Path, progress: ConfigProgress) -> list[str]:
             "",
             "Runs still to do: " + ", ".join(f"{k} {v}" for k, v in missing.items()) + ".",
         ]
+        waiting = [k for k in progress.waiting if k in missing]
+        if waiting:
+            lines += [
+                "",
+                f"Of those, {', '.join(waiting)} wait for their tuning: a config that names "
+                "tuned files runs a learned method only once `lqbench tune` has written its "
+                "file (equal tuning), and `lqbench run` leaves the others out until then.",
+            ]
         known = {k: v for k, v in missing.items() if k in seconds}
         unknown = sorted(set(missing) - set(known))
         hours = {"wall": 0.0, "cpu": 0.0}

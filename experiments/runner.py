@@ -74,6 +74,7 @@ from lqbench.experiments.store import (
     write_json,
 )
 from lqbench.experiments.training import load_policy, train
+from lqbench.experiments.tuned import check_tuned_runs
 from lqbench.experiments.uri_store import download, open_store, store_join, upload
 from lqbench.experiments.workers import init_worker
 
@@ -565,10 +566,14 @@ def run_sweep(
         StoreURIError: A URI ``runs_root`` that fsspec cannot open, a ``pathlib.Path`` made
             from a URI, or a ``memory://`` store with other processes.
         RayNotInstalledError: ``backend="ray"`` without the ray extra.
+        ConfigError: A learned method without a tuned file among the runs of a config that
+            uses tuned files (``check_tuned_runs``).
     """
     from tqdm import tqdm
     from tqdm.contrib.logging import logging_redirect_tqdm
 
+    todo = expand_runs(cfg) if runs is None else runs
+    check_tuned_runs(cfg, todo)
     pool, completed = worker_pool(jobs, backend, address)  # nothing starts before a submit
     if is_uri(runs_root):
         fs, _ = open_store(str(runs_root))  # its errors before any work
@@ -577,7 +582,6 @@ def run_sweep(
                 f"runs_root: a memory:// store exists in this process only, so it needs "
                 f"jobs=1 and backend 'local'; found jobs={jobs}, backend {backend!r}"
             )
-    todo = expand_runs(cfg) if runs is None else runs
     results: list[RunResult | None] = [None] * len(todo)
     bar = tqdm(total=len(todo), desc=f"sweep {cfg.name}", unit="run", disable=None)
     with logging_redirect_tqdm(loggers=[log]), bar:

@@ -39,9 +39,12 @@ envs into ``MethodSpec.tuned_overrides``, merged under the method's explicit ``o
 (``apply_override``: explicit overrides win, ``hyperparams`` key by key), and gives each entry
 the tuning record ``{"file", "trials", "steps", "env"}``, which the resolved method keeps, so
 the run hash covers the tuned values and how they were found and the report can say whether a
-row was tuned (``tuning_record``). Equal tuning is enforced there: every learned method of a
-config that uses tuned files uses one, and all of them record the same trials and steps, those
-of the config's ``tuning`` section where it has one.
+row was tuned (``tuning_record``). Equal tuning is enforced in two places. Loading: the tuned
+files of a config all record the same trials and steps, those of the config's ``tuning``
+section where it has one. Running (``check_tuned_runs``, which ``run_sweep`` calls): a config
+that uses tuned files runs only learned methods that use one, so tuned and untuned learners
+never share a run store. While ``lqbench tune`` is still at work on some learners, the config
+may name the files of those it has finished, and ``lqbench run --method`` runs those alone.
 """
 
 from __future__ import annotations
@@ -60,6 +63,7 @@ from lqbench.experiments.specs import (
     ExperimentConfig,
     MethodOverride,
     MethodSpec,
+    RunSpec,
     build,
     read_yaml,
 )
@@ -239,18 +243,11 @@ def _budget(method: MethodSpec) -> tuple[int, int] | None:
 
 
 def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: str) -> None:
-    """Every learned method tuned with one budget, or none tuned (see ``apply_tuned_files``)."""
-    learned = [(i, m) for i, m in enumerate(methods) if m.learned]
-    tuned = [(i, m, _budget(m)) for i, m in learned if m.tuned]
+    """Every tuned learned method tuned with one budget (see ``apply_tuned_files``); learned
+    methods without a tuned file are refused when they run (``check_tuned_runs``)."""
+    tuned = [(i, m, _budget(m)) for i, m in enumerate(methods) if m.learned and m.tuned]
     if not tuned:
         return
-    untuned = [m.key for _, m in learned if not m.tuned]
-    if untuned:
-        raise ConfigError(
-            f"{file}: methods: {untuned} have no 'tuned' file while "
-            f"{[m.key for _, m, _ in tuned]} have one: equal tuning needs every learned "
-            f"method tuned with the same budget (`lqbench tune {file}`), or none"
-        )
     if cfg.tuning is not None:
         expected, against = (cfg.tuning.trials, cfg.tuning.steps), "the config's tuning section"
     else:
@@ -264,3 +261,36 @@ def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: 
                 "steps: every learned method needs the same tuning budget (rerun `lqbench "
                 "tune`, which resumes its studies)"
             )
+
+
+def untuned_learners(cfg: ExperimentConfig) -> list[str]:
+    """The keys of the learned methods without a tuned file in a config whose other learned
+    methods have one (what ``check_tuned_runs`` refuses to run); [] in a config that tunes all
+    or none."""
+    learned = [m for m in cfg.methods if m.learned]
+    if not any(m.tuned for m in learned):
+        return []
+    return [m.key for m in learned if not m.tuned]
+
+
+def check_tuned_runs(cfg: ExperimentConfig, runs: list[RunSpec]) -> None:
+    """Refuse runs of learned methods without a tuned file in a config that uses tuned files.
+
+    Equal tuning: once one learned method of a config runs with tuned hyperparameters, every
+    learned method that runs from it must have been tuned with the same budget (which loading
+    the config checks). Model-based methods are never tuned and always run.
+
+    Raises:
+        ConfigError: Names the untuned learned methods among ``runs`` and the tuned ones.
+    """
+    plain = untuned_learners(cfg)
+    untuned = list(dict.fromkeys(r.method.key for r in runs if r.method.key in plain))
+    if untuned:
+        tuned = [m.key for m in cfg.methods if m.learned and m.tuned]
+        raise ConfigError(
+            f"{cfg.name}: methods: {untuned} have no 'tuned' file while {tuned} have one: equal "
+            f"tuning runs a learned method only once it is tuned with the same budget (`lqbench "
+            f"tune` writes its file); until then run the others (`lqbench run` without "
+            f"--method leaves them out) or the tuned ones by name "
+            f"({' '.join(f'--method {k}' for k in tuned)})"
+        )

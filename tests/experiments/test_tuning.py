@@ -8,6 +8,7 @@ import contextlib
 import itertools
 import math
 import multiprocessing
+import shutil
 
 import numpy as np
 import optuna
@@ -19,6 +20,7 @@ from lqbench.envs import FAMILY_SUFFIXES, PLANT_VARIANTS, env_id, env_ids, plant
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import ConfigError, expand_runs, load_config
 from lqbench.experiments.learners import SB3_ALGORITHMS, SBX_ALGORITHMS
+from lqbench.experiments.runner import run_sweep
 from lqbench.experiments.search_spaces import SB3_SEARCH_SPACES, search_space_for
 from lqbench.experiments.specs import (
     MethodSpec,
@@ -32,6 +34,7 @@ from lqbench.experiments.tuned import (
     TunedEntry,
     TunedFile,
     TunedStudy,
+    check_tuned_runs,
     read_tuned_file,
     tuning_record,
     write_tuned_file,
@@ -712,9 +715,6 @@ def test_equal_tuning_is_enforced_across_the_learned_methods(tmp_path):
         r"config's tuning section has 3 trials of 400 steps: every learned method needs the same",
     ):
         _load(tmp_path, _config(tmp_path, methods=[_ppo(), other]))
-    untuned = {k: v for k, v in other.items() if k != "tuned"}
-    with pytest.raises(ConfigError, match=r"methods: \['PPO-b'\] have no 'tuned' file while "):
-        _load(tmp_path, _config(tmp_path, methods=[_ppo(), untuned]))
     # without a tuning section the tuned files must agree with each other
     data = _config(tmp_path, methods=[_ppo(), other])
     del data["tuning"]
@@ -723,6 +723,42 @@ def test_equal_tuning_is_enforced_across_the_learned_methods(tmp_path):
     _tuned_file(tmp_path, name="PPO-b.yaml", trials=3)
     cfg, _ = _load(tmp_path, data)
     assert [m.key for m in cfg.methods] == ["LQR", "PPO", "PPO-b"]
+
+
+def test_a_config_with_tuned_files_runs_only_its_tuned_learners(tmp_path, capsys):
+    _tuned_file(tmp_path)
+    untuned = {k: v for k, v in _ppo(label="PPO-b").items() if k != "tuned"}
+    cfg, path = _load(tmp_path, _config(tmp_path, methods=[_ppo(), untuned]))  # it loads
+    runs = expand_runs(cfg)
+    refused = r"t: methods: \['PPO-b'\] have no 'tuned' file while \['PPO'\] have one: equal"
+    with pytest.raises(ConfigError, match=refused):
+        run_sweep(cfg, tmp_path / "runs", runs=runs)
+    with pytest.raises(ConfigError, match=refused):  # a selection that holds it
+        run_sweep(cfg, tmp_path / "runs", runs=[r for r in runs if r.method.key != "PPO"])
+    assert not (tmp_path / "runs").exists()  # refused before anything ran
+    # the command line: an untuned learner named is refused (exit 2, the way out in the
+    # message); without --method it is left out, with a warning, and the rest runs
+    store = ["--runs-dir", str(tmp_path / "runs"), "--no-report"]
+    assert main(["run", path, *store, "--method", "PPO-b"]) == 2
+    err = capsys.readouterr().err
+    assert "have no 'tuned' file while ['PPO'] have one" in err and "(--method PPO)" in err
+    assert not (tmp_path / "runs").exists()
+    assert main(["run", path, *store, "--env", DI, "--seed", "0"]) == 0
+    err = capsys.readouterr().err
+    assert "leaving out ['PPO-b']: no tuned file yet, while ['PPO'] have one" in err
+    assert sorted(p.name for p in (tmp_path / "runs" / "t").glob("*/*")) == ["LQR", "PPO"]
+    out = tmp_path / "report"
+    assert main(["report", str(tmp_path / "runs" / "t"), "--out", str(out), "--config", path]) == 0
+    text = (out / "report.md").read_text()
+    assert "Of those, PPO-b wait for their tuning: a config that names tuned files" in text
+    shutil.rmtree(tmp_path / "runs")
+    # the model-based and the tuned methods run; so does every method of a config that tunes
+    # none, or all
+    check_tuned_runs(cfg, [r for r in runs if r.method.key != "PPO-b"])
+    for methods in ([untuned], [_ppo()]):
+        cfg, _ = _load(tmp_path, _config(tmp_path, methods=methods))
+        check_tuned_runs(cfg, expand_runs(cfg))
+    assert not (tmp_path / "runs").exists()
 
 
 # the command line
