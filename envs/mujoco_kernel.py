@@ -14,6 +14,7 @@ The physics state of a batch row is MuJoCo's ``mjSTATE_FULLPHYSICS`` vector (``m
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -129,7 +130,12 @@ def floor_chart(dx: NDArray[np.float64], root_frame: NDArray[np.float64]) -> Non
 
 def rotate_rows(v: NDArray[np.float64], R: NDArray[np.float64]) -> None:
     """``v_i <- R v_i`` for each row of ``v`` (batch, 3), in place, written out elementwise
-    (no BLAS: the same rounding for every batch size)."""
+    (no BLAS: the same rounding for every batch size; one row, the single env's, on Python
+    floats, see ``anchor_to_floor``)."""
+    if v.shape[0] == 1:
+        a, b, c = v[0].tolist()
+        v[0] = [r0 * a + r1 * b + r2 * c for r0, r1, r2 in R.tolist()]
+        return
     a, b, c = v[:, 0].copy(), v[:, 1].copy(), v[:, 2].copy()
     for i in range(3):
         v[:, i] = R[i, 0] * a + R[i, 1] * b + R[i, 2] * c
@@ -153,10 +159,17 @@ def anchor_to_floor(
     rotation is a half turn about a horizontal axis (no twist is defined, ``r_w = r_z = 0``)
     is only moved.
 
+    One row (the single env's) is computed on Python floats: the same operations in the same
+    order, each an IEEE double operation rounded as numpy's elementwise one is, so the row
+    comes out bit for bit as in a batch, without numpy's cost per call on arrays of one.
+
     Args:
         qpos: (batch, nq) rows, C-contiguous or views of such rows. qvel: (batch, nv).
         qpos_eq: (nq,) the equilibrium pose.
     """
+    if qpos.shape[0] == 1:
+        _anchor_row(qpos[0], qvel[0], qpos_eq)
+        return
     w, x, y, z = (qpos[:, 3 + i] for i in range(4))
     e = qpos_eq[3:7]
     # r = q conj(q*), its w and z parts (the Hamilton product written out, elementwise)
@@ -175,6 +188,23 @@ def anchor_to_floor(
     vx, vy = qvel[:, 0].copy(), qvel[:, 1].copy()
     qvel[:, 0] = cos * vx + sin * vy
     qvel[:, 1] = cos * vy - sin * vx
+
+
+def _anchor_row(
+    qpos: NDArray[np.float64], qvel: NDArray[np.float64], qpos_eq: NDArray[np.float64]
+) -> None:
+    """``anchor_to_floor`` of one row on Python floats, operation for operation."""
+    w, x, y, z = qpos[3:7].tolist()
+    e0, e1, e2, e3 = qpos_eq[3:7].tolist()
+    rw = w * e0 + x * e1 + y * e2 + z * e3
+    rz = -w * e3 - x * e2 + y * e1 + z * e0
+    size = math.sqrt(rw * rw + rz * rz)
+    c, s = (rw / size, rz / size) if size > 0 else (1.0, 0.0)  # NaN: not > 0, as there
+    qpos[3:7] = [c * w + s * z, c * x + s * y, c * y - s * x, c * z - s * w]
+    qpos[0:2] = qpos_eq[0:2]
+    cos, sin = c * c - s * s, 2 * c * s
+    vx, vy = qvel[0:2].tolist()
+    qvel[0:2] = [cos * vx + sin * vy, cos * vy - sin * vx]
 
 
 def in_region(dx: NDArray[np.float64], region: NDArray[np.float64]) -> NDArray[np.bool_]:

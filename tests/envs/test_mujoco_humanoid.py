@@ -13,7 +13,7 @@ import pytest
 
 from lqbench.controllers import LQR, optimal_cost
 from lqbench.envs import MUJOCO_PLANTS, MuJoCoQuadraticEnv, mujoco_id
-from lqbench.envs.mujoco_kernel import anchor_to_floor
+from lqbench.envs.mujoco_kernel import anchor_to_floor, rotate_rows
 from lqbench.envs.mujoco_model import (
     EQUILIBRIUM_RTOL,
     FD_EPS,
@@ -140,6 +140,44 @@ def test_the_floor_anchor_commutes_with_the_step_and_leaves_no_turn_about_the_ve
         anchor_to_floor(again_q, again_v, eq.qpos)
         np.testing.assert_allclose(again_q[0], q, rtol=0, atol=4 * EPS)
         np.testing.assert_allclose(again_v[0], anchored.data.qvel, rtol=0, atol=4 * EPS)
+
+
+def test_one_row_of_the_anchor_and_the_chart_is_bit_for_bit_a_batch_row():
+    """The single env's row goes through Python floats (``anchor_to_floor``, ``rotate_rows``
+    on one row), a batch through numpy: the same IEEE operations in the same order, so every
+    row of a batch equals the row anchored (rotated) alone, exactly; also for a NaN row, a
+    half turn about a horizontal axis (no twist defined), huge and tiny entries."""
+    rng = np.random.default_rng(5)
+    qpos_eq = np.r_[0.1, -0.2, 1.3, _unit(rng.standard_normal(4)), rng.standard_normal(5)]
+    qpos = np.c_[rng.uniform(-1, 1, (40, 3)), rng.standard_normal((40, 4)), np.zeros((40, 5))]
+    qpos[:, 3:7] /= np.linalg.norm(qpos[:, 3:7], axis=1, keepdims=True)
+    qpos[1, 3:7] = np.nan
+    qpos[2, 3:7] = [0.0, 1.0, 0.0, 0.0]  # a half turn about x from the identity
+    qpos_eq_half = qpos_eq.copy()
+    qpos_eq_half[3:7] = [1.0, 0.0, 0.0, 0.0]
+    qpos[3, 3:7] *= 1e300
+    qpos[4, 3:7] *= 1e-300
+    qvel = rng.standard_normal((40, 11)) * np.logspace(-300, 300, 40)[:, None]
+    R = np.linalg.qr(rng.standard_normal((3, 3)))[0]
+    for eq in (qpos_eq, qpos_eq_half):
+        batch_q, batch_v = qpos.copy(), qvel.copy()
+        with np.errstate(all="ignore"):
+            anchor_to_floor(batch_q, batch_v, eq)
+        rotated = batch_v[:, 3:6].copy()
+        rotate_rows(rotated, R)
+        for i in range(40):
+            one_q, one_v = qpos[i : i + 1].copy(), qvel[i : i + 1].copy()
+            anchor_to_floor(one_q, one_v, eq)
+            np.testing.assert_array_equal(one_q[0], batch_q[i])
+            np.testing.assert_array_equal(one_v[0], batch_v[i])
+            one = batch_v[i : i + 1, 3:6].copy()
+            rotate_rows(one, R)
+            np.testing.assert_array_equal(one[0], rotated[i])
+    assert np.array_equal(batch_q[2, :2], qpos_eq_half[:2]) and np.isnan(batch_q[1, 3:7]).all()
+
+
+def _unit(q: np.ndarray) -> np.ndarray:
+    return q / np.linalg.norm(q)
 
 
 def test_without_the_anchor_the_floors_directions_are_unreachable_modes_at_one():
