@@ -101,8 +101,11 @@ class SB3VecEnv(VecEnv):
         done = terminated | truncated
         self._returns += rewards
         self._lengths += 1
-        infos: list[dict[str, Any]] = [{"TimeLimit.truncated": False} for _ in range(self.num_envs)]
-        _unbatch(info, infos)
+        if info.keys() == _COST_ONLY and np.logical_and.reduce(info["_cost"]):  # most steps
+            infos = [{"TimeLimit.truncated": False, "cost": c} for c in info["cost"].tolist()]
+        else:
+            infos = [{"TimeLimit.truncated": False} for _ in range(self.num_envs)]
+            _unbatch(info, infos)
         if "final_info" in info:  # SAME_STEP: some episode ended
             _unbatch(info["final_info"], infos)
             t = round(time.time() - self._t_start, 6)
@@ -203,6 +206,10 @@ def make_sb3_vec_env(
     if seed is not None:
         env.seed(seed)
     return env
+
+
+#: The keys of a step's vector info when no episode ends and the task reports nothing else.
+_COST_ONLY = {"cost", "_cost"}
 
 
 def _unbatch(info: dict[str, Any], infos: list[dict[str, Any]]) -> None:
