@@ -10,8 +10,8 @@ learner discounts) and ZeroInput (what leaving the plant alone costs) as horizon
 Both axes are logarithmic, so what is not positive cannot be placed and is shown at an edge,
 never dropped: step 0 (the untrained policy) is left off the step axis (the report's caption
 says so; its value is in ``curves.csv``); a point above ``LOST_RELATIVE`` (10^4 %, lost) or
-infinite (diverged) is drawn at that level with a ``^``, a point at or below 0 at the bottom
-edge with a ``v``.
+infinite (diverged) is drawn at that level with a ``^``, a point at or below 0, or below the
+axis's lowest level ``CURVE_BOTTOM`` (10^-6 %: rounding), at the bottom edge with a ``v``.
 """
 
 from __future__ import annotations
@@ -48,11 +48,11 @@ def _placed(
     values: np.ndarray, bottom: float, level: float = CURVE_TOP
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Values where a log axis can draw them: ``(y, above, below)`` with lost and infinite
-    values (``above`` ``CURVE_TOP``) at ``level`` and values at or below 0 (``below``) at
-    ``bottom``."""
+    values (``above`` ``CURVE_TOP``) at ``level`` and values below the axis, at or below 0 or
+    under its ``bottom`` (``below``), at ``bottom``."""
     v = np.asarray(values, dtype=float)
     above = (v > CURVE_TOP) & ~np.isnan(v)
-    below = v <= 0
+    below = v < bottom
     return np.where(above, level, np.where(below, bottom, v)), above, below
 
 
@@ -232,7 +232,9 @@ def draw_curves(
     if "above" in used:
         handles["lost (> $10^4$%) or diverged"] = Line2D([], [], color="0.3", marker="^", ls="")
     if "below" in used:
-        handles["≤ 0"] = Line2D([], [], color="0.3", marker="v", ls="")
+        handles[f"≤ 0 or < {percent_text(CURVE_BOTTOM)}"] = Line2D(
+            [], [], color="0.3", marker="v", ls=""
+        )
     fig.legend(
         list(handles.values()),
         list(handles),

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from lqbench.envs.plants import SAT_LOST_FACTOR
-from lqbench.experiments.curve_figures import CURVE_TOP, draw_curves
+from lqbench.experiments.curve_figures import CURVE_BOTTOM, CURVE_COLUMNS, CURVE_TOP, draw_curves
 from lqbench.experiments.figures import draw_regret, plt
 from lqbench.experiments.palette import (
     BASELINE_STYLES,
@@ -156,6 +156,32 @@ def test_curve_points_off_the_log_axis_are_drawn_at_its_edges():
             assert 0 not in list(line.get_xdata())
     ppo = next(line for line in ax.get_lines() if line.get_label().startswith("PPO ("))
     assert list(ppo.get_xdata()) == [100, 178, 316]
+
+
+def test_curve_points_below_the_axis_floor_are_drawn_at_its_bottom_edge():
+    """A positive relative regret under CURVE_BOTTOM (rounding, as a noise-free task's exact
+    identification gives) cannot sit on the axis either: it gets the bottom edge's v, and the
+    legend says what the v covers."""
+    store = _curve_store()
+    regret = regret_table(store)
+    styles = method_styles(zip(regret["method"], regret["learned"], strict=True))
+    curves = curve_table(store)
+    tiny = (curves["method"] == "PPO") & (curves["steps"] == 178)
+    curves.loc[tiny, list(CURVE_COLUMNS)] = 1e-15
+    fig = draw_curves(curves, regret, {}, [ENV], styles, "t")
+    ax = fig.axes[0]
+    bottom, _ = ax.get_ylim()
+    ppo_colour = _rgb(styles["PPO"].color)
+    (down,) = [
+        line
+        for line in ax.get_lines()
+        if _rgb(line.get_color()) == ppo_colour and line.get_marker() == "v"
+    ]
+    legend = [t.get_text() for t in fig.legends[0].get_texts()]
+    plt.close(fig)
+    assert bottom == CURVE_BOTTOM
+    assert list(down.get_xdata()) == [178] and list(down.get_ydata()) == [bottom]
+    assert "≤ 0 or < 1e-06%" in legend
 
 
 def test_curve_table_medians_are_over_all_episodes_and_per_seed():
