@@ -174,26 +174,30 @@ class ReadmeMarkersError(ValueError):
 
 
 def replace_summary(text: str, block: str, where: str = "README") -> str:
-    """``text`` with everything between ``SUMMARY_START`` and ``SUMMARY_END`` replaced by
-    ``block`` (the markers kept, each on its own line): applying it twice gives the same text.
+    """``text`` with everything between the line ``SUMMARY_START`` and the line
+    ``SUMMARY_END`` replaced by ``block`` (the markers kept, each on its own line): applying it
+    twice gives the same text. A marker counts only as a line of its own (surrounding blanks
+    aside), so text that quotes one, such as the README's command table, is left alone.
 
     Raises:
-        ReadmeMarkersError: ``text`` does not hold exactly one start marker followed by one end
-            marker; the message names ``where``, the markers expected and what was found.
+        ReadmeMarkersError: ``text`` does not hold exactly one start line followed by one end
+            line; the message names ``where``, the markers expected and what was found.
     """
-    starts, ends = text.count(SUMMARY_START), text.count(SUMMARY_END)
-    if starts != 1 or ends != 1 or text.index(SUMMARY_START) > text.index(SUMMARY_END):
-        found = f"{starts} start and {ends} end marker{'s' * (ends != 1)}"
-        if starts == 1 == ends:
+    lines = text.splitlines(keepends=True)
+    starts = [i for i, line in enumerate(lines) if line.strip() == SUMMARY_START]
+    ends = [i for i, line in enumerate(lines) if line.strip() == SUMMARY_END]
+    if len(starts) != 1 or len(ends) != 1 or starts[0] > ends[0]:
+        found = f"{len(starts)} start and {len(ends)} end marker{'s' * (len(ends) != 1)}"
+        if len(starts) == 1 == len(ends):
             found = "the end marker before the start marker"
         raise ReadmeMarkersError(
             f"{where}: expected one line {SUMMARY_START!r} and after it one line "
             f"{SUMMARY_END!r}, between which the summary goes; found {found}. Add the two "
             "lines where the summary belongs."
         )
-    head, _, rest = text.partition(SUMMARY_START)
-    _, _, tail = rest.partition(SUMMARY_END)
-    return f"{head}{SUMMARY_START}\n{block.strip()}\n{SUMMARY_END}{tail}"
+    head, tail = "".join(lines[: starts[0]]), "".join(lines[ends[0] + 1 :])
+    end = "\n" if lines[ends[0]].endswith("\n") else ""
+    return f"{head}{SUMMARY_START}\n{block.strip()}\n{SUMMARY_END}{end}{tail}"
 
 
 def write_readme_summary(readme: Path, block: str) -> bool:

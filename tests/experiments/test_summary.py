@@ -95,6 +95,10 @@ def test_the_summary_replaces_what_is_between_the_markers_and_nothing_else():
     assert once == README.replace("produced by the next run", "| a |\n|---|\n| 1 |")
     assert replace_summary(once, "| a |\n|---|\n| 1 |\n") == once  # idempotent
     assert replace_summary(once, "new") == README.replace("produced by the next run", "new")
+    # a marker quoted inside a line is text, not a marker
+    quoted = f"{README}| `report` | between `{SUMMARY_START}` and `{SUMMARY_END}` |\n"
+    assert replace_summary(quoted, "new") == quoted.replace("produced by the next run", "new")
+    assert replace_summary(README.rstrip("\n"), "new").endswith(f"{SUMMARY_END}\n\nRest.")
 
 
 @pytest.mark.parametrize(
