@@ -27,7 +27,7 @@ def _select(args: argparse.Namespace):
     """The config and the runs selected by ``--env``, ``--method`` and ``--seed``."""
     from lqbench.experiments.config import expand_runs, load_config
     from lqbench.experiments.specs import ConfigError, closest
-    from lqbench.experiments.tuned import untuned_learners
+    from lqbench.experiments.tuned import tuned_learners, untuned_learners
 
     cfg = load_config(args.config)
     runs = expand_runs(cfg)
@@ -36,7 +36,7 @@ def _select(args: argparse.Namespace):
         log.warning(
             "%s: leaving out %s: no tuned file yet, while %s have one (equal tuning runs a "
             "learned method only once `lqbench tune %s` has written its file)",
-            args.config, waiting, [m.key for m in cfg.methods if m.learned and m.tuned],
+            args.config, waiting, tuned_learners(cfg),
             args.config,
         )  # fmt: skip
         runs = [r for r in runs if r.method.key not in waiting]

@@ -44,7 +44,7 @@ files of a config all record the same trials and steps, those of the config's ``
 section where it has one. Running (``check_tuned_runs``, which ``run_sweep`` calls): a config
 that uses tuned files runs only learned methods that use one, so tuned and untuned learners
 never share a run store. While ``lqbench tune`` is still at work on some learners, the config
-may name the files of those it has finished, and ``lqbench run --method`` runs those alone.
+may name the files of those it has finished: ``lqbench run`` then leaves the others out.
 """
 
 from __future__ import annotations
@@ -190,9 +190,10 @@ def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:
 
     Raises:
         ConfigError: A missing or malformed tuned file, one tuned for another learner or
-            without an entry for one of the method's envs, or unequal tuning: learned methods
-            without a tuned file beside ones with it, or tuned files whose trials or steps
-            differ from each other's or from the config's ``tuning`` section.
+            without an entry for one of the method's envs, or unequal tuning: tuned files
+            whose trials or steps differ from each other's or from the config's ``tuning``
+            section (learned methods without a tuned file beside ones with it load, and are
+            refused when they run: ``check_tuned_runs``).
     """
     methods = [
         _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)
@@ -263,14 +264,18 @@ def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: 
             )
 
 
+def tuned_learners(cfg: ExperimentConfig) -> list[str]:
+    """The keys of the config's learned methods that name a tuned file."""
+    return [m.key for m in cfg.methods if m.learned and m.tuned]
+
+
 def untuned_learners(cfg: ExperimentConfig) -> list[str]:
     """The keys of the learned methods without a tuned file in a config whose other learned
     methods have one (what ``check_tuned_runs`` refuses to run); [] in a config that tunes all
     or none."""
-    learned = [m for m in cfg.methods if m.learned]
-    if not any(m.tuned for m in learned):
+    if not tuned_learners(cfg):
         return []
-    return [m.key for m in learned if not m.tuned]
+    return [m.key for m in cfg.methods if m.learned and not m.tuned]
 
 
 def check_tuned_runs(cfg: ExperimentConfig, runs: list[RunSpec]) -> None:
@@ -286,7 +291,7 @@ def check_tuned_runs(cfg: ExperimentConfig, runs: list[RunSpec]) -> None:
     plain = untuned_learners(cfg)
     untuned = list(dict.fromkeys(r.method.key for r in runs if r.method.key in plain))
     if untuned:
-        tuned = [m.key for m in cfg.methods if m.learned and m.tuned]
+        tuned = tuned_learners(cfg)
         raise ConfigError(
             f"{cfg.name}: methods: {untuned} have no 'tuned' file while {tuned} have one: equal "
             f"tuning runs a learned method only once it is tuned with the same budget (`lqbench "
