@@ -77,6 +77,10 @@ def check_config(cfg: ExperimentConfig, file: str) -> None:
         )
 
 
+#: ``gym.make``'s own keywords, which it does not pass to the env.
+_MAKE_OPTIONS = frozenset(inspect.signature(gym.make).parameters) - {"id", "kwargs"}
+
+
 def _check_envs(cfg: ExperimentConfig, file: str) -> None:
     if not cfg.envs:
         raise ConfigError(f"{file}: envs: expected at least one env")
@@ -96,6 +100,13 @@ def _check_envs(cfg: ExperimentConfig, file: str) -> None:
                 f"{file}: envs[{i}].id: unknown env id {env.id!r}{closest(bare, valid)} "
                 f"(valid ids: {valid}; a plant of another module: 'package.module:namespace/"
                 "Name-v0')"
+            )
+        made = sorted(set(env.kwargs) & _MAKE_OPTIONS)
+        if made:  # gym.make takes them itself; the sweep's vector envs (gym.make_vec) do not
+            raise ConfigError(
+                f"{file}: envs[{i}].kwargs: {made} are options of gym.make, not of the task, "
+                "and the sweep builds its envs without it; expected the task's own keywords "
+                "(an episode's length is the task's 'horizon')"
             )
         try:
             gym.make(env.id, **env.kwargs).close()

@@ -41,7 +41,7 @@ def _select(args: argparse.Namespace):
         )  # fmt: skip
         runs = [r for r in runs if r.method.key not in waiting]
     for option, values, valid, of in (
-        ("--env", args.env, [e.id for e in cfg.envs], lambda r: r.env.id),
+        ("--env", args.env, list(dict.fromkeys(e.id for e in cfg.envs)), lambda r: r.env.id),
         ("--method", args.method, [m.key for m in cfg.methods], lambda r: r.method.key),
         ("--seed", args.seed, list(cfg.seeds), lambda r: r.seed),
     ):

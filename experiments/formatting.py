@@ -12,6 +12,9 @@ reader nothing a plain "lost" does not). The rules:
 - an interval that cannot be computed (one seed, a diverged episode) prints ``—``, never
   ``[nan, nan]``;
 - an exact regret smaller than ``EXACT_ZERO`` times ``E[J*]`` is rounding and prints ``0``;
+  so does a measured one (a relative regret below ``EXACT_ZERO`` prints ``0%``): a paired
+  episode's ``J - J*`` is a difference of two float64 sums over at most a few hundred steps,
+  rounding of order ``T eps`` ~ 5e-14 of the cost;
 - an infinite mean says it diverged, an infinite exact cost that the policy does not stabilise.
 """
 
@@ -53,9 +56,9 @@ def percent_text(r: float | None, infinite: str = "∞ (diverged)") -> str:
     """A relative regret ``r = regret / E[J*]`` as a reader reads it.
 
     ``—`` when missing; ``infinite`` when ``+inf``; ``lost (×1e<k>)`` above ``LOST_RELATIVE``
-    (``cost_ratio_text``); ``< -10,000%`` below ``-LOST_RELATIVE``; otherwise a percentage,
-    three significant digits below 1000 % and whole percents up to 10^4 % (``10,000%``
-    exactly at the boundary).
+    (``cost_ratio_text``); ``< -10,000%`` below ``-LOST_RELATIVE``; ``0%`` when ``|r| <
+    EXACT_ZERO`` (rounding of the episode costs); otherwise a percentage, three significant
+    digits below 1000 % and whole percents up to 10^4 % (``10,000%`` exactly at the boundary).
     """
     if _missing(r):
         return MISSING
@@ -65,9 +68,9 @@ def percent_text(r: float | None, infinite: str = "∞ (diverged)") -> str:
         return f"lost ({cost_ratio_text(r)})"
     if r < -LOST_RELATIVE:
         return f"< -{100 * LOST_RELATIVE:,.0f}%"
-    p = 100.0 * r
-    if p == 0:
+    if abs(r) < EXACT_ZERO:
         return "0%"
+    p = 100.0 * r
     return f"{p:.3g}%" if abs(p) < 1000 else f"{p:,.0f}%"
 
 

@@ -373,8 +373,12 @@ def test_invalid_yaml(tmp_path):
         (_with(envs=[{"id": "lqbench/DoubleIntegrater-v0"}]), ["envs[0].id", DI]),
         (_with(methods=[{"name": "PP0"}]), ["methods[0].name", "'PPO'"]),
         (_with(seeds=[0, 0]), ["seeds:", "distinct"]),
+        (
+            _with(envs=[{"id": DI, "kwargs": {"max_episode_steps": 50}}]),
+            ["envs[0].kwargs", "['max_episode_steps']", "options of gym.make", "'horizon'"],
+        ),
     ],
-    ids=["unknown-key", "wrong-type", "unknown-env", "unknown-method", "bad-seeds"],
+    ids=["unknown-key", "wrong-type", "unknown-env", "unknown-method", "bad-seeds", "make-option"],
 )
 @pytest.mark.parametrize("command", ["run", "train", "evaluate"])
 def test_cli_exits_2_on_bad_config_before_any_run(tmp_path, capsys, data, needles, command):
@@ -396,6 +400,15 @@ def test_cli_exits_2_on_unknown_selection(tmp_path, capsys):
     path = write_config(tmp_path, GOOD)
     assert main(["train", str(path), "--method", "PP0", "--runs-dir", str(tmp_path / "r")]) == 2
     assert "--method 'PP0' is not in the config; did you mean 'PPO'?" in capsys.readouterr().err
+
+
+def test_cli_unknown_env_lists_each_valid_id_once(tmp_path, capsys):
+    # two entries of one id (different kwargs) are one valid --env value
+    envs = [{"id": DI}, {"id": DI, "kwargs": {"horizon": 50}}]
+    path = write_config(tmp_path, _with(envs=envs))
+    assert main(["run", str(path), "--env", "DoubleIntegrator-v1"]) == 2
+    err = capsys.readouterr().err
+    assert f"did you mean '{DI}'? (valid: ['{DI}'])" in err
 
 
 def test_overrides_are_merged_per_env(tmp_path):

@@ -29,6 +29,10 @@ from lqbench.experiments.protocol import GAMMA_LADDER, task_discount_floor
 def test_percentages_up_to_ten_thousand_percent_then_lost_with_the_cost_ratio():
     assert LOST_RELATIVE == SAT_LOST_FACTOR == 100.0  # 10^4 %: the factor of a lost episode
     assert percent_text(0.0) == "0%"
+    # a measured regret below rounding of the episode costs prints 0, as an exact one does
+    below = 0.999 * EXACT_ZERO
+    assert percent_text(below) == percent_text(-below) == "0%"
+    assert percent_text(1.001 * EXACT_ZERO) == "1e-10%"
     assert percent_text(0.00267) == "0.267%"
     assert percent_text(0.24) == "24%"
     assert percent_text(-0.005) == "-0.5%"
