@@ -27,12 +27,14 @@
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
-# families. Measured: IdentifiedLQR 0.55 CPU-hours for its 13 studies, PPO 1.3, A2C 0.31 for
-# its first 7; an off-policy trial takes 2-7 CPU-minutes, so SAC, TD3 and DDPG need about 8
-# each: about 30 CPU-hours in all. A learner's method names its tuned file once all its
-# studies are done (so far IdentifiedLQR, PPO and PPO-stack4); until every learner has one,
-# the sweep runs the tuned ones by name: lqbench run configs/full.yaml --method IdentifiedLQR
-# --method PPO --method PPO-stack4 (a run of an untuned learner is refused).
+# families. Measured (CPU-hours for the 13 or 12 studies): IdentifiedLQR 0.55, PPO 1.3 (with
+# constant rates), RecurrentPPO 4.1, ARS 0.42; an off-policy trial takes 2-7 CPU-minutes, so
+# SAC, TD3 and DDPG need about 8 each: about 30 CPU-hours in all. A learning rate given as
+# lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C). A
+# learner's method names its tuned file once all its studies are done (so far
+# IdentifiedLQR, RecurrentPPO and ARS); until every learner has one, lqbench run
+# configs/full.yaml runs the tuned ones and leaves the others out (a run of an untuned
+# learner is refused).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -339,7 +341,6 @@ methods:
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
-    tuned: tuned/PPO.yaml
     hyperparams:
       n_steps: 512
       batch_size: 128
@@ -350,7 +351,6 @@ methods:
     n_envs: 4
     total_timesteps: 100000
     frame_stack: 4
-    tuned: tuned/PPO-stack4.yaml
     hyperparams:
       n_steps: 512
       batch_size: 128
@@ -372,6 +372,7 @@ methods:
   - name: RecurrentPPO
     n_envs: 4
     total_timesteps: 100000
+    tuned: tuned/RecurrentPPO.yaml
     hyperparams:
       n_steps: 256
       batch_size: 128
@@ -449,6 +450,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
+    tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1

@@ -25,7 +25,9 @@ Ranges follow rl-baselines3-zoo's ``hyperparams_opt.py``, with these changes for
 budget on LQ tasks: the discount comes from ``GAMMAS`` (close to 1: what discounting costs is
 reported separately, DESIGN.md); an on-policy rollout (``n_steps x n_envs``) is at most the
 budget, and ``batch_size`` at most the rollout (the SB3 learner refuses more); off-policy
-``learning_starts`` is a share of the budget; a TD3/DDPG noise level of 0 stands for no noise.
+``learning_starts`` is a share of the budget; a TD3/DDPG noise level of 0 stands for no noise;
+a learning rate keeps the shape of the config's (``learning_rate``: a ``lin_`` schedule's start
+where the config decays it).
 """
 
 from __future__ import annotations
@@ -34,7 +36,7 @@ from collections.abc import Callable
 from typing import Any
 
 from lqbench.experiments.learners import learner_class
-from lqbench.experiments.specs import ConfigError, MethodSpec
+from lqbench.experiments.specs import ConfigError, MethodSpec, linear_schedule_start
 
 #: A search space: ``(trial, method) -> values`` (see the module).
 SearchSpace = Callable[[Any, MethodSpec], dict[str, Any]]
@@ -50,6 +52,18 @@ OFF_POLICY_NETS = {"small": [64, 64], "medium": [256, 256], "big": [400, 300]}
 #: Activations tried, by their ``torch.nn`` names (the SB3 learner takes these names, for SBX
 #: too).
 ACTIVATIONS = ("Tanh", "ReLU")
+
+
+def learning_rate(trial: Any, method: MethodSpec) -> float | str:
+    """The learning rate drawn (log-uniform in [1e-5, 2e-3]) in the shape of the method's own:
+    ``lin_<x>``, the start of a linear decay to 0 over the run, where the config gives one
+    (tuning sets the start, never the decay), else the constant. A constant drawn for a
+    ``lin_`` method would keep a rate picked on a trial's steps at full size to the end of a
+    run several times longer: PPO's CartPole rate, picked on 20k steps, destabilised every
+    seed late in its 100k-step runs."""
+    rate = trial.suggest_float("learning_rate", 1e-5, 2e-3, log=True)
+    linear = linear_schedule_start(method.hyperparams.get("learning_rate")) is not None
+    return f"lin_{rate!r}" if linear else rate
 
 
 def _largest_power_of_two(limit: int) -> int:
@@ -68,7 +82,7 @@ def _on_policy(trial: Any, method: MethodSpec, n_steps_pows: tuple[int, int]) ->
         "n_steps": n_steps,
         "gamma": trial.suggest_categorical("gamma", GAMMAS),
         "gae_lambda": trial.suggest_categorical("gae_lambda", (0.8, 0.9, 0.92, 0.95, 0.98, 1.0)),
-        "learning_rate": trial.suggest_float("learning_rate", 1e-5, 2e-3, log=True),
+        "learning_rate": learning_rate(trial, method),
         "ent_coef": trial.suggest_float("ent_coef", 1e-8, 0.1, log=True),
         "max_grad_norm": trial.suggest_float("max_grad_norm", 0.3, 5.0, log=True),
         "policy_kwargs": {
@@ -118,7 +132,7 @@ def _off_policy(trial: Any, method: MethodSpec) -> dict[str, Any]:
     net = trial.suggest_categorical("net_arch", list(OFF_POLICY_NETS))
     hyperparams = {
         "gamma": trial.suggest_categorical("gamma", GAMMAS),
-        "learning_rate": trial.suggest_float("learning_rate", 1e-5, 2e-3, log=True),
+        "learning_rate": learning_rate(trial, method),
         "batch_size": 2 ** trial.suggest_int("batch_size_pow", 5, 10),
         "train_freq": train_freq,
         "gradient_steps": train_freq,
@@ -153,7 +167,7 @@ def ars_space(trial: Any, method: MethodSpec) -> dict[str, Any]:
     hyperparams = {
         "n_delta": n_delta,
         "n_top": max(int(top * n_delta), 1),
-        "learning_rate": trial.suggest_float("learning_rate", 1e-5, 2e-3, log=True),
+        "learning_rate": learning_rate(trial, method),
         "delta_std": trial.suggest_float("delta_std", 0.01, 0.3),
     }
     return {"hyperparams": hyperparams}

@@ -103,6 +103,7 @@ from lqbench.experiments.specs import (
     build,
     closest,
     curve_points,
+    linear_schedule_start,
 )
 from lqbench.experiments.store import config_hash
 from lqbench.experiments.training import train
@@ -125,6 +126,9 @@ OBJECTIVE = (
     f"learning-curve episodes (lost and diverged episodes counted; below {REGRET_FLOOR:g} counts "
     f"as {REGRET_FLOOR:g}, not finite as 10^{DIVERGED_VALUE:g})"
 )
+#: How a study of a method with a ``lin_`` learning rate draws it, in the study's settings: a
+#: study whose trials drew constants (before ``search_spaces.learning_rate``) is not resumed.
+LINEAR_RATE = "the start of the config's linear schedule"
 _SAFE = re.compile(r"[^\w.-]+")
 
 
@@ -302,6 +306,8 @@ def _settings(
     run = RunSpec(cfg.name, env, resolve_method(base, env), seeds[0], cfg.evaluation, cfg.training)
     settings = {k: v for k, v in run.resolved_training().items() if k != "seed"}
     extra = {"steps": base.total_timesteps, "seeds": seeds, "objective": OBJECTIVE}
+    if linear_schedule_start(base.hyperparams.get("learning_rate")) is not None:
+        extra["learning_rate"] = LINEAR_RATE  # search_spaces.learning_rate
     return json.loads(json.dumps({**settings, **extra}))
 
 

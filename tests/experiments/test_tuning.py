@@ -17,6 +17,7 @@ import pytest
 import yaml
 
 from lqbench.envs import FAMILY_SUFFIXES, PLANT_VARIANTS, env_id, env_ids, plant_family
+from lqbench.experiments.agents import parse_schedule
 from lqbench.experiments.cli import main
 from lqbench.experiments.config import ConfigError, expand_runs, load_config
 from lqbench.experiments.learners import SB3_ALGORITHMS, SBX_ALGORITHMS
@@ -41,7 +42,9 @@ from lqbench.experiments.tuned import (
 )
 from lqbench.experiments.tuning import (
     DIVERGED_VALUE,
+    LINEAR_RATE,
     REGRET_FLOOR,
+    _settings,
     _storage,
     relative_regret,
     study_name,
@@ -251,6 +254,40 @@ def test_the_sb3_search_spaces_give_values_the_learner_accepts(tmp_path, algorit
         if "n_steps" in hp:
             assert hp["n_steps"] * values["n_envs"] <= 2048
         assert hp.get("batch_size", 0) <= hp.get("n_steps", 1e9) * values.get("n_envs", 1)
+
+
+@pytest.mark.parametrize("algorithm", ["PPO", "A2C", "RecurrentPPO", "SAC", "TD3", "DDPG", "ARS"])
+@pytest.mark.parametrize("given", ["lin_3e-4", 3e-4, None])
+def test_a_tuned_learning_rate_keeps_the_shape_of_the_configs(tmp_path, algorithm, given):
+    # the config decides the schedule (lin_x decays linearly from x to 0 over the run),
+    # tuning its start: a constant drawn for a lin_ method would keep a rate chosen on a
+    # trial's few steps at full size to the end of a run five times longer
+    hyperparams = {} if given is None else {"learning_rate": given}
+    method = {"name": algorithm, "total_timesteps": 2048, "hyperparams": hyperparams}
+    data = _config(tmp_path, methods=[method])
+    cfg, _ = _load(tmp_path, data)
+    method, env = cfg.methods[1], cfg.envs[0]
+    base = tuning_base(method, env, steps=2048)
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=2))
+    for _ in range(3):
+        trial = study.ask()
+        values = search_space_for(method, "here")(trial, base)
+        drawn = trial.params["learning_rate"]
+        assert 1e-5 <= drawn <= 2e-3
+        rate = values["hyperparams"]["learning_rate"]
+        if given == "lin_3e-4":
+            schedule = parse_schedule(rate)
+            assert schedule(1.0) == drawn and schedule(0.5) == 0.5 * drawn and schedule(0.0) == 0
+        else:
+            assert rate == drawn
+        trial_method(base, env, values, "here")  # the learner takes it
+    # so a study's settings say how its rate was drawn: one whose trials drew constants for
+    # a lin_ method (as before) is not resumed as if its values were the schedule's
+    settings = _settings(cfg, base, env, [100, 101])
+    if given == "lin_3e-4":
+        assert settings["learning_rate"] == LINEAR_RATE
+    else:
+        assert "learning_rate" not in settings
 
 
 def test_the_ars_search_space_fits_ars():
