@@ -450,7 +450,6 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
-    tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1

@@ -27,7 +27,8 @@ reported separately, DESIGN.md); an on-policy rollout (``n_steps x n_envs``) is 
 budget, and ``batch_size`` at most the rollout (the SB3 learner refuses more); off-policy
 ``learning_starts`` is a share of the budget; a TD3/DDPG noise level of 0 stands for no noise;
 a learning rate keeps the shape of the config's (``learning_rate``: a ``lin_`` schedule's start
-where the config decays it).
+where the config decays it); ARS's step sizes are its own (``ARS_LEARNING_RATES``). Every range
+holds the learner's own default.
 """
 
 from __future__ import annotations
@@ -49,21 +50,49 @@ N_ENVS = (1, 2, 4, 8)
 #: Network sizes by name (separate actor and critic networks of these layers).
 ON_POLICY_NETS = {"tiny": [64], "small": [64, 64], "medium": [256, 256]}
 OFF_POLICY_NETS = {"small": [64, 64], "medium": [256, 256], "big": [400, 300]}
+#: The learning rates tried (log-uniform), rl-baselines3-zoo's range: it holds the defaults of
+#: PPO, A2C, RecurrentPPO, SAC, TD3 and DDPG (3e-4 to 1e-3).
+LEARNING_RATES = (1e-5, 2e-3)
+#: ARS's step sizes: around its default, 0.02 (sb3-contrib; Mania, Guy and Recht use 0.01 to
+#: 0.03). rl-baselines3-zoo's range for it, that of the gradient learners, stops at a tenth of
+#: the default: tuned in it, ARS lost every CartPole episode at 100k steps, where its default
+#: step reaches about 10x E[J*] and a 2 % relative regret on the double integrator.
+ARS_LEARNING_RATES = (1e-4, 0.1)
 #: Activations tried, by their ``torch.nn`` names (the SB3 learner takes these names, for SBX
 #: too).
 ACTIVATIONS = ("Tanh", "ReLU")
 
 
+def learning_rates(method: MethodSpec) -> tuple[float, float]:
+    """The range a method's learning rate is drawn from (log-uniform): ``LEARNING_RATES``,
+    ARS's ``ARS_LEARNING_RATES``."""
+    return ARS_LEARNING_RATES if method.name == "ARS" else LEARNING_RATES
+
+
 def learning_rate(trial: Any, method: MethodSpec) -> float | str:
-    """The learning rate drawn (log-uniform in [1e-5, 2e-3]) in the shape of the method's own:
+    """The learning rate drawn (``learning_rates``) in the shape of the method's own:
     ``lin_<x>``, the start of a linear decay to 0 over the run, where the config gives one
     (tuning sets the start, never the decay), else the constant. A constant drawn for a
     ``lin_`` method would keep a rate picked on a trial's steps at full size to the end of a
-    run several times longer: PPO's CartPole rate, picked on 20k steps, destabilised every
-    seed late in its 100k-step runs."""
-    rate = trial.suggest_float("learning_rate", 1e-5, 2e-3, log=True)
-    linear = linear_schedule_start(method.hyperparams.get("learning_rate")) is not None
-    return f"lin_{rate!r}" if linear else rate
+    run several times longer: PPO's CartPole rate, picked on 20k steps, destabilised four of
+    five seeds late in their 100k-step runs."""
+    rate = trial.suggest_float("learning_rate", *learning_rates(method), log=True)
+    return f"lin_{rate!r}" if _linear(method) else rate
+
+
+def learning_rate_drawn(method: MethodSpec) -> str | None:
+    """How ``learning_rate`` draws a method's rate, for a study's settings; None for the
+    way every study drew it before (a constant in ``LEARNING_RATES``), so those studies
+    resume and the ones drawn otherwise (a constant where the config decays the rate, ARS
+    below its own default) do not."""
+    if _linear(method):
+        return "the start of the config's linear schedule"
+    low, high = learning_rates(method)
+    return None if (low, high) == LEARNING_RATES else f"log-uniform in [{low:g}, {high:g}]"
+
+
+def _linear(method: MethodSpec) -> bool:
+    return linear_schedule_start(method.hyperparams.get("learning_rate")) is not None
 
 
 def _largest_power_of_two(limit: int) -> int:

@@ -91,7 +91,12 @@ from lqbench.experiments.config import resolve_method
 from lqbench.experiments.learners import EnvFactory, learner_class, make_env
 from lqbench.experiments.locks import RunLock
 from lqbench.experiments.runner import Backend, cpu_seconds, entered, first_line, worker_pool
-from lqbench.experiments.search_spaces import TUNABLE, SearchSpace, search_space_for
+from lqbench.experiments.search_spaces import (
+    TUNABLE,
+    SearchSpace,
+    learning_rate_drawn,
+    search_space_for,
+)
 from lqbench.experiments.specs import (
     MIN_EVAL_SEED,
     ConfigError,
@@ -103,7 +108,6 @@ from lqbench.experiments.specs import (
     build,
     closest,
     curve_points,
-    linear_schedule_start,
 )
 from lqbench.experiments.store import config_hash
 from lqbench.experiments.training import train
@@ -126,9 +130,6 @@ OBJECTIVE = (
     f"learning-curve episodes (lost and diverged episodes counted; below {REGRET_FLOOR:g} counts "
     f"as {REGRET_FLOOR:g}, not finite as 10^{DIVERGED_VALUE:g})"
 )
-#: How a study of a method with a ``lin_`` learning rate draws it, in the study's settings: a
-#: study whose trials drew constants (before ``search_spaces.learning_rate``) is not resumed.
-LINEAR_RATE = "the start of the config's linear schedule"
 _SAFE = re.compile(r"[^\w.-]+")
 
 
@@ -306,8 +307,9 @@ def _settings(
     run = RunSpec(cfg.name, env, resolve_method(base, env), seeds[0], cfg.evaluation, cfg.training)
     settings = {k: v for k, v in run.resolved_training().items() if k != "seed"}
     extra = {"steps": base.total_timesteps, "seeds": seeds, "objective": OBJECTIVE}
-    if linear_schedule_start(base.hyperparams.get("learning_rate")) is not None:
-        extra["learning_rate"] = LINEAR_RATE  # search_spaces.learning_rate
+    drawn = learning_rate_drawn(base)
+    if drawn is not None:
+        extra["learning_rate"] = drawn
     return json.loads(json.dumps({**settings, **extra}))
 
 

@@ -5,6 +5,7 @@ and ``lqbench tune`` at the command line."""
 from __future__ import annotations
 
 import contextlib
+import inspect
 import itertools
 import math
 import multiprocessing
@@ -22,8 +23,9 @@ from lqbench.experiments.cli import main
 from lqbench.experiments.config import ConfigError, expand_runs, load_config
 from lqbench.experiments.learners import SB3_ALGORITHMS, SBX_ALGORITHMS
 from lqbench.experiments.runner import run_sweep
-from lqbench.experiments.search_spaces import SB3_SEARCH_SPACES, search_space_for
+from lqbench.experiments.search_spaces import SB3_SEARCH_SPACES, learning_rates, search_space_for
 from lqbench.experiments.specs import (
+    EnvSpec,
     MethodSpec,
     TuningSpec,
     check_keywords,
@@ -42,7 +44,6 @@ from lqbench.experiments.tuned import (
 )
 from lqbench.experiments.tuning import (
     DIVERGED_VALUE,
-    LINEAR_RATE,
     REGRET_FLOOR,
     _settings,
     _storage,
@@ -273,7 +274,8 @@ def test_a_tuned_learning_rate_keeps_the_shape_of_the_configs(tmp_path, algorith
         trial = study.ask()
         values = search_space_for(method, "here")(trial, base)
         drawn = trial.params["learning_rate"]
-        assert 1e-5 <= drawn <= 2e-3
+        low, high = learning_rates(base)
+        assert low <= drawn <= high
         rate = values["hyperparams"]["learning_rate"]
         if given == "lin_3e-4":
             schedule = parse_schedule(rate)
@@ -285,9 +287,43 @@ def test_a_tuned_learning_rate_keeps_the_shape_of_the_configs(tmp_path, algorith
     # a lin_ method (as before) is not resumed as if its values were the schedule's
     settings = _settings(cfg, base, env, [100, 101])
     if given == "lin_3e-4":
-        assert settings["learning_rate"] == LINEAR_RATE
-    else:
+        assert settings["learning_rate"] == "the start of the config's linear schedule"
+    elif algorithm == "ARS":  # its own range
+        assert settings["learning_rate"] == "log-uniform in [0.0001, 0.1]"
+    else:  # as every study drew it before: those studies resume
         assert "learning_rate" not in settings
+
+
+@pytest.mark.parametrize("algorithm", sorted(SB3_SEARCH_SPACES))
+def test_every_tuned_range_holds_the_learners_own_default(tmp_path, algorithm):
+    # a space that leaves out the default can only tune the learner worse than it ships:
+    # ARS's step size in the gradient learners' range lost every CartPole episode
+    import sb3_contrib
+    import stable_baselines3
+
+    if algorithm.startswith("SBX-"):
+        cls = getattr(pytest.importorskip("sbx"), algorithm.removeprefix("SBX-"))
+    else:
+        cls = getattr(stable_baselines3, algorithm, None) or getattr(sb3_contrib, algorithm)
+    defaults = {
+        name: p.default
+        for name, p in inspect.signature(cls.__init__).parameters.items()
+        if isinstance(p.default, (int, float)) and not isinstance(p.default, bool)
+    }
+    study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=3))
+    trial = study.ask()
+    SB3_SEARCH_SPACES[algorithm](trial, tuning_base(MethodSpec(name=algorithm), EnvSpec(DI), 2048))
+    checked = []
+    for name, dist in trial.distributions.items():
+        default = defaults.get(name)
+        if default is None or (default == 0 and getattr(dist, "log", False)):
+            continue  # not a keyword of its own; a log range stands for 0 by its low end
+        if isinstance(dist, optuna.distributions.CategoricalDistribution):
+            assert default in dist.choices, (name, default, dist.choices)
+        else:
+            assert dist.low <= default <= dist.high, (name, default, dist.low, dist.high)
+        checked.append(name)
+    assert "learning_rate" in checked
 
 
 def test_the_ars_search_space_fits_ars():
