@@ -27,14 +27,14 @@
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
-# families. Measured (CPU-hours for the 13 or 12 studies): IdentifiedLQR 0.55, PPO 1.3 (with
-# constant rates), RecurrentPPO 4.1, ARS 0.42; an off-policy trial takes 2-7 CPU-minutes, so
+# families. Measured (CPU-hours for the 13 or 12 studies): IdentifiedLQR 0.55, PPO 1.3,
+# RecurrentPPO 4.1, A2C 0.43, ARS 0.40; an off-policy trial takes 2-7 CPU-minutes, so
 # SAC, TD3 and DDPG need about 8 each: about 30 CPU-hours in all. A learning rate given as
-# lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C). A
-# learner's method names its tuned file once all its studies are done (so far
-# IdentifiedLQR, RecurrentPPO and ARS); until every learner has one, lqbench run
-# configs/full.yaml runs the tuned ones and leaves the others out (a run of an untuned
-# learner is refused).
+# lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C), ARS's
+# step size around its default 0.02. A learner's method names its tuned file once all its
+# studies are done (so far IdentifiedLQR, RecurrentPPO, A2C and ARS); until every learner
+# has one, lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a
+# run of an untuned learner is refused).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -393,6 +393,7 @@ methods:
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
+    tuned: tuned/A2C.yaml
     hyperparams:
       n_steps: 8
       learning_rate: lin_7e-4
@@ -450,6 +451,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
+    tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1
