@@ -55,8 +55,9 @@ OFF_POLICY_NETS = {"small": [64, 64], "medium": [256, 256], "big": [400, 300]}
 LEARNING_RATES = (1e-5, 2e-3)
 #: ARS's step sizes: around its default, 0.02 (sb3-contrib; Mania, Guy and Recht use 0.01 to
 #: 0.03). rl-baselines3-zoo's range for it, that of the gradient learners, stops at a tenth of
-#: the default: tuned in it, ARS lost every CartPole episode at 100k steps, where its default
-#: step reaches about 10x E[J*] and a 2 % relative regret on the double integrator.
+#: the default: tuned in it, ARS lost every CartPole episode at 100k steps, where the tuned
+#: values with a step of 0.02 reach 10-16 x E[J*], and the double integrator at 2.2 x E[J*],
+#: where ARS's defaults reach 0.1-1.4 %.
 ARS_LEARNING_RATES = (1e-4, 0.1)
 #: Activations tried, by their ``torch.nn`` names (the SB3 learner takes these names, for SBX
 #: too).
