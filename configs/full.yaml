@@ -27,14 +27,17 @@
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
-# families. Measured (CPU-hours for the 13 or 12 studies): IdentifiedLQR 0.55, PPO 1.3,
+# families. Measured (CPU-hours for the 13 or 12 studies): IdentifiedLQR 0.59, PPO 1.2,
 # RecurrentPPO 4.1, A2C 0.43, ARS 0.40; an off-policy trial takes 2-7 CPU-minutes, so
 # SAC, TD3 and DDPG need about 8 each: about 30 CPU-hours in all. A learning rate given as
 # lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C), ARS's
-# step size around its default 0.02. A learner's method names its tuned file once all its
-# studies are done (so far IdentifiedLQR, RecurrentPPO, A2C and ARS); until every learner
-# has one, lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a
-# run of an untuned learner is refused).
+# step size around its default 0.02. Each study ends with its confirmation (tuning.confirm
+# below): its best trial and the config's own values trained for the run budget, about as
+# much again as its trials (measured: IdentifiedLQR 0.04 CPU-hours, whose trials already
+# train for its run budget; PPO about 7 CPU-minutes a study, A2C about 3). A learner's
+# method names its tuned file once all its studies are done and confirmed (so far
+# IdentifiedLQR); until every learner has one, lqbench run configs/full.yaml runs the tuned
+# ones and leaves the others out (a run of an untuned learner is refused).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -372,7 +375,6 @@ methods:
   - name: RecurrentPPO
     n_envs: 4
     total_timesteps: 100000
-    tuned: tuned/RecurrentPPO.yaml
     hyperparams:
       n_steps: 256
       batch_size: 128
@@ -393,7 +395,6 @@ methods:
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
-    tuned: tuned/A2C.yaml
     hyperparams:
       n_steps: 8
       learning_rate: lin_7e-4
@@ -451,7 +452,6 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
-    tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1
@@ -634,6 +634,11 @@ tuning:
   trials: 10
   steps: 20000
   seeds: [100, 101]
+  # the best trial and the config's own values trained again for the run budget (100k) on
+  # the same seeds; the better there gives the family's values (PPO's best DoubleIntegrator
+  # trial at 20k steps, 33 %, left 3 of 5 100k-step runs losing episodes, where the
+  # config's own values reach 1.6-2.2 %)
+  confirm: 1
   envs:
     - lqbench/DoubleIntegrator-v1
     - lqbench/GraphLaplacian-v0

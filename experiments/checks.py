@@ -180,6 +180,11 @@ def _check_tuning(cfg: ExperimentConfig, file: str) -> None:
             raise ConfigError(
                 f"{file}: tuning.{key}: expected an integer >= 1; found {getattr(tuning, key)}"
             )
+    if not 0 <= tuning.confirm <= tuning.trials:
+        raise ConfigError(
+            f"{file}: tuning.confirm: expected an integer from 0 to tuning.trials "
+            f"({tuning.trials}); found {tuning.confirm}"
+        )
     seeds = tuning.seeds
     if len(seeds) < 2 or len(set(seeds)) != len(seeds):
         raise ConfigError(

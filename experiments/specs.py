@@ -254,6 +254,14 @@ class TuningSpec:
     (``lqbench.experiments.tuning``). ``storage`` is the studies' database, a sqlite file
     path or ``sqlite:///`` URL relative to the current folder (default
     ``runs/tuning/<config name>.db``).
+
+    ``confirm`` (default 0: off): after a study's trials, its ``confirm`` best complete trials
+    and the config's own values of the method (the values without tuning) are trained again
+    on the same seeds for the method's run budget, and the one with the best objective
+    there gives the family's entry (ties: the config's own values, then the better trial).
+    Trials shorter than the runs rank values by what they reach early: a learning rate that
+    is best at 20k steps can leave a 100k-step run unstable. Where a trial already trains
+    for the run budget, its objective is its value there and it is not retrained.
     """
 
     trials: int
@@ -261,6 +269,7 @@ class TuningSpec:
     seeds: list[int]
     envs: list[str]
     storage: str = ""
+    confirm: int = 0
 
 
 @dataclass(frozen=True)

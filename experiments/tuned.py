@@ -23,6 +23,13 @@ rl-baselines3-zoo style, under a header that records how the values were found::
         best_value: -2.14           # the objective of the best trial
         cpu_seconds: 812.4          # CPU time of all its trials (all processes that ran them)
         wall_seconds: 845.0
+        confirmed: trial 12         # with tuning.confirm: the candidate chosen at the run
+        confirmation:               # budget, and the objective of each there
+          config: 0.31              # the config's own values (an entry without values)
+          trial 12: -1.05
+        confirm_cpu_seconds: 301.2
+        confirm_wall_seconds: 310.9
+    confirm: 1                      # tuning.confirm: best trials retrained at the run budget
     envs:                           # every env of each tuned plant family
       lqbench/DoubleIntegrator-v1:
         tuned_on: lqbench/DoubleIntegrator-v1
@@ -40,11 +47,12 @@ envs into ``MethodSpec.tuned_overrides``, merged under the method's explicit ``o
 the tuning record ``{"file", "trials", "steps", "env"}``, which the resolved method keeps, so
 the run hash covers the tuned values and how they were found and the report can say whether a
 row was tuned (``tuning_record``). Equal tuning is enforced in two places. Loading: the tuned
-files of a config all record the same trials and steps, those of the config's ``tuning``
-section where it has one. Running (``check_tuned_runs``, which ``run_sweep`` calls): a config
-that uses tuned files runs only learned methods that use one, so tuned and untuned learners
-never share a run store. While ``lqbench tune`` is still at work on some learners, the config
-may name the files of those it has finished: ``lqbench run`` then leaves the others out.
+files of a config all record the same trials, steps and ``confirm``, those of the config's
+``tuning`` section where it has one. Running (``check_tuned_runs``, which ``run_sweep``
+calls): a config that uses tuned files runs only learned methods that use one, so tuned and
+untuned learners never share a run store. While ``lqbench tune`` is still at work on some
+learners, the config may name the files of those it has finished: ``lqbench run`` then leaves
+the others out.
 """
 
 from __future__ import annotations
@@ -86,11 +94,16 @@ class TunedStudy:
     best_value: float
     cpu_seconds: float
     wall_seconds: float
+    confirmed: str = ""
+    confirmation: dict[str, float] = field(default_factory=dict)
+    confirm_cpu_seconds: float = 0.0
+    confirm_wall_seconds: float = 0.0
 
 
 @dataclass(frozen=True)
 class TunedEntry:
-    """The tuned values for one env: the best trial's of the study on ``tuned_on``."""
+    """The tuned values for one env: the best trial's of the study on ``tuned_on``, or those
+    its confirmation chose (none: the config's own values)."""
 
     tuned_on: str
     n_envs: int | None = None
@@ -111,6 +124,7 @@ class TunedFile:
     objective: str
     studies: dict[str, TunedStudy]
     envs: dict[str, TunedEntry]
+    confirm: int = 0
 
 
 def read_tuned_file(path: Path, shown: str) -> TunedFile:
@@ -195,18 +209,21 @@ def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:
             section (learned methods without a tuned file beside ones with it load, and are
             refused when they run: ``check_tuned_runs``).
     """
-    methods = [
-        _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)
-        if m.tuned and m.learned  # a controller with ``tuned`` is refused by check_config
-        else m
-        for i, m in enumerate(cfg.methods)
-    ]
+    methods, confirms = [], {}
+    for i, m in enumerate(cfg.methods):
+        if m.tuned and m.learned:  # a controller with ``tuned`` is refused by check_config
+            m, confirms[i] = _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)
+        methods.append(m)
     _check_equal_tuning(cfg, methods, file)
+    _check_equal_confirm(cfg, methods, confirms, file)
     return dataclasses.replace(cfg, methods=methods)
 
 
-def _with_tuned(cfg: ExperimentConfig, method: MethodSpec, where: str, folder: Path) -> MethodSpec:
-    """The method with the entries of its tuned file for each of its envs."""
+def _with_tuned(
+    cfg: ExperimentConfig, method: MethodSpec, where: str, folder: Path
+) -> tuple[MethodSpec, int]:
+    """The method with the entries of its tuned file for each of its envs, and the file's
+    ``confirm``."""
     shown = f"{where}.tuned: {folder / method.tuned}"
     tuned = read_tuned_file(folder / method.tuned, shown)
     if tuned.learner != method.name:
@@ -232,7 +249,7 @@ def _with_tuned(cfg: ExperimentConfig, method: MethodSpec, where: str, folder: P
             hyperparams=dict(entry.hyperparams),
             tuning={**record, "env": entry.tuned_on},
         )
-    return dataclasses.replace(method, tuned_overrides=entries)
+    return dataclasses.replace(method, tuned_overrides=entries), tuned.confirm
 
 
 def _budget(method: MethodSpec) -> tuple[int, int] | None:
@@ -261,6 +278,28 @@ def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: 
                 f"{budget[1]} steps; {against} has {expected[0]} trials of {expected[1]} "
                 "steps: every learned method needs the same tuning budget (rerun `lqbench "
                 "tune`, which resumes its studies)"
+            )
+
+
+def _check_equal_confirm(
+    cfg: ExperimentConfig, methods: list[MethodSpec], confirms: dict[int, int], file: str
+) -> None:
+    """Every tuned file of the config confirmed its studies alike (``TuningSpec.confirm``):
+    as the config's tuning section says, else as the first tuned method's file."""
+    if not confirms:
+        return
+    if cfg.tuning is not None:
+        expected, against = cfg.tuning.confirm, "the config's tuning section"
+    else:
+        first = min(confirms)
+        expected, against = confirms[first], f"methods[{first}] ({methods[first].tuned})"
+    for i, confirm in confirms.items():
+        if confirm != expected:
+            raise ConfigError(
+                f"{file}: methods[{i}].tuned: {methods[i].tuned} was written with confirm: "
+                f"{confirm} (best trials retrained at the run budget); {against} has "
+                f"confirm: {expected}: every learned method needs the same tuning (rerun "
+                "`lqbench tune`, which resumes its studies and confirms them)"
             )
 
 

@@ -20,6 +20,19 @@ beating the reference on those episodes) and a median that is not finite mapped 
 and Optuna gets a finite number). With two seeds the median is their mean: one diverged seed
 gives the trial ``DIVERGED_VALUE``.
 
+Confirmation (``tuning.confirm`` = K > 0): trials shorter than the runs rank values by what
+they reach early, and a learning rate that is best at 20k steps can leave a 100k-step run
+unstable. So once a study's trials are done, the config's own values of the method (the
+method untuned, ``CONFIG_VALUES``) and its K best complete trials are trained again on the
+tuning seeds for the method's run budget on the tuned env, unpruned, and scored by the same
+objective; the lowest gives the family's entry, a tie going to the config's values (nothing
+shows a change to be better), then to the better trial. A trial that already trained for the
+run budget keeps its own value. Each candidate's result is stored in the study (user
+attribute ``confirmation``) with a hash of what it trained, so a killed confirmation resumes
+and a changed budget or config trains again. The tuned file records the objectives and the
+choice (``TunedStudy.confirmed``; an entry chosen from the config's values has no values).
+The confirmation runs in the process that holds the study's lock, after the workers' trials.
+
 Seeds and pruning: the seeds train one after the other. Every learning-curve point (the steps
 of ``curve_points(steps, ...)``, the same for every trial) is reported to Optuna as the
 intermediate value ``log10`` of the median over the finished seeds' final relative regrets and
@@ -60,8 +73,9 @@ Failures: a trial whose training raises is marked failed, with the error's first
 user attribute ``error``; the study goes on, and ``lqbench tune`` says how many failed.
 
 Output: per method, a tuned file (``lqbench.experiments.tuned``) with the best values of each
-tuned env for every env of its plant family, and a header with the trials, the steps, the
-seeds, the best objective and the CPU and wall-clock seconds of each study's trials.
+tuned env (or those its confirmation chose) for every env of its plant family, and a header
+with the trials, the steps, the seeds, the best objective and the CPU and wall-clock seconds
+of each study's trials and confirmation.
 """
 
 from __future__ import annotations
@@ -124,6 +138,8 @@ DIVERGED_VALUE = 309.0
 STARTUP_TRIALS = 5
 #: Seconds a worker waits for another one's write lock on the studies' sqlite file.
 STORAGE_TIMEOUT = 60.0
+#: The label of the config's own values (the method untuned) among a confirmation's candidates.
+CONFIG_VALUES = "config"
 #: The objective, in words, for the tuned file's header.
 OBJECTIVE = (
     "log10 of the median over the tuning seeds of the final relative regret on the "
@@ -186,7 +202,8 @@ class StudyOutcome:
         env: The tuned env.
         study: Its header entry (counts, best trial, objective, seconds).
         values: The best trial's values (a tuned entry's ``n_envs``, ``action_noise``,
-            ``hyperparams``), or None when no counted trial completed.
+            ``hyperparams``), or those its confirmation chose (``{}``: the config's own), or
+            None when no counted trial completed.
         new_trials: Trials run by this call.
         errors: The errors of the failed trials among those counted.
     """
@@ -205,10 +222,17 @@ class StudyOutcome:
         best = "no complete trial"
         if self.values is not None:
             best = f"best {st.best_value:.4g} (trial {st.best_trial})"
+        confirmed = ""
+        if st.confirmed:
+            shown = ", ".join(f"{k} {v:.4g}" for k, v in st.confirmation.items())
+            confirmed = (
+                f"; at the run budget {shown}: {st.confirmed} chosen "
+                f"({st.confirm_cpu_seconds:.1f} CPU s)"
+            )
         return (
             f"{method_key} on {self.env.id}: {done} trials ({self.new_trials} run now): "
             f"{st.complete} complete, {st.pruned} pruned, {st.failed} failed{failed}; {best}; "
-            f"{st.cpu_seconds:.1f} CPU s, {st.wall_seconds:.1f} s wall-clock"
+            f"{st.cpu_seconds:.1f} CPU s, {st.wall_seconds:.1f} s wall-clock{confirmed}"
         )
 
 
@@ -257,11 +281,15 @@ def trial_steps(method: MethodSpec, env: EnvSpec, steps: int) -> int:
     own run budget there (its override's, else its own) where that is smaller, so that a
     trial never trains longer than the runs it tunes (IdentifiedLQR's 10k steps under a
     20k-step tuning budget: values tuned at 20k steps do not transfer to 10k)."""
+    return min(steps, run_budget(method, env))
+
+
+def run_budget(method: MethodSpec, env: EnvSpec) -> int:
+    """The steps of the method's runs on ``env``: its override's budget there, else its own."""
     override = method.overrides.get(env.id)
-    budget = method.total_timesteps
     if override is not None and override.total_timesteps is not None:
-        budget = override.total_timesteps
-    return steps if budget is None else min(steps, budget)
+        return override.total_timesteps
+    return method.total_timesteps
 
 
 def tuning_base(method: MethodSpec, env: EnvSpec, steps: int) -> MethodSpec:
@@ -332,20 +360,123 @@ def _run_trial(
     steps = base.total_timesteps
     points = curve_points(steps, ev.curve_spacing, ev.points_per_decade, ev.frequency)
     finals: list[float] = []
-    for j, seed in enumerate(tuning.seeds):
+
+    def reporter(j: int) -> _CurveReporter:
+        return _CurveReporter(trial, j * (steps + 1), finals, optimal, points)
+
+    _train_seeds(cfg, method, env, optimal, where, finals, reporter)
+    return tuning_value(_median(finals))
+
+
+def _train_seeds(
+    cfg: ExperimentConfig,
+    method: MethodSpec,
+    env: EnvSpec,
+    optimal: float,
+    where: str,
+    finals: list[float],
+    reporter: Callable[[int], Callable[[int, pd.DataFrame], None]] | None = None,
+) -> None:
+    """Train the resolved ``method`` on ``env`` once per tuning seed, in turn, appending each
+    seed's final relative regret on the learning-curve episodes to ``finals``; ``reporter(j)``
+    is the ``on_point`` hook of the ``j``-th seed's training (None: no hook)."""
+    assert cfg.tuning is not None
+    for j, seed in enumerate(cfg.tuning.seeds):
         if seed + method.n_envs - 1 >= MIN_EVAL_SEED:
             raise ConfigError(
                 f"{where}: training env seeds run up to seed + n_envs - 1 = "
                 f"{seed + method.n_envs - 1}; expected them below {MIN_EVAL_SEED}"
             )
-        run = RunSpec(cfg.name, env, method, seed, ev, cfg.training)
-        reporter = _CurveReporter(trial, j * (steps + 1), finals, optimal, points)
+        run = RunSpec(cfg.name, env, method, seed, cfg.evaluation, cfg.training)
+        hook = None if reporter is None else reporter(j)
         with tempfile.TemporaryDirectory(prefix="lqbench-tune-") as directory:
-            episodes = train(run, Path(directory), on_point=reporter)
+            episodes = train(run, Path(directory), on_point=hook)
         finals.append(
             relative_regret(episodes[episodes["steps"] == episodes["steps"].max()], optimal)
         )
-    return tuning_value(_median(finals))
+
+
+@dataclass(frozen=True)
+class Confirmation:
+    """The confirmation of a study at the run budget (``TuningSpec.confirm``).
+
+    Attributes:
+        chosen: The label of the candidate that gives the entry: ``CONFIG_VALUES`` or
+            ``"trial <number>"``.
+        values: Its values (a tuned entry's keys; ``{}`` for the config's own).
+        objectives: The objective of each candidate at the run budget, by label, in
+            candidate order (the config's values first, then the trials best first).
+        cpu_seconds, wall_seconds: The training it took (candidates trained by this call or
+            an earlier one; a trial that trained for the run budget counts nothing).
+    """
+
+    chosen: str
+    values: dict[str, Any]
+    objectives: dict[str, float]
+    cpu_seconds: float
+    wall_seconds: float
+
+
+def _confirm(
+    cfg: ExperimentConfig,
+    method: MethodSpec,
+    env: EnvSpec,
+    study: optuna.Study,
+    counted: list[optuna.trial.FrozenTrial],
+    optimal: float,
+) -> Confirmation:
+    """Train the config's own values and the ``tuning.confirm`` best complete trials of
+    ``counted`` for the run budget on the tuning seeds, and choose by the objective there
+    (``TuningSpec``). Each candidate's result is kept in the study's user attribute
+    ``confirmation`` under its label, with a hash of what it trained (so an interrupted
+    confirmation resumes, and a changed budget or config trains again); a trial whose steps
+    were already the run budget keeps its own value."""
+    tuning = cfg.tuning
+    assert tuning is not None
+    budget = run_budget(method, env)
+    base = tuning_base(method, env, budget)
+    at_budget = trial_steps(method, env, tuning.steps) == budget
+    complete = [t for t in counted if t.state == TrialState.COMPLETE]
+    best = sorted(complete, key=lambda t: (t.value, t.number))[: tuning.confirm]
+    candidates = [(CONFIG_VALUES, {}, None)]
+    candidates += [(f"trial {t.number}", t.user_attrs["values"], t) for t in best]
+    stored = dict(study.user_attrs.get("confirmation") or {})
+    objectives, cpu_total, wall_total = {}, 0.0, 0.0
+    for label, values, trial in candidates:
+        if trial is not None and at_budget:
+            objectives[label] = float(trial.value)
+            continue
+        where = f"{label} of {study.study_name} at the run budget"
+        candidate = resolve_method(trial_method(base, env, values, where), env)
+        run = RunSpec(cfg.name, env, candidate, tuning.seeds[0], cfg.evaluation, cfg.training)
+        training = {k: v for k, v in run.resolved_training().items() if k != "seed"}
+        key = config_hash({**training, "seeds": tuning.seeds, "objective": OBJECTIVE})
+        result = stored.get(label)
+        if result is None or result.get("key") != key:
+            start, cpu = time.perf_counter(), cpu_seconds()
+            finals: list[float] = []
+            _train_seeds(cfg, candidate, env, optimal, where, finals)
+            result = {
+                "key": key,
+                "steps": budget,
+                "finals": finals,
+                "value": tuning_value(_median(finals)),
+                "cpu_seconds": cpu_seconds() - cpu,
+                "wall_seconds": time.perf_counter() - start,
+            }
+            stored[label] = result
+            study.set_user_attr("confirmation", stored)
+            log.info(
+                "%s: %s at the run budget (%d steps): %.4g (%.1f CPU s)",
+                study.study_name, label, budget, result["value"], result["cpu_seconds"],
+            )  # fmt: skip
+        objectives[label] = float(result["value"])
+        cpu_total += result["cpu_seconds"]
+        wall_total += result["wall_seconds"]
+    order = {label: i for i, (label, _, _) in enumerate(candidates)}
+    chosen = min(objectives, key=lambda label: (objectives[label], order[label]))
+    values = next(v for label, v, _ in candidates if label == chosen)
+    return Confirmation(chosen, dict(values), objectives, round(cpu_total, 3), round(wall_total, 3))
 
 
 def _counted(study: optuna.Study) -> list[optuna.trial.FrozenTrial]:
@@ -482,7 +613,10 @@ def tune_study(
                 future.result()
             _mark_interrupted(study, rdb)  # the trials of workers that died (their task reran)
         counted = _counted(study)[:trials]
-    return _outcome(env, name, storage, counted, missing)
+        confirmation = None
+        if tuning.confirm and any(t.state == TrialState.COMPLETE for t in counted):
+            confirmation = _confirm(cfg, method, env, study, counted, optimal)
+    return _outcome(env, name, storage, counted, missing, confirmation)
 
 
 @dataclass(frozen=True)
@@ -543,9 +677,15 @@ def _pruner(steps: int) -> optuna.pruners.MedianPruner:
 
 
 def _outcome(
-    env: EnvSpec, name: str, storage: str, counted: list[optuna.trial.FrozenTrial], new: int
+    env: EnvSpec,
+    name: str,
+    storage: str,
+    counted: list[optuna.trial.FrozenTrial],
+    new: int,
+    confirmation: Confirmation | None = None,
 ) -> StudyOutcome:
-    """The outcome of a study from the trials that count."""
+    """The outcome of a study from the trials that count, and its confirmation at the run
+    budget (None: the best trial's values)."""
     states = [t.state for t in counted]
     complete = [t for t in counted if t.state == TrialState.COMPLETE]
     best = min(complete, key=lambda t: (t.value, t.number)) if complete else None
@@ -560,12 +700,22 @@ def _outcome(
         cpu_seconds=round(sum(t.user_attrs.get("cpu_seconds", 0.0) for t in counted), 3),
         wall_seconds=round(sum(t.user_attrs.get("wall_seconds", 0.0) for t in counted), 3),
     )
+    if confirmation is not None:
+        study = dataclasses.replace(
+            study,
+            confirmed=confirmation.chosen,
+            confirmation=confirmation.objectives,
+            confirm_cpu_seconds=confirmation.cpu_seconds,
+            confirm_wall_seconds=confirmation.wall_seconds,
+        )
     errors = [
         t.user_attrs.get("error", "no error recorded")
         for t in counted
         if t.state == TrialState.FAIL
     ]
     values = None if best is None else best.user_attrs["values"]
+    if confirmation is not None:
+        values = confirmation.values
     return StudyOutcome(env, study, values, new, errors)
 
 
@@ -599,6 +749,7 @@ def tuned_file(
         steps=tuning.steps,
         seeds=list(tuning.seeds),
         objective=OBJECTIVE,
+        confirm=tuning.confirm,
         studies={o.env.id: o.study for o in outcomes},
         envs=envs,
     )

@@ -149,6 +149,8 @@ BAD_TUNING = [
         r"lqbench/DoubleIntegrator, as lqbench/DoubleIntegrator-v1 is; expected one env per",
     ),
     ({"storage": "postgresql://db/x"}, r"tuning.storage: expected a sqlite file path"),
+    ({"confirm": -1}, r"tuning.confirm: expected an integer from 0 to tuning.trials \(3\); "),
+    ({"confirm": 4}, r"tuning.confirm: expected an integer from 0 to tuning.trials \(3\); "),
 ]
 
 
@@ -445,6 +447,137 @@ def test_a_study_is_not_resumed_with_other_settings(tmp_path):
         r"with other settings \(changed: \['method', 'steps'\]\)",
     ):
         tune_config(cfg, file, out=tmp_path / "tuned")
+
+
+def _counting_train(monkeypatch) -> list:
+    """Record the budget of every training a study runs (trials and confirmations)."""
+    import lqbench.experiments.tuning as tuning_module
+
+    budgets, real = [], tuning_module.train
+
+    def counted(run, directory, **kwargs):
+        budgets.append(run.method.total_timesteps)
+        return real(run, directory, **kwargs)
+
+    monkeypatch.setattr(tuning_module, "train", counted)
+    return budgets
+
+
+def test_confirmation_retrains_the_config_values_and_the_best_trials_at_the_run_budget(
+    tmp_path, monkeypatch
+):
+    """Trials of 200 steps for runs of 400: the config's own values and the best trial are
+    trained again for 400 steps on both seeds, and the better objective there gives the
+    entry (a tie goes to the config's values); resuming trains nothing again."""
+    data = _config(tmp_path, tuning={"steps": 200, "confirm": 1})
+    cfg, file = _load(tmp_path, data, tuned=False)
+    budgets = _counting_train(monkeypatch)
+    (result,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    assert budgets == [200] * 6 + [400] * 4  # 3 trials x 2 seeds, then 2 candidates x 2 seeds
+    optuna_study = _study(tmp_path)
+    best = min(optuna_study.trials, key=lambda t: (t.value, t.number))
+    stored = optuna_study.user_attrs["confirmation"]
+    assert sorted(stored) == ["config", f"trial {best.number}"]
+    for result_of in stored.values():
+        assert result_of["steps"] == 400 and len(result_of["finals"]) == 2
+        assert result_of["value"] == tuning_value(float(np.median(result_of["finals"])))
+    tuned = read_tuned_file(result.path, "here")
+    assert tuned.confirm == 1
+    study = tuned.studies[DI]
+    objectives = {k: v["value"] for k, v in stored.items()}
+    assert study.confirmation == {"config": objectives["config"], **{
+        f"trial {best.number}": objectives[f"trial {best.number}"]}}  # fmt: skip
+    assert list(study.confirmation) == ["config", f"trial {best.number}"]
+    expected = "config"
+    if objectives[f"trial {best.number}"] < objectives["config"]:
+        expected = f"trial {best.number}"
+    assert study.confirmed == expected
+    assert study.confirm_cpu_seconds > 0
+    values = {} if expected == "config" else best.user_attrs["values"]
+    assert tuned.envs[DI] == build_entry(DI, values)
+    # resumed: every candidate is stored, nothing trains
+    budgets.clear()
+    (again,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    assert budgets == [] and read_tuned_file(again.path, "here") == tuned
+    # a longer run budget is another confirmation: the candidates train again for it
+    data["methods"][1]["total_timesteps"] = 500
+    cfg, file = _load(tmp_path, data, tuned=False)
+    tune_config(cfg, file, out=tmp_path / "tuned")
+    assert budgets == [500] * 4
+
+
+def build_entry(env_id: str, values: dict) -> TunedEntry:
+    return TunedEntry(tuned_on=env_id, **values)
+
+
+@pytest.mark.parametrize("config_wins", [True, False])
+def test_confirmation_keeps_the_config_values_unless_a_trial_beats_them(
+    tmp_path, monkeypatch, config_wins
+):
+    """The choice at the run budget, with the trained objective replaced by a known one: the
+    config's exploration level (1.0) scores 0.5 at 400 steps, a trial's level x scores 1 (worse)
+    or 0 (better); at 200 steps the trials score by their level, so which trial is best is
+    known too. The config's own values give an entry without values, and the runs use the
+    config's values under the tuning record."""
+    import lqbench.experiments.tuning as tuning_module
+
+    def scored(cfg, method, env, optimal, where, finals, reporter=None):
+        level = method.hyperparams["exploration"]
+        if method.total_timesteps == 200:
+            value = level
+        elif level == 1.0:
+            value = 10**0.5
+        else:
+            value = 10.0 if config_wins else 1.0
+        finals.extend([value, value])
+
+    monkeypatch.setattr(tuning_module, "_train_seeds", scored)
+    data = _config(tmp_path, tuning={"steps": 200, "confirm": 2})
+    cfg, file = _load(tmp_path, data, tuned=False)
+    (result,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    trials = sorted(_study(tmp_path).trials, key=lambda t: t.value)
+    tuned = read_tuned_file(result.path, "here")
+    study = tuned.studies[DI]
+    # the config's values first, then the two best trials, best first
+    assert list(study.confirmation) == ["config", *(f"trial {t.number}" for t in trials[:2])]
+    assert study.confirmation["config"] == pytest.approx(0.5)
+    if config_wins:
+        assert study.confirmed == "config"
+        assert tuned.envs[DI] == TunedEntry(tuned_on=DI)
+    else:  # the two trials tie at 0: the better trial at 200 steps
+        assert study.confirmed == f"trial {trials[0].number}"
+        assert tuned.envs[DI].hyperparams == trials[0].user_attrs["values"]["hyperparams"]
+    data["methods"][1]["tuned"] = "tuned/Tunable.yaml"
+    cfg, _ = _load(tmp_path, data)
+    runs = [r for r in expand_runs(cfg) if r.method.learned and r.env.id == DI]
+    exploration = 1.0 if config_wins else trials[0].params["exploration"]
+    assert {r.method.hyperparams["exploration"] for r in runs} == {exploration}
+    assert tuning_record(runs[0].resolved()["method"])["env"] == DI
+
+
+def test_a_trial_at_the_run_budget_is_confirmed_by_its_own_value(tmp_path, monkeypatch):
+    """Trials as long as the runs (IdentifiedLQR's 10k under a 20k tuning budget): only the
+    config's values train again; the best trial keeps the objective it has."""
+    data = _config(tmp_path, tuning={"confirm": 1})  # trials of 400 steps, runs of 400
+    cfg, file = _load(tmp_path, data, tuned=False)
+    budgets = _counting_train(monkeypatch)
+    (result,) = tune_config(cfg, file, out=tmp_path / "tuned")
+    assert budgets == [400] * 8
+    best = min(_study(tmp_path).trials, key=lambda t: (t.value, t.number))
+    study = read_tuned_file(result.path, "here").studies[DI]
+    assert study.confirmation[f"trial {best.number}"] == best.value
+    assert sorted(_study(tmp_path).user_attrs["confirmation"]) == ["config"]
+
+
+def test_tuned_files_confirmed_otherwise_than_the_config_are_refused(tmp_path):
+    _tuned_file(tmp_path)  # written without confirmation (confirm: 0)
+    data = _config(tmp_path, methods=[_ppo()], tuning={"confirm": 1})
+    with pytest.raises(
+        ConfigError,
+        match=r"methods\[1\].tuned: tuned/PPO.yaml was written with confirm: 0 \(best trials "
+        r"retrained at the run budget\); the config's tuning section has confirm: 1",
+    ):
+        _load(tmp_path, data)
 
 
 def test_a_trial_that_raises_is_recorded_and_the_study_finishes(tmp_path, capsys):
