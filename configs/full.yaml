@@ -33,11 +33,12 @@
 # lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C), ARS's
 # step size around its default 0.02. Each study ends with its confirmation (tuning.confirm
 # below): its best trial and the config's own values trained for the run budget, about as
-# much again as its trials (measured: IdentifiedLQR 0.04 CPU-hours, whose trials already
-# train for its run budget; PPO about 7 CPU-minutes a study, A2C about 3). A learner's
-# method names its tuned file once all its studies are done and confirmed (so far
-# IdentifiedLQR); until every learner has one, lqbench run configs/full.yaml runs the tuned
-# ones and leaves the others out (a run of an untuned learner is refused).
+# much again as its trials (measured, CPU-hours for the 13 confirmations: IdentifiedLQR
+# 0.04, whose trials already train for its run budget; A2C 0.47, ARS 0.31; PPO about 6
+# CPU-minutes a study). A learner's method names its tuned file once all its studies are
+# done and confirmed (so far IdentifiedLQR, A2C and ARS); until every learner has one,
+# lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a run of an
+# untuned learner is refused).
 name: full
 envs:
   - id: lqbench/DoubleIntegrator-v1
@@ -395,6 +396,7 @@ methods:
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
+    tuned: tuned/A2C.yaml
     hyperparams:
       n_steps: 8
       learning_rate: lin_7e-4
@@ -452,6 +454,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
+    tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
       - lqbench/DoubleIntegrator-Finite-v1

@@ -20,6 +20,12 @@ studies:
     best_value: -0.540555465371185
     cpu_seconds: 89.272
     wall_seconds: 141.674
+    confirmed: trial 9
+    confirmation:
+      config: -0.35706661093970077
+      trial 9: -0.5649840174541474
+    confirm_cpu_seconds: 175.737
+    confirm_wall_seconds: 402.72
   lqbench/GraphLaplacian-v0:
     study: full/A2C/lqbench/GraphLaplacian-v0
     storage: runs/tuning/full.db
@@ -30,6 +36,12 @@ studies:
     best_value: 0.18091572483038182
     cpu_seconds: 70.503
     wall_seconds: 76.996
+    confirmed: trial 2
+    confirmation:
+      config: 1.5207822782149616
+      trial 2: -0.9903634482743295
+    confirm_cpu_seconds: 170.835
+    confirm_wall_seconds: 344.07
   lqbench/CartPole-v1:
     study: full/A2C/lqbench/CartPole-v1
     storage: runs/tuning/full.db
@@ -40,6 +52,12 @@ studies:
     best_value: 12.388124610366535
     cpu_seconds: 75.093
     wall_seconds: 75.855
+    confirmed: trial 8
+    confirmation:
+      config: 13.604290823714082
+      trial 8: 5.150086114240853
+    confirm_cpu_seconds: 154.92
+    confirm_wall_seconds: 312.594
   lqbench/MassSpringDamper-v1:
     study: full/A2C/lqbench/MassSpringDamper-v1
     storage: runs/tuning/full.db
@@ -50,6 +68,12 @@ studies:
     best_value: -0.10569440078971858
     cpu_seconds: 74.048
     wall_seconds: 101.055
+    confirmed: trial 8
+    confirmation:
+      config: 2.5186135900011917
+      trial 8: -0.02306966751850568
+    confirm_cpu_seconds: 62.347
+    confirm_wall_seconds: 124.457
   lqbench/MassSpringDamper6-v1:
     study: full/A2C/lqbench/MassSpringDamper6-v1
     storage: runs/tuning/full.db
@@ -60,6 +84,12 @@ studies:
     best_value: 0.053220287637763236
     cpu_seconds: 80.375
     wall_seconds: 127.279
+    confirmed: trial 0
+    confirmation:
+      config: 1.8214624021170953
+      trial 0: 0.14114632536586083
+    confirm_cpu_seconds: 76.502
+    confirm_wall_seconds: 117.303
   lqbench/Quadrotor-v1:
     study: full/A2C/lqbench/Quadrotor-v1
     storage: runs/tuning/full.db
@@ -70,6 +100,12 @@ studies:
     best_value: 5.155321735685875
     cpu_seconds: 101.349
     wall_seconds: 154.739
+    confirmed: config
+    confirmation:
+      config: 4.867505667073966
+      trial 4: 5.125629203795862
+    confirm_cpu_seconds: 105.004
+    confirm_wall_seconds: 157.489
   lqbench/Spacecraft-v1:
     study: full/A2C/lqbench/Spacecraft-v1
     storage: runs/tuning/full.db
@@ -80,6 +116,12 @@ studies:
     best_value: 1.0483281755788685
     cpu_seconds: 62.495
     wall_seconds: 90.772
+    confirmed: trial 8
+    confirmation:
+      config: 1.679240550024762
+      trial 8: 1.0477132073191802
+    confirm_cpu_seconds: 71.16
+    confirm_wall_seconds: 108.46
   lqbench/ShearBuilding-v1:
     study: full/A2C/lqbench/ShearBuilding-v1
     storage: runs/tuning/full.db
@@ -90,6 +132,12 @@ studies:
     best_value: -0.5467495948138
     cpu_seconds: 125.04
     wall_seconds: 231.567
+    confirmed: config
+    confirmation:
+      config: -0.5554411028421625
+      trial 9: -0.5468734615046296
+    confirm_cpu_seconds: 93.516
+    confirm_wall_seconds: 141.637
   lqbench/Random-v0:
     study: full/A2C/lqbench/Random-v0
     storage: runs/tuning/full.db
@@ -100,6 +148,12 @@ studies:
     best_value: -0.5579273506185449
     cpu_seconds: 174.368
     wall_seconds: 350.046
+    confirmed: trial 3
+    confirmation:
+      config: -1.4409304579068496
+      trial 3: -1.6144837358926343
+    confirm_cpu_seconds: 187.275
+    confirm_wall_seconds: 282.951
   lqbench/MuJoCoCartPole-Wide-v0:
     study: full/A2C/lqbench/MuJoCoCartPole-Wide-v0
     storage: runs/tuning/full.db
@@ -110,6 +164,12 @@ studies:
     best_value: 2.445385323567928
     cpu_seconds: 173.471
     wall_seconds: 338.669
+    confirmed: config
+    confirmation:
+      config: 2.428406813858552
+      trial 4: 2.4541122991250486
+    confirm_cpu_seconds: 182.748
+    confirm_wall_seconds: 301.26
   lqbench/MuJoCoInvertedPendulum-Wide-v0:
     study: full/A2C/lqbench/MuJoCoInvertedPendulum-Wide-v0
     storage: runs/tuning/full.db
@@ -120,6 +180,12 @@ studies:
     best_value: 3.433886983452071
     cpu_seconds: 109.774
     wall_seconds: 216.33
+    confirmed: trial 7
+    confirmation:
+      config: 3.5463311146153864
+      trial 7: 3.4491602574486735
+    confirm_cpu_seconds: 107.53
+    confirm_wall_seconds: 147.668
   lqbench/MuJoCoInvertedDoublePendulum-Wide-v0:
     study: full/A2C/lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
     storage: runs/tuning/full.db
@@ -130,6 +196,12 @@ studies:
     best_value: 3.6796665107770683
     cpu_seconds: 132.642
     wall_seconds: 228.975
+    confirmed: config
+    confirmation:
+      config: 3.6644563537537693
+      trial 5: 3.6772496452306767
+    confirm_cpu_seconds: 110.371
+    confirm_wall_seconds: 111.026
   lqbench/MuJoCoHumanoid-v1:
     study: full/A2C/lqbench/MuJoCoHumanoid-v1
     storage: runs/tuning/full.db
@@ -140,6 +212,12 @@ studies:
     best_value: 6.70716099488952
     cpu_seconds: 262.314
     wall_seconds: 438.482
+    confirmed: trial 0
+    confirmation:
+      config: 6.7479817170536345
+      trial 0: 6.707672728172327
+    confirm_cpu_seconds: 179.766
+    confirm_wall_seconds: 180.507
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
@@ -559,100 +637,22 @@ envs:
       normalize_advantage: false
   lqbench/Quadrotor-Box-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Quadrotor-Det-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Quadrotor-Finite-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Quadrotor-PO-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Quadrotor-Sat-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Quadrotor-v1:
     tuned_on: lqbench/Quadrotor-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 1024
-      gamma: 0.98
-      gae_lambda: 0.95
-      learning_rate: lin_1.31323982385674e-05
-      ent_coef: 0.0020206437398367512
-      max_grad_norm: 1.815257691801129
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: 0.513941758101657
-      vf_coef: 0.08368751714764622
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/Spacecraft-Det-v1:
     tuned_on: lqbench/Spacecraft-v1
     n_envs: 4
@@ -735,100 +735,22 @@ envs:
       normalize_advantage: true
   lqbench/ShearBuilding-Box-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/ShearBuilding-Det-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/ShearBuilding-Finite-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/ShearBuilding-PO-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/ShearBuilding-Sat-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/ShearBuilding-v1:
     tuned_on: lqbench/ShearBuilding-v1
-    n_envs: 2
-    hyperparams:
-      n_steps: 512
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_2.690996321017864e-05
-      ent_coef: 0.00032383952819824147
-      max_grad_norm: 1.7747835078833802
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: ReLU
-        log_std_init: -3.8954272088809354
-      vf_coef: 0.6175244566477107
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/Random-Det-v0:
     tuned_on: lqbench/Random-v0
     n_envs: 1
@@ -911,84 +833,19 @@ envs:
       normalize_advantage: false
   lqbench/MuJoCoCartPole-Finite-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
-    n_envs: 1
-    hyperparams:
-      n_steps: 128
-      gamma: 0.98
-      gae_lambda: 0.98
-      learning_rate: lin_0.0007021571123676763
-      ent_coef: 2.2994917615320873e-06
-      max_grad_norm: 0.47462111512237126
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: Tanh
-        log_std_init: -3.4129176531132126
-      vf_coef: 0.4457606088392282
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/MuJoCoCartPole-PO-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
-    n_envs: 1
-    hyperparams:
-      n_steps: 128
-      gamma: 0.98
-      gae_lambda: 0.98
-      learning_rate: lin_0.0007021571123676763
-      ent_coef: 2.2994917615320873e-06
-      max_grad_norm: 0.47462111512237126
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: Tanh
-        log_std_init: -3.4129176531132126
-      vf_coef: 0.4457606088392282
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/MuJoCoCartPole-Sat-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
-    n_envs: 1
-    hyperparams:
-      n_steps: 128
-      gamma: 0.98
-      gae_lambda: 0.98
-      learning_rate: lin_0.0007021571123676763
-      ent_coef: 2.2994917615320873e-06
-      max_grad_norm: 0.47462111512237126
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: Tanh
-        log_std_init: -3.4129176531132126
-      vf_coef: 0.4457606088392282
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/MuJoCoCartPole-Wide-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
-    n_envs: 1
-    hyperparams:
-      n_steps: 128
-      gamma: 0.98
-      gae_lambda: 0.98
-      learning_rate: lin_0.0007021571123676763
-      ent_coef: 2.2994917615320873e-06
-      max_grad_norm: 0.47462111512237126
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: Tanh
-        log_std_init: -3.4129176531132126
-      vf_coef: 0.4457606088392282
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/MuJoCoCartPole-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
-    n_envs: 1
-    hyperparams:
-      n_steps: 128
-      gamma: 0.98
-      gae_lambda: 0.98
-      learning_rate: lin_0.0007021571123676763
-      ent_coef: 2.2994917615320873e-06
-      max_grad_norm: 0.47462111512237126
-      policy_kwargs:
-        net_arch: [256, 256]
-        activation_fn: Tanh
-        log_std_init: -3.4129176531132126
-      vf_coef: 0.4457606088392282
-      normalize_advantage: false
+    hyperparams: {}
   lqbench/MuJoCoInvertedPendulum-Finite-v0:
     tuned_on: lqbench/MuJoCoInvertedPendulum-Wide-v0
     n_envs: 4
@@ -1055,68 +912,16 @@ envs:
       normalize_advantage: true
   lqbench/MuJoCoInvertedDoublePendulum-Finite-v0:
     tuned_on: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-    n_envs: 4
-    hyperparams:
-      n_steps: 64
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_0.0004578568267043573
-      ent_coef: 1.9668088359111003e-07
-      max_grad_norm: 2.0695570154162675
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: -0.3393423194329617
-      vf_coef: 0.6557225084830418
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/MuJoCoInvertedDoublePendulum-PO-v0:
     tuned_on: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-    n_envs: 4
-    hyperparams:
-      n_steps: 64
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_0.0004578568267043573
-      ent_coef: 1.9668088359111003e-07
-      max_grad_norm: 2.0695570154162675
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: -0.3393423194329617
-      vf_coef: 0.6557225084830418
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/MuJoCoInvertedDoublePendulum-Wide-v0:
     tuned_on: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-    n_envs: 4
-    hyperparams:
-      n_steps: 64
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_0.0004578568267043573
-      ent_coef: 1.9668088359111003e-07
-      max_grad_norm: 2.0695570154162675
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: -0.3393423194329617
-      vf_coef: 0.6557225084830418
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/MuJoCoInvertedDoublePendulum-v0:
     tuned_on: lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
-    n_envs: 4
-    hyperparams:
-      n_steps: 64
-      gamma: 0.98
-      gae_lambda: 0.8
-      learning_rate: lin_0.0004578568267043573
-      ent_coef: 1.9668088359111003e-07
-      max_grad_norm: 2.0695570154162675
-      policy_kwargs:
-        net_arch: [64, 64]
-        activation_fn: ReLU
-        log_std_init: -0.3393423194329617
-      vf_coef: 0.6557225084830418
-      normalize_advantage: true
+    hyperparams: {}
   lqbench/MuJoCoHumanoid-v1:
     tuned_on: lqbench/MuJoCoHumanoid-v1
     n_envs: 8
@@ -1133,3 +938,4 @@ envs:
         log_std_init: -1.9846843921614
       vf_coef: 0.6151744122761439
       normalize_advantage: false
+confirm: 1

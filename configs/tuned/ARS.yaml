@@ -20,6 +20,12 @@ studies:
     best_value: -2.037679301151867
     cpu_seconds: 71.178
     wall_seconds: 125.724
+    confirmed: config
+    confirmation:
+      config: -1.8907201279824875
+      trial 8: -1.0066976515439887
+    confirm_cpu_seconds: 54.429
+    confirm_wall_seconds: 54.694
   lqbench/GraphLaplacian-v0:
     study: full/ARS/lqbench/GraphLaplacian-v0
     storage: runs/tuning/full.db
@@ -30,6 +36,12 @@ studies:
     best_value: -0.9932479300598062
     cpu_seconds: 63.92
     wall_seconds: 133.275
+    confirmed: config
+    confirmation:
+      config: -0.4695158837740706
+      trial 8: 0.21036094026464244
+    confirm_cpu_seconds: 60.144
+    confirm_wall_seconds: 60.911
   lqbench/CartPole-v1:
     study: full/ARS/lqbench/CartPole-v1
     storage: runs/tuning/full.db
@@ -40,6 +52,12 @@ studies:
     best_value: 1.838920159598017
     cpu_seconds: 65.061
     wall_seconds: 135.476
+    confirmed: trial 0
+    confirmation:
+      config: 3.0941350523319526
+      trial 0: 0.7369049361845195
+    confirm_cpu_seconds: 57.945
+    confirm_wall_seconds: 58.791
   lqbench/MassSpringDamper-v1:
     study: full/ARS/lqbench/MassSpringDamper-v1
     storage: runs/tuning/full.db
@@ -50,6 +68,12 @@ studies:
     best_value: -0.8455645967029832
     cpu_seconds: 61.166
     wall_seconds: 124.74
+    confirmed: config
+    confirmation:
+      config: -0.6766814780360286
+      trial 2: -0.6658554045501335
+    confirm_cpu_seconds: 56.737
+    confirm_wall_seconds: 57.341
   lqbench/MassSpringDamper6-v1:
     study: full/ARS/lqbench/MassSpringDamper6-v1
     storage: runs/tuning/full.db
@@ -60,6 +84,12 @@ studies:
     best_value: -0.06600304725917715
     cpu_seconds: 60.413
     wall_seconds: 123.126
+    confirmed: trial 8
+    confirmation:
+      config: -0.024505979195652363
+      trial 8: -0.09978278588101658
+    confirm_cpu_seconds: 65.516
+    confirm_wall_seconds: 66.249
   lqbench/Quadrotor-v1:
     study: full/ARS/lqbench/Quadrotor-v1
     storage: runs/tuning/full.db
@@ -70,6 +100,12 @@ studies:
     best_value: 1.9324499537293371
     cpu_seconds: 82.891
     wall_seconds: 165.083
+    confirmed: trial 8
+    confirmation:
+      config: 1.615601077033312
+      trial 8: 0.847013981517763
+    confirm_cpu_seconds: 65.342
+    confirm_wall_seconds: 65.948
   lqbench/Spacecraft-v1:
     study: full/ARS/lqbench/Spacecraft-v1
     storage: runs/tuning/full.db
@@ -80,6 +116,12 @@ studies:
     best_value: 1.000086941188095
     cpu_seconds: 86.702
     wall_seconds: 171.379
+    confirmed: trial 7
+    confirmation:
+      config: 1.0098635598694194
+      trial 7: 0.9674499655240191
+    confirm_cpu_seconds: 56.549
+    confirm_wall_seconds: 56.926
   lqbench/ShearBuilding-v1:
     study: full/ARS/lqbench/ShearBuilding-v1
     storage: runs/tuning/full.db
@@ -90,6 +132,12 @@ studies:
     best_value: -0.5478012568201696
     cpu_seconds: 72.128
     wall_seconds: 123.473
+    confirmed: trial 2
+    confirmation:
+      config: -0.5367007310666427
+      trial 2: -0.542259688376407
+    confirm_cpu_seconds: 57.978
+    confirm_wall_seconds: 58.197
   lqbench/Random-v0:
     study: full/ARS/lqbench/Random-v0
     storage: runs/tuning/full.db
@@ -100,6 +148,12 @@ studies:
     best_value: -0.5050100604981371
     cpu_seconds: 53.874
     wall_seconds: 74.914
+    confirmed: config
+    confirmation:
+      config: -1.3860190555744643
+      trial 0: -0.42392095450699113
+    confirm_cpu_seconds: 57.837
+    confirm_wall_seconds: 58.519
   lqbench/MuJoCoCartPole-Wide-v0:
     study: full/ARS/lqbench/MuJoCoCartPole-Wide-v0
     storage: runs/tuning/full.db
@@ -110,6 +164,12 @@ studies:
     best_value: 1.4975377882861742
     cpu_seconds: 138.142
     wall_seconds: 192.715
+    confirmed: trial 7
+    confirmation:
+      config: 2.41240974479652
+      trial 7: 1.1898295878421434
+    confirm_cpu_seconds: 125.664
+    confirm_wall_seconds: 129.739
   lqbench/MuJoCoInvertedPendulum-Wide-v0:
     study: full/ARS/lqbench/MuJoCoInvertedPendulum-Wide-v0
     storage: runs/tuning/full.db
@@ -120,6 +180,12 @@ studies:
     best_value: 3.473175595378132
     cpu_seconds: 117.382
     wall_seconds: 167.029
+    confirmed: trial 6
+    confirmation:
+      config: 3.437597800639478
+      trial 6: 2.586153757085611
+    confirm_cpu_seconds: 110.157
+    confirm_wall_seconds: 110.368
   lqbench/MuJoCoInvertedDoublePendulum-Wide-v0:
     study: full/ARS/lqbench/MuJoCoInvertedDoublePendulum-Wide-v0
     storage: runs/tuning/full.db
@@ -130,6 +196,12 @@ studies:
     best_value: 3.516476147438941
     cpu_seconds: 167.598
     wall_seconds: 238.661
+    confirmed: trial 8
+    confirmation:
+      config: 3.672198139851841
+      trial 8: 3.0674894857562545
+    confirm_cpu_seconds: 125.324
+    confirm_wall_seconds: 126.093
   lqbench/MuJoCoHumanoid-v1:
     study: full/ARS/lqbench/MuJoCoHumanoid-v1
     storage: runs/tuning/full.db
@@ -140,77 +212,43 @@ studies:
     best_value: 6.695450691625733
     cpu_seconds: 386.877
     wall_seconds: 441.737
+    confirmed: trial 5
+    confirmation:
+      config: 6.7517720124800835
+      trial 5: 6.6723530325256775
+    confirm_cpu_seconds: 239.736
+    confirm_wall_seconds: 241.209
 envs:
   lqbench/DoubleIntegrator-Det-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
-    hyperparams:
-      n_delta: 4
-      n_top: 1
-      learning_rate: 0.020181693628140724
-      delta_std: 0.1731952469165039
+    hyperparams: {}
   lqbench/DoubleIntegrator-Finite-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
-    hyperparams:
-      n_delta: 4
-      n_top: 1
-      learning_rate: 0.020181693628140724
-      delta_std: 0.1731952469165039
+    hyperparams: {}
   lqbench/DoubleIntegrator-PO-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
-    hyperparams:
-      n_delta: 4
-      n_top: 1
-      learning_rate: 0.020181693628140724
-      delta_std: 0.1731952469165039
+    hyperparams: {}
   lqbench/DoubleIntegrator-Sat-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
-    hyperparams:
-      n_delta: 4
-      n_top: 1
-      learning_rate: 0.020181693628140724
-      delta_std: 0.1731952469165039
+    hyperparams: {}
   lqbench/DoubleIntegrator-v1:
     tuned_on: lqbench/DoubleIntegrator-v1
-    hyperparams:
-      n_delta: 4
-      n_top: 1
-      learning_rate: 0.020181693628140724
-      delta_std: 0.1731952469165039
+    hyperparams: {}
   lqbench/GraphLaplacian-Det-v0:
     tuned_on: lqbench/GraphLaplacian-v0
-    hyperparams:
-      n_delta: 8
-      n_top: 7
-      learning_rate: 0.007637662950482242
-      delta_std: 0.29960628118105737
+    hyperparams: {}
   lqbench/GraphLaplacian-Finite-v0:
     tuned_on: lqbench/GraphLaplacian-v0
-    hyperparams:
-      n_delta: 8
-      n_top: 7
-      learning_rate: 0.007637662950482242
-      delta_std: 0.29960628118105737
+    hyperparams: {}
   lqbench/GraphLaplacian-PO-v0:
     tuned_on: lqbench/GraphLaplacian-v0
-    hyperparams:
-      n_delta: 8
-      n_top: 7
-      learning_rate: 0.007637662950482242
-      delta_std: 0.29960628118105737
+    hyperparams: {}
   lqbench/GraphLaplacian-Sat-v0:
     tuned_on: lqbench/GraphLaplacian-v0
-    hyperparams:
-      n_delta: 8
-      n_top: 7
-      learning_rate: 0.007637662950482242
-      delta_std: 0.29960628118105737
+    hyperparams: {}
   lqbench/GraphLaplacian-v0:
     tuned_on: lqbench/GraphLaplacian-v0
-    hyperparams:
-      n_delta: 8
-      n_top: 7
-      learning_rate: 0.007637662950482242
-      delta_std: 0.29960628118105737
+    hyperparams: {}
   lqbench/CartPole-Box-v1:
     tuned_on: lqbench/CartPole-v1
     hyperparams:
@@ -255,39 +293,19 @@ envs:
       delta_std: 0.2308104853138823
   lqbench/MassSpringDamper-Det-v1:
     tuned_on: lqbench/MassSpringDamper-v1
-    hyperparams:
-      n_delta: 64
-      n_top: 29
-      learning_rate: 0.01592946749896444
-      delta_std: 0.11279811841043816
+    hyperparams: {}
   lqbench/MassSpringDamper-Finite-v1:
     tuned_on: lqbench/MassSpringDamper-v1
-    hyperparams:
-      n_delta: 64
-      n_top: 29
-      learning_rate: 0.01592946749896444
-      delta_std: 0.11279811841043816
+    hyperparams: {}
   lqbench/MassSpringDamper-PO-v1:
     tuned_on: lqbench/MassSpringDamper-v1
-    hyperparams:
-      n_delta: 64
-      n_top: 29
-      learning_rate: 0.01592946749896444
-      delta_std: 0.11279811841043816
+    hyperparams: {}
   lqbench/MassSpringDamper-Sat-v1:
     tuned_on: lqbench/MassSpringDamper-v1
-    hyperparams:
-      n_delta: 64
-      n_top: 29
-      learning_rate: 0.01592946749896444
-      delta_std: 0.11279811841043816
+    hyperparams: {}
   lqbench/MassSpringDamper-v1:
     tuned_on: lqbench/MassSpringDamper-v1
-    hyperparams:
-      n_delta: 64
-      n_top: 29
-      learning_rate: 0.01592946749896444
-      delta_std: 0.11279811841043816
+    hyperparams: {}
   lqbench/MassSpringDamper6-Det-v1:
     tuned_on: lqbench/MassSpringDamper6-v1
     hyperparams:
@@ -444,39 +462,19 @@ envs:
       delta_std: 0.02089533136729263
   lqbench/Random-Det-v0:
     tuned_on: lqbench/Random-v0
-    hyperparams:
-      n_delta: 64
-      n_top: 51
-      learning_rate: 0.06820148537348061
-      delta_std: 0.1961091416197613
+    hyperparams: {}
   lqbench/Random-Finite-v0:
     tuned_on: lqbench/Random-v0
-    hyperparams:
-      n_delta: 64
-      n_top: 51
-      learning_rate: 0.06820148537348061
-      delta_std: 0.1961091416197613
+    hyperparams: {}
   lqbench/Random-PO-v0:
     tuned_on: lqbench/Random-v0
-    hyperparams:
-      n_delta: 64
-      n_top: 51
-      learning_rate: 0.06820148537348061
-      delta_std: 0.1961091416197613
+    hyperparams: {}
   lqbench/Random-Sat-v0:
     tuned_on: lqbench/Random-v0
-    hyperparams:
-      n_delta: 64
-      n_top: 51
-      learning_rate: 0.06820148537348061
-      delta_std: 0.1961091416197613
+    hyperparams: {}
   lqbench/Random-v0:
     tuned_on: lqbench/Random-v0
-    hyperparams:
-      n_delta: 64
-      n_top: 51
-      learning_rate: 0.06820148537348061
-      delta_std: 0.1961091416197613
+    hyperparams: {}
   lqbench/MuJoCoCartPole-Finite-v0:
     tuned_on: lqbench/MuJoCoCartPole-Wide-v0
     hyperparams:
@@ -575,3 +573,4 @@ envs:
       n_top: 1
       learning_rate: 0.0004185135475527923
       delta_std: 0.07548670606533298
+confirm: 1
