@@ -214,8 +214,7 @@ def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:
         if m.tuned and m.learned:  # a controller with ``tuned`` is refused by check_config
             m, confirms[i] = _with_tuned(cfg, m, f"{file}: methods[{i}]", Path(file).parent)
         methods.append(m)
-    _check_equal_tuning(cfg, methods, file)
-    _check_equal_confirm(cfg, methods, confirms, file)
+    _check_equal_tuning(cfg, methods, confirms, file)
     return dataclasses.replace(cfg, methods=methods)
 
 
@@ -260,18 +259,24 @@ def _budget(method: MethodSpec) -> tuple[int, int] | None:
     return None
 
 
-def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: str) -> None:
-    """Every tuned learned method tuned with one budget (see ``apply_tuned_files``); learned
-    methods without a tuned file are refused when they run (``check_tuned_runs``)."""
-    tuned = [(i, m, _budget(m)) for i, m in enumerate(methods) if m.learned and m.tuned]
-    if not tuned:
+def _check_equal_tuning(
+    cfg: ExperimentConfig, methods: list[MethodSpec], confirms: dict[int, int], file: str
+) -> None:
+    """Every tuned learned method tuned with one budget and confirmed alike (see
+    ``apply_tuned_files``; ``confirms``: each tuned method's index and its file's
+    ``confirm``), as the config's tuning section says, else as the first tuned method;
+    learned methods without a tuned file are refused when they run (``check_tuned_runs``)."""
+    if not confirms:
         return
     if cfg.tuning is not None:
-        expected, against = (cfg.tuning.trials, cfg.tuning.steps), "the config's tuning section"
+        expected, confirm = (cfg.tuning.trials, cfg.tuning.steps), cfg.tuning.confirm
+        against = "the config's tuning section"
     else:
-        first = tuned[0]
-        expected, against = first[2], f"methods[{first[0]}] ({first[1].tuned})"
-    for i, m, budget in tuned:
+        first = min(confirms)
+        expected, confirm = _budget(methods[first]), confirms[first]
+        against = f"methods[{first}] ({methods[first].tuned})"
+    for i in sorted(confirms):
+        m, budget = methods[i], _budget(methods[i])
         if budget is not None and budget != expected:
             raise ConfigError(
                 f"{file}: methods[{i}].tuned: {m.tuned} was tuned with {budget[0]} trials of "
@@ -279,26 +284,11 @@ def _check_equal_tuning(cfg: ExperimentConfig, methods: list[MethodSpec], file: 
                 "steps: every learned method needs the same tuning budget (rerun `lqbench "
                 "tune`, which resumes its studies)"
             )
-
-
-def _check_equal_confirm(
-    cfg: ExperimentConfig, methods: list[MethodSpec], confirms: dict[int, int], file: str
-) -> None:
-    """Every tuned file of the config confirmed its studies alike (``TuningSpec.confirm``):
-    as the config's tuning section says, else as the first tuned method's file."""
-    if not confirms:
-        return
-    if cfg.tuning is not None:
-        expected, against = cfg.tuning.confirm, "the config's tuning section"
-    else:
-        first = min(confirms)
-        expected, against = confirms[first], f"methods[{first}] ({methods[first].tuned})"
-    for i, confirm in confirms.items():
-        if confirm != expected:
+        if confirms[i] != confirm:
             raise ConfigError(
-                f"{file}: methods[{i}].tuned: {methods[i].tuned} was written with confirm: "
-                f"{confirm} (best trials retrained at the run budget); {against} has "
-                f"confirm: {expected}: every learned method needs the same tuning (rerun "
+                f"{file}: methods[{i}].tuned: {m.tuned} was written with confirm: "
+                f"{confirms[i]} (best trials retrained at the run budget); {against} has "
+                f"confirm: {confirm}: every learned method needs the same tuning (rerun "
                 "`lqbench tune`, which resumes its studies and confirms them)"
             )
 

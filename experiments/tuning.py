@@ -436,8 +436,7 @@ def _confirm(
     budget = run_budget(method, env)
     base = tuning_base(method, env, budget)
     at_budget = trial_steps(method, env, tuning.steps) == budget
-    complete = [t for t in counted if t.state == TrialState.COMPLETE]
-    best = sorted(complete, key=lambda t: (t.value, t.number))[: tuning.confirm]
+    best = _ranked(counted)[: tuning.confirm]
     candidates = [(CONFIG_VALUES, {}, None)]
     candidates += [(f"trial {t.number}", t.user_attrs["values"], t) for t in best]
     stored = dict(study.user_attrs.get("confirmation") or {})
@@ -477,6 +476,12 @@ def _confirm(
     chosen = min(objectives, key=lambda label: (objectives[label], order[label]))
     values = next(v for label, v, _ in candidates if label == chosen)
     return Confirmation(chosen, dict(values), objectives, round(cpu_total, 3), round(wall_total, 3))
+
+
+def _ranked(trials: list[optuna.trial.FrozenTrial]) -> list[optuna.trial.FrozenTrial]:
+    """The complete trials of ``trials``, best first (ties: the earlier trial)."""
+    complete = [t for t in trials if t.state == TrialState.COMPLETE]
+    return sorted(complete, key=lambda t: (t.value, t.number))
 
 
 def _counted(study: optuna.Study) -> list[optuna.trial.FrozenTrial]:
@@ -614,7 +619,7 @@ def tune_study(
             _mark_interrupted(study, rdb)  # the trials of workers that died (their task reran)
         counted = _counted(study)[:trials]
         confirmation = None
-        if tuning.confirm and any(t.state == TrialState.COMPLETE for t in counted):
+        if tuning.confirm and _ranked(counted):
             confirmation = _confirm(cfg, method, env, study, counted, optimal)
     return _outcome(env, name, storage, counted, missing, confirmation)
 
@@ -687,8 +692,8 @@ def _outcome(
     """The outcome of a study from the trials that count, and its confirmation at the run
     budget (None: the best trial's values)."""
     states = [t.state for t in counted]
-    complete = [t for t in counted if t.state == TrialState.COMPLETE]
-    best = min(complete, key=lambda t: (t.value, t.number)) if complete else None
+    ranked = _ranked(counted)
+    best = ranked[0] if ranked else None
     study = TunedStudy(
         study=name,
         storage=storage,
