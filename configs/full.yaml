@@ -1,14 +1,16 @@
 # The whole benchmark: every registered task x every applicable method, 5 seeds for every
 # learned method (a model-based one runs once per task: its numbers do not depend on the seed),
 # under the training protocol (state-bound termination at 10 sigma, reward normalisation, each
-# task's default discount: lqbench list-envs). Every RL learner gets the same budget, 100k
-# environment steps, on- and off-policy alike; IdentifiedLQR 10k (its curve covers
-# 10^2 ... 10^4 steps).
+# task's default discount: lqbench list-envs). Every RL learner gets the same budget on a
+# task, on- and off-policy alike: 100k environment steps, 1M on CartPole-v1 and Quadrotor-v1,
+# where the learning curves still fall at 100k (the overrides of PPO below); IdentifiedLQR 10k
+# (its curve covers 10^2 ... 10^4 steps).
 #
 # CPU cost, estimated from single-run throughput on one core of this machine (PPO and A2C about
 # 2.7k steps/s, ARS faster, RecurrentPPO (LSTM 32) about 1k, SAC, TD3 and DDPG about 370 with
-# 64x64 networks): on the linear tasks the 450 off-policy runs dominate at about 5 minutes
-# each, about 38 CPU-hours; everything else (818 runs) adds about 8.
+# 64x64 networks): on the linear tasks the 450 off-policy runs dominate, about 58 CPU-hours
+# (420 at about 5 minutes each, the 30 of CartPole-v1 and Quadrotor-v1 at about 45);
+# everything else (818 runs) adds about 10.
 #
 # The linearised MuJoCo tasks (cart-pole, inverted pendulum, double inverted pendulum: nominal
 # at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO; the humanoid
@@ -21,7 +23,7 @@
 # -Sat, and the constrained baselines (SaturatedLQR, GainScheduledLQR, MPC with horizon 30,
 # ConstrainedLQR on -Det but Spacecraft's and ShearBuilding's, ExplicitMPC on the double
 # integrator) on every constrained task, add 488 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3
-# (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 93 CPU-hours in all,
+# (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 115 CPU-hours in all,
 # 2457 runs (2200 learned, 257 model-based). The sweep resumes where it stopped (lqbench run
 # configs/full.yaml --jobs 2), so it may be produced over several sittings.
 #
@@ -33,9 +35,12 @@
 # lin_x here is tuned as the start of that linear decay (PPO, PPO-stack4 and A2C), ARS's
 # step size around its default 0.02. Each study ends with its confirmation (tuning.confirm
 # below): its best trial and the config's own values trained for the run budget, about as
-# much again as its trials (measured, CPU-hours for the 13 confirmations: IdentifiedLQR
-# 0.04, whose trials already train for its run budget; A2C 0.47, ARS 0.31; PPO about 6
-# CPU-minutes a study). A learner's method names its tuned file once all its studies are
+# much again as its trials, more on the two 1M-step families (measured, CPU-hours for the 13
+# confirmations: IdentifiedLQR 0.04, whose trials already train for its run budget; A2C
+# 0.84 and ARS 0.70, of which CartPole's and Quadrotor's 0.44 and 0.41; PPO about 6
+# CPU-minutes a 100k-step study, 10 and 66 for the two candidates on CartPole at 1M; for
+# SAC, TD3 and DDPG about 6 CPU-hours each on those two families, 4 candidate runs of about
+# 45 minutes on each). A learner's method names its tuned file once all its studies are
 # done and confirmed (so far IdentifiedLQR, A2C and ARS); until every learner has one,
 # lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a run of an
 # untuned learner is refused).
@@ -350,6 +355,12 @@ methods:
       batch_size: 128
       learning_rate: lin_3e-4
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
+    # CartPole's and Quadrotor's learning curves still fall at 100k steps (ARS by 2-10x from
+    # 56k to 100k, A2C from lost to 63-7,800x on CartPole; A2C's Quadrotor curve is lost
+    # at 100k and at 19-80 % from 316k to 1M): every RL learner trains 1M steps on them
+    overrides: &converged
+      lqbench/CartPole-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-v1: {total_timesteps: 1000000}
   - name: PPO
     label: PPO-stack4
     n_envs: 4
@@ -396,6 +407,7 @@ methods:
   - name: A2C
     n_envs: 4
     total_timesteps: 100000
+    overrides: *converged
     tuned: tuned/A2C.yaml
     hyperparams:
       n_steps: 8
@@ -454,6 +466,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: ARS  # linear policy (Mania, Guy and Recht 2018), sb3-contrib's defaults
     total_timesteps: 100000
+    overrides: *converged
     tuned: tuned/ARS.yaml
     envs:
       - lqbench/DoubleIntegrator-v1
@@ -508,6 +521,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: SAC
     total_timesteps: 100000
+    overrides: *converged
     hyperparams:
       learning_starts: 1000
       learning_rate: 0.001
@@ -515,6 +529,7 @@ methods:
       policy_kwargs: {net_arch: [64, 64]}
   - name: TD3
     total_timesteps: 100000
+    overrides: *converged
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000
@@ -572,6 +587,7 @@ methods:
       - lqbench/MuJoCoHumanoid-v1
   - name: DDPG
     total_timesteps: 100000
+    overrides: *converged
     action_noise: {kind: normal, sigma: 0.1}
     hyperparams:
       learning_starts: 1000

@@ -54,10 +54,10 @@ studies:
     wall_seconds: 75.855
     confirmed: trial 8
     confirmation:
-      config: 13.604290823714082
-      trial 8: 5.150086114240853
-    confirm_cpu_seconds: 154.92
-    confirm_wall_seconds: 312.594
+      config: -0.23530649488806926
+      trial 8: -0.8197414379504625
+    confirm_cpu_seconds: 726.532
+    confirm_wall_seconds: 732.794
   lqbench/MassSpringDamper-v1:
     study: full/A2C/lqbench/MassSpringDamper-v1
     storage: runs/tuning/full.db
@@ -102,10 +102,10 @@ studies:
     wall_seconds: 154.739
     confirmed: config
     confirmation:
-      config: 4.867505667073966
-      trial 4: 5.125629203795862
-    confirm_cpu_seconds: 105.004
-    confirm_wall_seconds: 157.489
+      config: -0.46202202533065395
+      trial 4: 4.9319117560795505
+    confirm_cpu_seconds: 866.828
+    confirm_wall_seconds: 887.994
   lqbench/Spacecraft-v1:
     study: full/A2C/lqbench/Spacecraft-v1
     storage: runs/tuning/full.db

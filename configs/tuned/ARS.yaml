@@ -54,10 +54,10 @@ studies:
     wall_seconds: 135.476
     confirmed: trial 0
     confirmation:
-      config: 3.0941350523319526
-      trial 0: 0.7369049361845195
-    confirm_cpu_seconds: 57.945
-    confirm_wall_seconds: 58.791
+      config: 0.9113690689488037
+      trial 0: -0.8607292873032945
+    confirm_cpu_seconds: 678.189
+    confirm_wall_seconds: 888.227
   lqbench/MassSpringDamper-v1:
     study: full/ARS/lqbench/MassSpringDamper-v1
     storage: runs/tuning/full.db
@@ -102,10 +102,10 @@ studies:
     wall_seconds: 165.083
     confirmed: trial 8
     confirmation:
-      config: 1.615601077033312
-      trial 8: 0.847013981517763
-    confirm_cpu_seconds: 65.342
-    confirm_wall_seconds: 65.948
+      config: 0.42621078186052774
+      trial 8: 0.001902788882282131
+    confirm_cpu_seconds: 813.842
+    confirm_wall_seconds: 1227.854
   lqbench/Spacecraft-v1:
     study: full/ARS/lqbench/Spacecraft-v1
     storage: runs/tuning/full.db

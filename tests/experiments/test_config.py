@@ -526,6 +526,25 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
         assert resolved == old, run.name
 
 
+def test_every_rl_learner_of_the_full_config_trains_as_many_steps_on_a_task():
+    """Equal budgets on each task of the shipped full config: every RL learner (each learned
+    method but IdentifiedLQR, the yardstick with its own 10^2 ... 10^4-step axis) trains the
+    same env steps there, CartPole-v1 and Quadrotor-v1 included, whose budget is raised."""
+    from lqbench.experiments.specs import parse_config
+
+    full = ROOT / "configs" / "full.yaml"
+    runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
+    budgets: dict[str, dict[str, int]] = {}
+    for run in runs:
+        if run.method.learned and run.method.name != "IdentifiedLQR":
+            budgets.setdefault(run.env.id, {})[run.method.key] = run.method.total_timesteps
+    assert len(budgets) > 50
+    assert {env: b for env, b in budgets.items() if len(set(b.values())) > 1} == {}
+    for raised in ("lqbench/CartPole-v1", "lqbench/Quadrotor-v1"):
+        assert set(budgets[raised].values()) == {1_000_000}, raised
+        assert {"PPO", "A2C", "ARS", "SAC", "TD3", "DDPG"} <= set(budgets[raised]), raised
+
+
 def test_linear_schedule_is_the_zoo_one_and_pickles():
     schedule = parse_schedule("lin_3e-4")
     assert schedule == LinearSchedule(3e-4)
