@@ -486,6 +486,15 @@ def test_curve_points_are_log_spaced_from_100_or_linear_and_include_start_and_bu
     assert points == sorted(set(points))
 
 
+def _full_config_runs() -> list[RunSpec]:
+    """Every run of the shipped full config, parsed without its tuned files and without the
+    validation that builds every agent (``test_shipped_configs_are_valid`` does that)."""
+    from lqbench.experiments.specs import parse_config
+
+    full = ROOT / "configs" / "full.yaml"
+    return expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
+
+
 #: The model-based methods the committed store runs/full-v0 was computed with.
 STORED_BASELINES = ("LQR", "ContinuousLQR", "DiscountedLQR", "LQG", "PolePlacementLQG", "ZeroInput")
 
@@ -497,7 +506,6 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
     model-based runs on the tasks whose episodes did not change (the v0 ids) resolve to the
     stored config plus its task fingerprint (learned runs train under the protocol now, so
     theirs differ)."""
-    from lqbench.experiments.specs import parse_config
     from lqbench.experiments.store import CONFIG_FILE, is_complete, run_dir
 
     store = ROOT / "runs"
@@ -507,8 +515,7 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
     assert len(stored) > 1000
     for path in stored:
         assert is_complete(path.parent, config_hash(json.loads(path.read_text()))), path
-    full = ROOT / "configs" / "full.yaml"  # checked by test_shipped_configs_are_valid
-    runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
+    runs = _full_config_runs()
     unchanged = [  # the MuJoCo tasks (v0 ids too), -Det, -Box and their baselines came after
         r
         for r in runs
@@ -530,13 +537,11 @@ def test_every_rl_learner_of_the_full_config_trains_as_many_steps_on_a_task():
     """Equal budgets on each task of the shipped full config: every RL learner (each learned
     method but IdentifiedLQR, the yardstick with its own 10^2 ... 10^4-step axis) trains the
     same env steps there, CartPole-v1 and Quadrotor-v1 included, whose budget is raised."""
-    from lqbench.experiments.specs import parse_config
+    from lqbench.experiments.summary import REFERENCE_LEARNER
 
-    full = ROOT / "configs" / "full.yaml"
-    runs = expand_runs(parse_config(yaml.safe_load(full.read_text()), str(full)))
     budgets: dict[str, dict[str, int]] = {}
-    for run in runs:
-        if run.method.learned and run.method.name != "IdentifiedLQR":
+    for run in _full_config_runs():
+        if run.method.learned and run.method.name != REFERENCE_LEARNER:
             budgets.setdefault(run.env.id, {})[run.method.key] = run.method.total_timesteps
     assert len(budgets) > 50
     assert {env: b for env, b in budgets.items() if len(set(b.values())) > 1} == {}
