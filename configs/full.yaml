@@ -2,15 +2,15 @@
 # learned method (a model-based one runs once per task: its numbers do not depend on the seed),
 # under the training protocol (state-bound termination at 10 sigma, reward normalisation, each
 # task's default discount: lqbench list-envs). Every RL learner gets the same budget on a
-# task, on- and off-policy alike: 100k environment steps, 1M on CartPole-v1 and Quadrotor-v1,
-# where the learning curves still fall at 100k (the overrides of PPO below); IdentifiedLQR 10k
-# (its curve covers 10^2 ... 10^4 steps).
+# task, on- and off-policy alike: 100k environment steps, 1M on every CartPole and Quadrotor
+# task, where the learning curves still fall at 100k (the overrides of PPO below);
+# IdentifiedLQR 10k (its curve covers 10^2 ... 10^4 steps).
 #
 # CPU cost, estimated from single-run throughput on one core of this machine (PPO and A2C about
 # 2.7k steps/s, ARS faster, RecurrentPPO (LSTM 32) about 1k, SAC, TD3 and DDPG about 370 with
-# 64x64 networks): on the linear tasks the 450 off-policy runs dominate, about 58 CPU-hours
-# (420 at about 5 minutes each, the 30 of CartPole-v1 and Quadrotor-v1 at about 45);
-# everything else (818 runs) adds about 10.
+# 64x64 networks, so about 5 minutes a 100k-step run and 45 a 1M-step one): on the linear
+# tasks the 450 off-policy runs dominate, about 104 CPU-hours (the 100 on CartPole and
+# Quadrotor, at 1M, take 75 of them); everything else (818 runs) adds about 20.
 #
 # The linearised MuJoCo tasks (cart-pole, inverted pendulum, double inverted pendulum: nominal
 # at initial spreads 0.25, 1 and 2, -Wide, -Finite, -Sat for the cart-pole, -PO; the humanoid
@@ -22,10 +22,12 @@
 # for CartPole, Quadrotor and ShearBuilding: state limits) with every learner that runs on
 # -Sat, and the constrained baselines (SaturatedLQR, GainScheduledLQR, MPC with horizon 30,
 # ConstrainedLQR on -Det but Spacecraft's and ShearBuilding's, ExplicitMPC on the double
-# integrator) on every constrained task, add 488 runs: the 180 off-policy ones about 15 CPU-hours, the rest about 3
-# (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 115 CPU-hours in all,
-# 2457 runs (2200 learned, 257 model-based). The sweep resumes where it stopped (lqbench run
-# configs/full.yaml --jobs 2), so it may be produced over several sittings.
+# integrator) on every constrained task, add 488 runs: the 180 off-policy ones about 55
+# CPU-hours (the 60 on CartPole's and Quadrotor's -Det and -Box, at 1M, 45 of them), the rest
+# about 10 (MPC at about 1-10 ms a step, ConstrainedLQR up to about 50 ms). About 220
+# CPU-hours in all, 2457 runs (2200 learned, 257 model-based), of which the 160 off-policy
+# runs at 1M take 120. The sweep resumes where it stopped (lqbench run configs/full.yaml
+# --jobs 2), so it may be produced over several sittings.
 #
 # Tuning (lqbench tune configs/full.yaml): every learned method, 10 trials of 2 seeds x 20k
 # steps (IdentifiedLQR 10k, its run budget) on the nominal task of each of the 13 plant
@@ -40,7 +42,8 @@
 # 0.84 and ARS 0.70, of which CartPole's and Quadrotor's 0.44 and 0.41; PPO about 6
 # CPU-minutes a 100k-step study, 10 and 66 for the two candidates on CartPole at 1M; for
 # SAC, TD3 and DDPG about 6 CPU-hours each on those two families, 4 candidate runs of about
-# 45 minutes on each). A learner's method names its tuned file once all its studies are
+# 45 minutes on each; RecurrentPPO and PPO-stack4, tuned there for their 1M-step -PO runs,
+# about 2.2 and 1.3). A learner's method names its tuned file once all its studies are
 # done and confirmed (so far IdentifiedLQR, A2C and ARS); until every learner has one,
 # lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a run of an
 # untuned learner is refused).
@@ -357,15 +360,27 @@ methods:
       policy_kwargs: {log_std_init: -1.0, net_arch: [64, 64]}
     # CartPole's and Quadrotor's learning curves still fall at 100k steps (ARS by 2-10x from
     # 56k to 100k, A2C from lost to 63-7,800x on CartPole; A2C's Quadrotor curve is lost
-    # at 100k and at 19-80 % from 316k to 1M): every RL learner trains 1M steps on them
+    # at 100k and at 19-80 % from 316k to 1M): every RL learner trains 1M steps on every task
+    # of these two plants (the variants are the same plant, as hard or harder to learn)
     overrides: &converged
       lqbench/CartPole-v1: {total_timesteps: 1000000}
+      lqbench/CartPole-Finite-v1: {total_timesteps: 1000000}
+      lqbench/CartPole-Sat-v1: {total_timesteps: 1000000}
+      lqbench/CartPole-PO-v1: {total_timesteps: 1000000}
+      lqbench/CartPole-Det-v1: {total_timesteps: 1000000}
+      lqbench/CartPole-Box-v1: {total_timesteps: 1000000}
       lqbench/Quadrotor-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-Finite-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-Sat-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-PO-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-Det-v1: {total_timesteps: 1000000}
+      lqbench/Quadrotor-Box-v1: {total_timesteps: 1000000}
   - name: PPO
     label: PPO-stack4
     n_envs: 4
     total_timesteps: 100000
     frame_stack: 4
+    overrides: *converged
     hyperparams:
       n_steps: 512
       batch_size: 128
@@ -387,6 +402,7 @@ methods:
   - name: RecurrentPPO
     n_envs: 4
     total_timesteps: 100000
+    overrides: *converged
     hyperparams:
       n_steps: 256
       batch_size: 128

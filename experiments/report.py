@@ -313,6 +313,8 @@ class ConfigProgress:
         others: How many finished or failed runs in the store are not in ``current``.
         waiting: The learned methods that wait for their tuned file (``untuned_learners``:
             a config that names tuned files runs only learners that have one).
+        confirmed: What the confirmation chose in each study of its tuned files
+            (``confirmed_choices``), for the ``tuned`` column.
     """
 
     config: Path
@@ -324,6 +326,7 @@ class ConfigProgress:
     seconds: dict[str, list[tuple[float, float | None]]]
     others: int
     waiting: list[str]
+    confirmed: dict[tuple[str, str], str]
 
     @property
     def done(self) -> int:
@@ -335,7 +338,7 @@ def config_progress(runs_dir: Path, config: Path) -> ConfigProgress:
     """How far the runs of ``config`` are in the run store ``runs_dir`` (the folder of one
     config's runs), each run judged by its current resolved settings."""
     from lqbench.experiments.config import expand_runs, load_config
-    from lqbench.experiments.tuned import untuned_learners
+    from lqbench.experiments.tuned import confirmed_choices, untuned_learners
 
     cfg = load_config(config)
     runs = expand_runs(cfg)
@@ -364,7 +367,7 @@ def config_progress(runs_dir: Path, config: Path) -> ConfigProgress:
     others = len(ended - set(current))
     return ConfigProgress(
         config, cfg.name, len(runs), current, present, missing, seconds, others,
-        untuned_learners(cfg),
+        untuned_learners(cfg), confirmed_choices(cfg, config),
     )  # fmt: skip
 
 
@@ -521,7 +524,9 @@ def regret_caption(n_eval: int, saturated: bool, linearised: bool = False) -> st
         "γ: the exact relative regret of `DiscountedLQR(γ)`, which no agent maximising a "
         "γ-discounted return can beat (— for a learner that does not discount; n/a where the "
         "run's task is an older version than today's); `tuned` says whether its "
-        "hyperparameters were tuned. Learned methods are measured at the stated training "
+        "hyperparameters were tuned, and with how many trials (`config's values`: the best "
+        "trial lost to the config's own values where both were trained again at the run "
+        "budget, so the row runs with those). Learned methods are measured at the stated training "
         "budget. The reference is the optimal controller: LQR when the state is observed, the "
         "LQG policy (time-varying Kalman filter, the exact optimum) on partially observed tasks."
     )
@@ -607,7 +612,11 @@ def write_report(
     progress = config_progress(runs_dir, config) if config is not None else None
     # with its config, the tables show that config's runs (unless none of them is finished:
     # then the store's, with a warning)
-    store = collect(runs_dir, progress.current if progress and progress.done else None)
+    store = (
+        collect(runs_dir, progress.current if progress.done else None, progress.confirmed)
+        if progress is not None
+        else collect(runs_dir)
+    )
     if store.runs.empty:
         raise NoFinishedRunsError(f"no finished run under {source or runs_dir}")
     out_dir.mkdir(parents=True, exist_ok=True)

@@ -53,10 +53,11 @@ SUMMARY_CAPTION = (
     "One row per task. **Best learner**: the learned method with the lowest *median* relative "
     f"regret over its evaluation episodes (ties: the lower mean; {REFERENCE_LEARNER} has its own "
     "column and is not picked), at its training budget, with its median and mean relative "
-    "regret, its share of lost episodes and whether it was tuned; **floor**: the discount floor "
-    "of its γ, the exact relative regret of `DiscountedLQR(γ)` (what discounting alone costs; — "
-    f"for a learner without γ). {REFERENCE_LEARNER} and {ZERO_INPUT}: their median relative "
-    "regret (— where not run). Relative regret is `(J − J*) / E[J*]`; beyond "
+    "regret, its share of lost episodes and whether it was tuned (`config's values`: tuned, and "
+    "the config's own values beat the best trial at the run budget); **floor**: the discount "
+    "floor of its γ, the exact relative regret of `DiscountedLQR(γ)` (what discounting alone "
+    f"costs; — for a learner without γ). {REFERENCE_LEARNER} and {ZERO_INPUT}: their median "
+    "relative regret (— where not run). Relative regret is `(J − J*) / E[J*]`; beyond "
     f"{100 * LOST_RELATIVE:,.0f}% it prints as `lost (×1eK)`, K the decade of `J / E[J*]`."
 )
 #: The lines that enclose the summary in a README.

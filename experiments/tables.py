@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import io
 import json
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -145,19 +145,27 @@ def _settings(method: dict, learned: bool) -> str:
     return ", ".join(parts)
 
 
-def tuning_of(method: dict) -> str:
+def tuning_of(method: dict, confirmed: Mapping[tuple[str, str], str] | None = None) -> str:
     """Whether a resolved method was tuned, from its tuning record
     (``lqbench.experiments.tuned.tuning_record``): ``yes (N trials)``, ``yes`` for a record
-    without a trial count, ``no`` without a record (every run stored before tuning existed)."""
-    from lqbench.experiments.tuned import tuning_record
+    without a trial count, ``no`` without a record (every run stored before tuning existed).
+
+    ``confirmed`` (``lqbench.experiments.tuned.confirmed_choices`` of the run's config) says
+    what the confirmation at the run budget chose per tuned file and env; where it kept the
+    config's own values over the best trial, it says ``config's values``.
+    """
+    from lqbench.experiments.tuned import CONFIG_VALUES, tuning_record
 
     record = tuning_record(method)
     if not record:
         return "no"
     trials = record.get("trials")
+    parts = []
     if isinstance(trials, int) and not isinstance(trials, bool):
-        return f"yes ({trials} trial{'s' * (trials != 1)})"
-    return "yes"
+        parts.append(f"{trials} trial{'s' * (trials != 1)}")
+    if (confirmed or {}).get((record.get("file"), record.get("env"))) == CONFIG_VALUES:
+        parts.append("config's values")
+    return f"yes ({'; '.join(parts)})" if parts else "yes"
 
 
 def method_gamma(method: dict, learned: bool) -> float | None:
@@ -234,9 +242,14 @@ def _failed_row(directory: Path, failure: dict, resolved: dict) -> dict:
     }
 
 
-def collect(runs_dir: Path, only: Iterable[Path] | None = None) -> RunStore:
+def collect(
+    runs_dir: Path,
+    only: Iterable[Path] | None = None,
+    confirmed: Mapping[tuple[str, str], str] | None = None,
+) -> RunStore:
     """Read every finished or failed run under ``runs_dir`` (sorted by path, so deterministic),
-    or with ``only``, those of these run directories.
+    or with ``only``, those of these run directories; ``confirmed``: what the confirmation
+    of the config's tuning chose, for the ``tuned`` column (``tuning_of``).
 
     A finished model-based run stored without an exact regret gets the one its controller
     states (``stated_exact_regret``), computed once per env and controller settings. A run
@@ -267,7 +280,7 @@ def collect(runs_dir: Path, only: Iterable[Path] | None = None) -> RunStore:
             "env_id": resolved["env"]["id"],
             "env_kwargs": json.dumps(resolved["env"].get("kwargs") or {}, sort_keys=True),
             "gamma": method_gamma(method, learned),
-            "tuned": tuning_of(method),
+            "tuned": tuning_of(method, confirmed),
         }
         if complete is None:
             runs.append({**key, **_failed_row(directory, failure, resolved), **settings})

@@ -79,6 +79,9 @@ from lqbench.experiments.store import atomic_write
 
 #: Default folder of the tuned files, relative to the current folder (``lqbench tune --out``).
 TUNED_DIR = "configs/tuned"
+#: The label of the config's own values (the method untuned) among a confirmation's
+#: candidates, and a study's ``confirmed`` where they won.
+CONFIG_VALUES = "config"
 
 
 @dataclass(frozen=True)
@@ -193,6 +196,26 @@ def tuning_record(resolved_method: dict[str, Any]) -> dict[str, Any] | None:
     """
     record = resolved_method.get("tuning")
     return dict(record) if isinstance(record, dict) else None
+
+
+def confirmed_choices(cfg: ExperimentConfig, file: str | Path) -> dict[tuple[str, str], str]:
+    """What the confirmation chose in each study of a config's tuned files.
+
+    Args:
+        cfg: A parsed config. file: Its path; ``tuned`` paths are relative to its folder.
+
+    Returns:
+        ``{(tuned file as the config names it, tuned env): confirmed}``, ``confirmed`` being
+        ``CONFIG_VALUES`` or ``"trial N"``; the keys are those of the tuning record of a run
+        (``tuning_record``: ``file``, ``env``). Studies without a confirmation are left out.
+    """
+    folder, choices = Path(file).parent, {}
+    for i, m in enumerate(cfg.methods):
+        if m.learned and m.tuned:
+            tuned = read_tuned_file(folder / m.tuned, f"{file}: methods[{i}].tuned: {m.tuned}")
+            studies = tuned.studies.items()
+            choices.update({(m.tuned, e): s.confirmed for e, s in studies if s.confirmed})
+    return choices
 
 
 def apply_tuned_files(cfg: ExperimentConfig, file: str) -> ExperimentConfig:

@@ -125,7 +125,13 @@ from lqbench.experiments.specs import (
 )
 from lqbench.experiments.store import config_hash
 from lqbench.experiments.training import train
-from lqbench.experiments.tuned import TunedEntry, TunedFile, TunedStudy, write_tuned_file
+from lqbench.experiments.tuned import (
+    CONFIG_VALUES,
+    TunedEntry,
+    TunedFile,
+    TunedStudy,
+    write_tuned_file,
+)
 
 log = logging.getLogger("lqbench")
 
@@ -138,8 +144,6 @@ DIVERGED_VALUE = 309.0
 STARTUP_TRIALS = 5
 #: Seconds a worker waits for another one's write lock on the studies' sqlite file.
 STORAGE_TIMEOUT = 60.0
-#: The label of the config's own values (the method untuned) among a confirmation's candidates.
-CONFIG_VALUES = "config"
 #: The objective, in words, for the tuned file's header.
 OBJECTIVE = (
     "log10 of the median over the tuning seeds of the final relative regret on the "

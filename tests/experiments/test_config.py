@@ -536,7 +536,8 @@ def test_the_committed_store_differs_from_the_shipped_full_config_only_by_the_ta
 def test_every_rl_learner_of_the_full_config_trains_as_many_steps_on_a_task():
     """Equal budgets on each task of the shipped full config: every RL learner (each learned
     method but IdentifiedLQR, the yardstick with its own 10^2 ... 10^4-step axis) trains the
-    same env steps there, CartPole-v1 and Quadrotor-v1 included, whose budget is raised."""
+    same env steps there, and every task of CartPole and Quadrotor is raised to 1M for all of
+    them (nominal, -Finite, -Sat, -Det, -Box; -PO for the learners with memory)."""
     from lqbench.experiments.summary import REFERENCE_LEARNER
 
     budgets: dict[str, dict[str, int]] = {}
@@ -545,9 +546,14 @@ def test_every_rl_learner_of_the_full_config_trains_as_many_steps_on_a_task():
             budgets.setdefault(run.env.id, {})[run.method.key] = run.method.total_timesteps
     assert len(budgets) > 50
     assert {env: b for env, b in budgets.items() if len(set(b.values())) > 1} == {}
-    for raised in ("lqbench/CartPole-v1", "lqbench/Quadrotor-v1"):
-        assert set(budgets[raised].values()) == {1_000_000}, raised
-        assert {"PPO", "A2C", "ARS", "SAC", "TD3", "DDPG"} <= set(budgets[raised]), raised
+    raised = [e for e in budgets if e.startswith(("lqbench/CartPole-", "lqbench/Quadrotor-"))]
+    assert len(raised) == 12
+    for env in raised:
+        assert set(budgets[env].values()) == {1_000_000}, env
+        if "-PO-" in env:
+            assert {"PPO-stack4", "RecurrentPPO"} <= set(budgets[env]), env
+        else:
+            assert {"PPO", "A2C", "ARS", "SAC", "TD3", "DDPG"} <= set(budgets[env]), env
 
 
 def test_linear_schedule_is_the_zoo_one_and_pickles():

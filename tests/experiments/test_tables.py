@@ -279,6 +279,17 @@ def test_tuning_of_reads_the_tuning_record():
     )
     assert tuning_of({"name": "PPO", "tuning": {"trials": 1}}) == "yes (1 trial)"
     assert tuning_of({"name": "PPO", "tuning": {"study": "x"}}) == "yes"
+    # where the confirmation at the run budget kept the config's own values, it says so
+    record = {"file": "tuned/PPO.yaml", "trials": 10, "steps": 20, "env": ENV}
+    confirmed = {("tuned/PPO.yaml", ENV): "config", ("tuned/A2C.yaml", ENV): "trial 3"}
+    assert tuning_of({"tuning": record}, confirmed) == "yes (10 trials; config's values)"
+    assert tuning_of({"tuning": record}, {("tuned/PPO.yaml", ENV): "trial 3"}) == (
+        "yes (10 trials)"
+    )
+    assert tuning_of({"tuning": {**record, "env": "lqbench/CartPole-v1"}}, confirmed) == (
+        "yes (10 trials)"
+    )
+    assert tuning_of({"tuning": record}, {}) == tuning_of({"tuning": record}) == "yes (10 trials)"
 
 
 def _learned_run(root, env_id: str, label: str, hyperparams: dict, tuning=None) -> None:

@@ -786,8 +786,10 @@ def test_tune_refuses_bad_worker_arguments(tmp_path, capsys):
 # configs that use tuned files
 
 
-def _tuned_file(tmp_path, name="PPO.yaml", learner="PPO", trials=3, steps=400, **hyperparams):
-    study = TunedStudy("t/PPO/x", "s.db", trials, 0, 0, 0, -1.0, 1.0, 1.0)
+def _tuned_file(
+    tmp_path, name="PPO.yaml", learner="PPO", trials=3, steps=400, confirmed="", **hyperparams
+):
+    study = TunedStudy("t/PPO/x", "s.db", trials, 0, 0, 0, -1.0, 1.0, 1.0, confirmed)
     entry = TunedEntry(
         tuned_on=DI, n_envs=2, hyperparams={"gamma": 0.99, "n_steps": 64, **hyperparams}
     )
@@ -957,6 +959,22 @@ def test_a_config_with_tuned_files_runs_only_its_tuned_learners(tmp_path, capsys
     assert main(["report", str(tmp_path / "runs" / "t"), "--out", str(out), "--config", path]) == 0
     text = (out / "report.md").read_text()
     assert "Of those, PPO-b wait for their tuning: a config that names tuned files" in text
+
+    def tuned_column() -> set[str]:
+        regret = pd.read_csv(out / "regret.csv", keep_default_na=False)
+        return set(regret.loc[regret["method"] == "PPO", "tuned"])
+
+    assert tuned_column() == {"yes (3 trials)"}
+    # the report reads what the confirmation chose from the tuned file: a study whose
+    # confirmation kept the config's own values says so (the runs stay the config's: the
+    # choice is not part of the run hash, the values it gives are)
+    _tuned_file(tmp_path, confirmed="config")
+    assert main(["report", str(tmp_path / "runs" / "t"), "--out", str(out), "--config", path]) == 0
+    assert tuned_column() == {"yes (3 trials; config's values)"}
+    assert "yes (3 trials; config's values)" in (out / "report.md").read_text()
+    _tuned_file(tmp_path, confirmed="trial 2")
+    assert main(["report", str(tmp_path / "runs" / "t"), "--out", str(out), "--config", path]) == 0
+    assert tuned_column() == {"yes (3 trials)"}
     shutil.rmtree(tmp_path / "runs")
     # the model-based and the tuned methods run; so does every method of a config that tunes
     # none, or all
