@@ -39,12 +39,13 @@
 # below): its best trial and the config's own values trained for the run budget, about as
 # much again as its trials, more on the two 1M-step families (measured, CPU-hours for the 13
 # confirmations: IdentifiedLQR 0.04, whose trials already train for its run budget; A2C
-# 0.84 and ARS 0.70, of which CartPole's and Quadrotor's 0.44 and 0.41; PPO about 6
-# CPU-minutes a 100k-step study, 10 and 66 for the two candidates on CartPole at 1M; for
+# 0.84 and ARS 0.70, of which CartPole's and Quadrotor's 0.44 and 0.41; PPO 3.2, of which
+# 1.3 and 1.0 for CartPole and Quadrotor, where its best trials' short rollouts and many
+# epochs are slow, and about 6 CPU-minutes a 100k-step study; for
 # SAC, TD3 and DDPG about 6 CPU-hours each on those two families, 4 candidate runs of about
 # 45 minutes on each; RecurrentPPO and PPO-stack4, tuned there for their 1M-step -PO runs,
 # about 2.2 and 1.3). A learner's method names its tuned file once all its studies are
-# done and confirmed (so far IdentifiedLQR, A2C and ARS); until every learner has one,
+# done and confirmed (so far IdentifiedLQR, PPO, A2C and ARS); until every learner has one,
 # lqbench run configs/full.yaml runs the tuned ones and leaves the others out (a run of an
 # untuned learner is refused).
 name: full
@@ -353,6 +354,7 @@ methods:
   - name: PPO
     n_envs: 4
     total_timesteps: 100000
+    tuned: tuned/PPO.yaml
     hyperparams:
       n_steps: 512
       batch_size: 128
